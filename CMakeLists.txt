@@ -1,0 +1,100 @@
+cmake_minimum_required(VERSION 3.16)
+project(LatticeTriangulation VERSION 0.1.0 LANGUAGES C CXX)
+
+# Uniform lattice triangulation of trimmed parametric surfaces: an algorithm core in plain
+# C++ (Filters/Core), a VTK module (vtk.module, Filters/), a ParaView plugin (Plugin/), a
+# command-line tool (Tools/), tests (Testing/) and benchmarks (Benchmarks/).
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+set(LT_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+option(LT_WITH_PARAVIEW "Build against ParaView's VTK and build the ParaView plugin" ON)
+option(LT_BUILD_TESTING "Build the tests" ON)
+option(LT_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
+set(LT_SANITIZE "" CACHE STRING "Sanitizers for the project's code, e.g. address,undefined")
+
+set(LT_WARNING_FLAGS -Wall -Wextra -Wshadow)
+if (LT_WARNINGS_AS_ERRORS)
+  list(APPEND LT_WARNING_FLAGS -Werror)
+endif ()
+if (LT_SANITIZE)
+  add_compile_options(-fsanitize=${LT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${LT_SANITIZE})
+endif ()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+include(GNUInstallDirs)
+
+add_subdirectory(Filters/Core)
+
+# VTK, either ParaView's (9.2, with the plugin) or a standalone one (9.1: module only).
+set(LT_VTK_COMPONENTS CommonComputationalGeometry CommonCore CommonDataModel
+  CommonExecutionModel CommonMisc)
+set(LT_VTK_APP_COMPONENTS FiltersSources IOXML IOGeometry IOPLY IOImage
+  RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType)
+if (LT_WITH_PARAVIEW)
+  find_package(ParaView 5.10 REQUIRED)
+  # ParaView's VTK, with the components the tools and tests need.
+  find_package(VTK REQUIRED COMPONENTS ${LT_VTK_COMPONENTS} ${LT_VTK_APP_COMPONENTS} TestingRendering
+    PATHS "${ParaView_DIR}/vtk" NO_DEFAULT_PATH)
+else ()
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${LT_VTK_COMPONENTS})
+  set(VTK_APPS_AVAILABLE TRUE)
+  foreach (component IN LISTS LT_VTK_APP_COMPONENTS)
+    if (NOT TARGET VTK::${component})
+      set(VTK_APPS_AVAILABLE FALSE)
+    endif ()
+  endforeach ()
+endif ()
+message(STATUS "LatticeTriangulation: VTK ${VTK_VERSION} from ${VTK_DIR}")
+
+# The module: vtk.module lives at the top level, its sources in Filters/ (see there).
+set(_lt_module_dir "${CMAKE_BINARY_DIR}/LatticeTriangulationModule")
+configure_file(vtk.module "${_lt_module_dir}/vtk.module" COPYONLY)
+file(CONFIGURE OUTPUT "${_lt_module_dir}/CMakeLists.txt"
+  CONTENT "include(\"${LT_SOURCE_DIR}/Filters/CMakeLists.txt\")\n")
+vtk_module_scan(
+  MODULE_FILES "${_lt_module_dir}/vtk.module"
+  REQUEST_MODULES LatticeTriangulation::Filters
+  PROVIDES_MODULES lt_modules
+  ENABLE_TESTS OFF)
+set(BUILD_SHARED_LIBS ON)
+vtk_module_build(
+  MODULES ${lt_modules}
+  INSTALL_HEADERS ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/LatticeTriangulation"
+  VERSION "${PROJECT_VERSION}")
+
+if (LT_WITH_PARAVIEW)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS lt_plugins
+    ENABLE_BY_DEFAULT ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    PLUGINS ${lt_plugins}
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-plugins")
+  set(LT_PLUGIN_FILE
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/LatticeTriangulation/LatticeTriangulation.so")
+endif ()
+
+if (LT_WITH_PARAVIEW OR VTK_APPS_AVAILABLE)
+  add_subdirectory(Tools)
+endif ()
+
+if (LT_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif ()
+if (LT_BUILD_BENCHMARKS AND (LT_WITH_PARAVIEW OR VTK_APPS_AVAILABLE))
+  add_subdirectory(Benchmarks)
+endif ()

@@ -1,0 +1,29 @@
+# The VTK module LatticeTriangulation::Filters, described by the top-level vtk.module.
+#
+# vtk_module_build() add_subdirectory()s the folder holding vtk.module, which cannot be the
+# source root; the top-level CMakeLists.txt therefore copies vtk.module into
+# <build>/LatticeTriangulationModule/ next to a stub CMakeLists.txt that includes this file.
+# Paths here are absolute for that reason.
+set(_lt_filters "${LT_SOURCE_DIR}/Filters")
+
+set(classes
+  vtkParametricFunctionCatalog
+  vtkParametricPlane
+  vtkTrimmedSurfaceTriangulator)
+
+set(_lt_sources)
+set(_lt_headers)
+foreach (class IN LISTS classes)
+  list(APPEND _lt_sources "${_lt_filters}/${class}.cxx")
+  list(APPEND _lt_headers "${_lt_filters}/${class}.h")
+endforeach ()
+
+vtk_module_add_module(LatticeTriangulation::Filters
+  SOURCES ${_lt_sources}
+  HEADERS ${_lt_headers})
+vtk_module_include(LatticeTriangulation::Filters
+  PUBLIC "$<BUILD_INTERFACE:${_lt_filters}>")
+vtk_module_link(LatticeTriangulation::Filters
+  PRIVATE LatticeTriangulation::Core)
+vtk_module_compile_options(LatticeTriangulation::Filters
+  PRIVATE ${LT_WARNING_FLAGS})

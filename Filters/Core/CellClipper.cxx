@@ -1,0 +1,407 @@
+#include "CellClipper.h"
+
+#include <algorithm>
+
+namespace lattice
+{
+
+namespace
+{
+
+struct Crossing
+{
+  double T; // position along the segment, 0..1
+  bool Vertical;
+  int Line;
+};
+
+// Coordinate where segment (a, b) meets line u = x (resp. v = y), interpolated from the
+// lexicographically smaller end point so that a segment shared by two loops, traversed in
+// opposite directions, gives the same point.
+double CrossVertical(const Vec2& a, const Vec2& b, double x)
+{
+  const bool swap = (b.u < a.u) || (b.u == a.u && b.v < a.v);
+  const Vec2& p = swap ? b : a;
+  const Vec2& q = swap ? a : b;
+  return p.v + (x - p.u) * ((q.v - p.v) / (q.u - p.u));
+}
+double CrossHorizontal(const Vec2& a, const Vec2& b, double y)
+{
+  const bool swap = (b.u < a.u) || (b.u == a.u && b.v < a.v);
+  const Vec2& p = swap ? b : a;
+  const Vec2& q = swap ? a : b;
+  return p.u + (y - p.v) * ((q.u - p.u) / (q.v - p.v));
+}
+
+double Clamp(double x, double lo, double hi)
+{
+  return x < lo ? lo : (x > hi ? hi : x);
+}
+
+}
+
+void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced)
+{
+  traced = TracedLoops();
+  const std::int64_t base = grid.NumberOfNodes();
+
+  // One traced point: its id, the cell of the loop piece that follows it, and for crossings
+  // the lattice line crossed (-1 for loop vertices).
+  struct TracePoint
+  {
+    std::int64_t Id;
+    std::int64_t Cell;
+    std::int32_t Line;
+  };
+  std::vector<TracePoint> trace;
+  std::vector<Crossing> crossings;
+  std::vector<std::int64_t> vertexIds;
+  struct PendingChain
+  {
+    std::int64_t Cell;
+    std::vector<std::int64_t> Ids;
+    bool Closed;
+    std::int32_t EntryLine;
+    std::int32_t ExitLine;
+  };
+  std::vector<PendingChain> pending;
+
+  auto newPoint = [&traced, base](const Vec2& p) {
+    traced.ExtraPoints.push_back(p);
+    return base + static_cast<std::int64_t>(traced.ExtraPoints.size()) - 1;
+  };
+  // The id of the lattice node at p, or -1; (c, r) is a cell whose closure holds p.
+  auto nodeAt = [&grid](const Vec2& p, int c, int r) -> std::int64_t {
+    for (int ni = c; ni <= c + 1; ++ni)
+    {
+      for (int nj = r; nj <= r + 1; ++nj)
+      {
+        if (ni >= 0 && nj >= 0 && ni <= grid.NU() && nj <= grid.NV() && grid.U(ni) == p.u &&
+          grid.V(nj) == p.v)
+        {
+          return grid.NodeIndex(ni, nj);
+        }
+      }
+    }
+    return -1;
+  };
+
+  for (const Loop& loop : loops)
+  {
+    trace.clear();
+    const std::vector<Vec2>& pts = loop.Points;
+    const std::size_t n = pts.size();
+    vertexIds.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const std::int64_t node = nodeAt(pts[k], grid.Column(pts[k].u), grid.Row(pts[k].v));
+      vertexIds[k] = node >= 0 ? node : newPoint(pts[k]);
+    }
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const Vec2& a = pts[k];
+      const Vec2& b = pts[(k + 1) % n];
+      int c = grid.Column(a.u);
+      int r = grid.Row(a.v);
+      const int cb = grid.Column(b.u);
+      const int rb = grid.Row(b.v);
+      trace.push_back({ vertexIds[k], grid.CellIndex(c, r), -1 });
+
+      crossings.clear();
+      const double du = b.u - a.u;
+      const double dv = b.v - a.v;
+      // Line k separates column k-1 from column k.
+      for (int line = std::min(c, cb) + 1; line <= std::max(c, cb); ++line)
+      {
+        crossings.push_back({ (grid.U(line) - a.u) / du, true, line });
+      }
+      for (int line = std::min(r, rb) + 1; line <= std::max(r, rb); ++line)
+      {
+        crossings.push_back({ (grid.V(line) - a.v) / dv, false, line });
+      }
+      // Order along the segment. A vertical and a horizontal crossing at the same place
+      // (the segment passes through a node) are ordered as if every line were shifted
+      // towards -u/-v, the u-shift dominating: the vertical line comes first iff du > 0.
+      std::sort(crossings.begin(), crossings.end(), [du](const Crossing& x, const Crossing& y) {
+        if (x.T != y.T)
+        {
+          return x.T < y.T;
+        }
+        if (x.Vertical != y.Vertical)
+        {
+          return x.Vertical == (du > 0.0);
+        }
+        return false;
+      });
+      for (const Crossing& x : crossings)
+      {
+        Vec2 p;
+        std::int32_t line;
+        // Clamped to the edge the walk is on, so the point lies on the cell boundary the
+        // topology says it does.
+        if (x.Vertical)
+        {
+          p = { grid.U(x.Line),
+            Clamp(CrossVertical(a, b, grid.U(x.Line)), grid.V(r), grid.V(r + 1)) };
+          c = du > 0.0 ? x.Line : x.Line - 1;
+          line = 2 * x.Line;
+        }
+        else
+        {
+          p = { Clamp(CrossHorizontal(a, b, grid.V(x.Line)), grid.U(c), grid.U(c + 1)),
+            grid.V(x.Line) };
+          r = dv > 0.0 ? x.Line : x.Line - 1;
+          line = 2 * x.Line + 1;
+          traced.HorizontalCrossings.emplace_back(x.Line, c);
+        }
+        std::int64_t id;
+        if (p == a)
+        {
+          id = vertexIds[k];
+        }
+        else if (p == b)
+        {
+          id = vertexIds[(k + 1) % n];
+        }
+        else
+        {
+          const std::int64_t node = nodeAt(p, std::min(c, grid.NU() - 1), std::min(r, grid.NV() - 1));
+          id = node >= 0 ? node : newPoint(p);
+        }
+        trace.push_back({ id, grid.CellIndex(c, r), line });
+      }
+    }
+
+    // Split the cyclic trace into chains at the crossings.
+    std::size_t first = 0;
+    while (first < trace.size() && trace[first].Line < 0)
+    {
+      ++first;
+    }
+    if (first == trace.size())
+    {
+      PendingChain chain{ trace.front().Cell, {}, true, -1, -1 };
+      for (const TracePoint& t : trace)
+      {
+        chain.Ids.push_back(t.Id);
+      }
+      pending.push_back(std::move(chain));
+      continue;
+    }
+    PendingChain chain{ trace[first].Cell, { trace[first].Id }, false, trace[first].Line, -1 };
+    for (std::size_t s = 1; s <= trace.size(); ++s)
+    {
+      const TracePoint& t = trace[(first + s) % trace.size()];
+      chain.Ids.push_back(t.Id);
+      if (t.Line >= 0)
+      {
+        chain.ExitLine = t.Line;
+        pending.push_back(std::move(chain));
+        chain = PendingChain{ t.Cell, { t.Id }, false, t.Line, -1 };
+      }
+    }
+  }
+
+  // Group the chains by cell; stable, so chains keep their loop order within a cell.
+  std::vector<std::size_t> order(pending.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    order[k] = k;
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [&pending](std::size_t x, std::size_t y) { return pending[x].Cell < pending[y].Cell; });
+  traced.Chains.reserve(pending.size());
+  for (std::size_t k : order)
+  {
+    Chain chain;
+    chain.Cell = pending[k].Cell;
+    chain.Closed = pending[k].Closed;
+    chain.EntryLine = pending[k].EntryLine;
+    chain.ExitLine = pending[k].ExitLine;
+    chain.Begin = traced.ChainPoints.size();
+    traced.ChainPoints.insert(
+      traced.ChainPoints.end(), pending[k].Ids.begin(), pending[k].Ids.end());
+    chain.End = traced.ChainPoints.size();
+    traced.Chains.push_back(chain);
+  }
+  std::sort(traced.HorizontalCrossings.begin(), traced.HorizontalCrossings.end());
+}
+
+CellClipper::CellClipper(const Lattice& lattice, const TracedLoops& traced)
+  : Grid(lattice)
+  , Traced(traced)
+{
+}
+
+Vec2 CellClipper::Point(std::int64_t id) const
+{
+  const std::int64_t nodes = this->Grid.NumberOfNodes();
+  if (id >= nodes)
+  {
+    return this->Traced.ExtraPoints[static_cast<std::size_t>(id - nodes)];
+  }
+  const int stride = this->Grid.NU() + 1;
+  return this->Grid.Node(static_cast<int>(id % stride), static_cast<int>(id / stride));
+}
+
+CellClipper::BoundaryEvent CellClipper::MakeEvent(
+  int i, int j, std::int64_t id, std::int32_t line, bool entry, std::size_t chain) const
+{
+  const Vec2 p = this->Point(id);
+  const int index = line / 2;
+  BoundaryEvent e{ 0, 0.0, entry, chain };
+  if (line % 2 == 0) // vertical line: left or right side
+  {
+    e.Side = index == i ? 3 : 1;
+    e.Key = index == i ? -p.v : p.v;
+  }
+  else
+  {
+    e.Side = index == j ? 0 : 2;
+    e.Key = index == j ? p.u : -p.u;
+  }
+  return e;
+}
+
+void CellClipper::Clip(
+  int i, int j, std::size_t first, std::size_t last, bool cellInside, CellPolygons& polygons)
+{
+  polygons.Clear();
+  const std::vector<Chain>& chains = this->Traced.Chains;
+  const std::vector<std::int64_t>& ids = this->Traced.ChainPoints;
+  const std::int64_t corner[4] = { this->Grid.NodeIndex(i, j), this->Grid.NodeIndex(i + 1, j),
+    this->Grid.NodeIndex(i + 1, j + 1), this->Grid.NodeIndex(i, j + 1) };
+
+  // Boundary events of the open chains, sorted counter-clockwise from the lower-left corner.
+  this->Events.clear();
+  std::vector<std::vector<std::int64_t>> closedCcw;
+  std::vector<std::vector<std::int64_t>> closedCw;
+  for (std::size_t c = first; c < last; ++c)
+  {
+    const Chain& chain = chains[c];
+    if (chain.Closed)
+    {
+      std::vector<std::int64_t> ring(ids.begin() + static_cast<std::ptrdiff_t>(chain.Begin),
+        ids.begin() + static_cast<std::ptrdiff_t>(chain.End));
+      std::vector<Vec2> coords;
+      coords.reserve(ring.size());
+      for (std::int64_t id : ring)
+      {
+        coords.push_back(this->Point(id));
+      }
+      (SignedArea(coords) > 0.0 ? closedCcw : closedCw).push_back(std::move(ring));
+      continue;
+    }
+    this->Events.push_back(this->MakeEvent(i, j, ids[chain.Begin], chain.EntryLine, true, c));
+    this->Events.push_back(this->MakeEvent(i, j, ids[chain.End - 1], chain.ExitLine, false, c));
+  }
+
+  if (this->Events.empty())
+  {
+    if (cellInside)
+    {
+      polygons.Outers.push_back({ corner[0], corner[1], corner[2], corner[3] });
+    }
+  }
+  else
+  {
+    std::sort(this->Events.begin(), this->Events.end(),
+      [](const BoundaryEvent& a, const BoundaryEvent& b) {
+        return a.Side != b.Side ? a.Side < b.Side : a.Key < b.Key;
+      });
+    // Walk: after a chain's exit, follow the cell boundary counter-clockwise (the region is
+    // on the left, so that stretch is inside) to the next entry, taking the corners passed.
+    const std::size_t ne = this->Events.size();
+    std::vector<std::size_t> exitPos(last - first, 0);
+    for (std::size_t e = 0; e < ne; ++e)
+    {
+      if (!this->Events[e].Entry)
+      {
+        exitPos[this->Events[e].ChainIndex - first] = e;
+      }
+    }
+    this->Used.assign(last - first, 0);
+    for (std::size_t c = first; c < last; ++c)
+    {
+      if (chains[c].Closed || this->Used[c - first])
+      {
+        continue;
+      }
+      std::vector<std::int64_t> ring;
+      std::size_t cur = c;
+      // Bounded by the number of chains: inconsistent input cannot make this loop forever.
+      for (std::size_t guard = 0; guard <= last - first; ++guard)
+      {
+        this->Used[cur - first] = 1;
+        const Chain& chain = chains[cur];
+        ring.insert(ring.end(), ids.begin() + static_cast<std::ptrdiff_t>(chain.Begin),
+          ids.begin() + static_cast<std::ptrdiff_t>(chain.End));
+        const std::size_t ex = exitPos[cur - first];
+        std::size_t en = (ex + 1) % ne;
+        while (!this->Events[en].Entry && en != ex)
+        {
+          en = (en + 1) % ne;
+        }
+        const BoundaryEvent& out = this->Events[ex];
+        const BoundaryEvent& in = this->Events[en];
+        // Corners passed on the way: corner s starts side s.
+        int passed = (in.Side - out.Side + 4) % 4;
+        if (passed == 0 && !(in.Key > out.Key))
+        {
+          passed = 4;
+        }
+        for (int s = 1; s <= passed; ++s)
+        {
+          ring.push_back(corner[(out.Side + s) % 4]);
+        }
+        cur = in.ChainIndex;
+        if (this->Used[cur - first])
+        {
+          break;
+        }
+      }
+      polygons.Outers.push_back(std::move(ring));
+    }
+  }
+
+  for (auto& ring : closedCcw)
+  {
+    polygons.Outers.push_back(std::move(ring));
+  }
+  polygons.Holes.assign(polygons.Outers.size(), {});
+  if (closedCw.empty())
+  {
+    return;
+  }
+  // Each hole goes to the smallest outer boundary that contains it.
+  std::vector<std::vector<Vec2>> outerCoords(polygons.Outers.size());
+  std::vector<double> outerArea(polygons.Outers.size());
+  for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
+  {
+    for (std::int64_t id : polygons.Outers[o])
+    {
+      outerCoords[o].push_back(this->Point(id));
+    }
+    outerArea[o] = SignedArea(outerCoords[o]);
+  }
+  for (auto& hole : closedCw)
+  {
+    // Any hole vertex is strictly inside its outer boundary for non-touching loops.
+    const Vec2 probe = this->Point(hole.front());
+    std::size_t best = polygons.Outers.size();
+    for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
+    {
+      if (PointInPolygon(probe, outerCoords[o]) &&
+        (best == polygons.Outers.size() || outerArea[o] < outerArea[best]))
+      {
+        best = o;
+      }
+    }
+    if (best < polygons.Outers.size())
+    {
+      polygons.Holes[best].push_back(std::move(hole));
+    }
+  }
+}
+
+} // namespace lattice

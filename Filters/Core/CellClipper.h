@@ -1,0 +1,95 @@
+// Cell clipping: cuts the trimming loops at the lattice lines and builds, for every cell the
+// loops touch, the polygons "cell ∩ region".
+//
+// Each loop/lattice-line crossing is computed once and becomes one point that both
+// neighbouring cells use, so neighbouring cell polygons meet exactly.
+#ifndef LatticeTriangulation_CellClipper_h
+#define LatticeTriangulation_CellClipper_h
+
+#include "Lattice.h"
+#include "TrimLoops.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace lattice
+{
+
+/// A maximal run of a loop inside one cell: from the crossing where the loop enters the cell
+/// to the crossing where it leaves, or a whole loop that never leaves the cell (Closed).
+struct Chain
+{
+  std::int64_t Cell = 0;
+  std::size_t Begin = 0; // range in TracedLoops::ChainPoints
+  std::size_t End = 0;
+  bool Closed = false;
+  /// Lattice lines of the entry and exit crossings: 2 * line for the vertical line
+  /// u = U(line), 2 * line + 1 for the horizontal line v = V(line); -1 for closed chains.
+  std::int32_t EntryLine = -1;
+  std::int32_t ExitLine = -1;
+};
+
+/// The loops cut at the lattice lines. Point ids below Lattice::NumberOfNodes() are lattice
+/// nodes; id NumberOfNodes() + k is ExtraPoints[k] (a loop vertex or a crossing). Points that
+/// coincide exactly share one id: a crossing at a loop vertex is that vertex, a crossing or
+/// loop vertex at a lattice node is that node.
+struct TracedLoops
+{
+  std::vector<Vec2> ExtraPoints;
+  std::vector<std::int64_t> ChainPoints;
+  std::vector<Chain> Chains; // sorted by cell, then in loop order
+  /// Crossings with each horizontal line: (line j, column) pairs, sorted; they classify
+  /// the lattice nodes by the even-odd rule along that line.
+  std::vector<std::pair<int, int>> HorizontalCrossings;
+};
+
+/// Cuts prepared loops (region on the left) at the lattice lines.
+void TraceLoops(const Lattice& lattice, Span<const Loop> loops, TracedLoops& traced);
+
+/// The polygons of one cut cell: counter-clockwise outer boundaries, each with the clockwise
+/// holes that lie inside it.
+struct CellPolygons
+{
+  std::vector<std::vector<std::int64_t>> Outers;
+  std::vector<std::vector<std::vector<std::int64_t>>> Holes; // Holes[k] belong to Outers[k]
+  void Clear()
+  {
+    this->Outers.clear();
+    this->Holes.clear();
+  }
+};
+
+class CellClipper
+{
+public:
+  CellClipper(const Lattice& lattice, const TracedLoops& traced);
+
+  /// Builds the polygons of cell (i, j) from its chains [first, last) in traced.Chains.
+  /// `cellInside` is the even-odd status of the cell's corners when no chain crosses its
+  /// boundary.
+  void Clip(int i, int j, std::size_t first, std::size_t last, bool cellInside,
+    CellPolygons& polygons);
+
+  /// Coordinates of a point id.
+  Vec2 Point(std::int64_t id) const;
+
+private:
+  struct BoundaryEvent
+  {
+    int Side; // 0 bottom, 1 right, 2 top, 3 left: counter-clockwise from the lower left
+    double Key; // increases counter-clockwise along the side
+    bool Entry; // chain starts here (else the chain ends here)
+    std::size_t ChainIndex;
+  };
+  BoundaryEvent MakeEvent(
+    int i, int j, std::int64_t id, std::int32_t line, bool entry, std::size_t chain) const;
+
+  const Lattice& Grid;
+  const TracedLoops& Traced;
+  std::vector<BoundaryEvent> Events;
+  std::vector<char> Used;
+};
+
+} // namespace lattice
+
+#endif

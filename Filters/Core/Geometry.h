@@ -1,0 +1,79 @@
+// Plain 2D geometry shared by every stage of the lattice triangulation: points in the (u,v)
+// parameter domain, a minimal span, and the orientation predicate.
+#ifndef LatticeTriangulation_Geometry_h
+#define LatticeTriangulation_Geometry_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace lattice
+{
+
+/// A point of the (u,v) parameter domain.
+struct Vec2
+{
+  double u = 0.0;
+  double v = 0.0;
+};
+
+inline bool operator==(const Vec2& a, const Vec2& b)
+{
+  return a.u == b.u && a.v == b.v;
+}
+inline bool operator!=(const Vec2& a, const Vec2& b)
+{
+  return !(a == b);
+}
+
+/// Non-owning view of contiguous elements (std::span is C++20).
+template <typename T>
+class Span
+{
+public:
+  Span() = default;
+  Span(T* data, std::size_t size)
+    : Data(data)
+    , Size(size)
+  {
+  }
+  template <typename U>
+  Span(const std::vector<U>& v)
+    : Data(v.data())
+    , Size(v.size())
+  {
+  }
+  template <typename U>
+  Span(std::vector<U>& v)
+    : Data(v.data())
+    , Size(v.size())
+  {
+  }
+  T* begin() const { return this->Data; }
+  T* end() const { return this->Data + this->Size; }
+  T& operator[](std::size_t i) const { return this->Data[i]; }
+  std::size_t size() const { return this->Size; }
+  bool empty() const { return this->Size == 0; }
+  T* data() const { return this->Data; }
+
+private:
+  T* Data = nullptr;
+  std::size_t Size = 0;
+};
+
+/// Twice the signed area of triangle (a, b, c): > 0 when counter-clockwise.
+inline double Orient(const Vec2& a, const Vec2& b, const Vec2& c)
+{
+  return (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
+}
+
+/// Signed area of a closed polygon (shoelace); positive when counter-clockwise.
+double SignedArea(Span<const Vec2> polygon);
+
+/// Even-odd point-in-polygon with the half-open rule (a point on an upward edge counts as
+/// left of it), so that a point is never counted inside two polygons that share an edge.
+bool PointInPolygon(const Vec2& p, Span<const Vec2> polygon);
+
+} // namespace lattice
+
+#endif

@@ -1,0 +1,287 @@
+#include "PolygonTriangulator.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace lattice
+{
+
+namespace
+{
+// Inclusive test: p inside or on the boundary of the counter-clockwise triangle (a, b, c).
+bool InTriangle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p)
+{
+  return Orient(a, b, p) >= 0.0 && Orient(b, c, p) >= 0.0 && Orient(c, a, p) >= 0.0;
+}
+}
+
+int PolygonTriangulator::AppendRing(const Vec2* points, const std::vector<std::int64_t>& ids)
+{
+  // Links the ring as a circular list, skipping repeated consecutive points.
+  int first = -1;
+  int last = -1;
+  for (std::int64_t id : ids)
+  {
+    const Vec2 p = points[id];
+    if (last >= 0 && this->Nodes[static_cast<std::size_t>(last)].P == p)
+    {
+      continue;
+    }
+    const int n = static_cast<int>(this->Nodes.size());
+    this->Nodes.push_back({ id, p, last, -1 });
+    if (last >= 0)
+    {
+      this->Nodes[static_cast<std::size_t>(last)].Next = n;
+    }
+    else
+    {
+      first = n;
+    }
+    last = n;
+  }
+  if (first < 0)
+  {
+    return -1;
+  }
+  if (last != first && this->Nodes[static_cast<std::size_t>(last)].P ==
+      this->Nodes[static_cast<std::size_t>(first)].P)
+  {
+    const int beforeLast = this->Nodes[static_cast<std::size_t>(last)].Prev;
+    this->Nodes.pop_back();
+    last = beforeLast;
+  }
+  this->Nodes[static_cast<std::size_t>(last)].Next = first;
+  this->Nodes[static_cast<std::size_t>(first)].Prev = last;
+  return first;
+}
+
+void PolygonTriangulator::Remove(int n)
+{
+  Node& node = this->Nodes[static_cast<std::size_t>(n)];
+  this->Nodes[static_cast<std::size_t>(node.Prev)].Next = node.Next;
+  this->Nodes[static_cast<std::size_t>(node.Next)].Prev = node.Prev;
+}
+
+int PolygonTriangulator::Split(int a, int b)
+{
+  // Connects a and b with a doubled edge: a -> b ... and b' -> a' closing the other side.
+  const int a2 = static_cast<int>(this->Nodes.size());
+  this->Nodes.push_back(this->Nodes[static_cast<std::size_t>(a)]);
+  const int b2 = static_cast<int>(this->Nodes.size());
+  this->Nodes.push_back(this->Nodes[static_cast<std::size_t>(b)]);
+  const int an = this->Nodes[static_cast<std::size_t>(a)].Next;
+  const int bp = this->Nodes[static_cast<std::size_t>(b)].Prev;
+  this->Nodes[static_cast<std::size_t>(a)].Next = b;
+  this->Nodes[static_cast<std::size_t>(b)].Prev = a;
+  this->Nodes[static_cast<std::size_t>(a2)].Next = an;
+  this->Nodes[static_cast<std::size_t>(an)].Prev = a2;
+  this->Nodes[static_cast<std::size_t>(b2)].Next = a2;
+  this->Nodes[static_cast<std::size_t>(a2)].Prev = b2;
+  this->Nodes[static_cast<std::size_t>(bp)].Next = b2;
+  this->Nodes[static_cast<std::size_t>(b2)].Prev = bp;
+  return b2;
+}
+
+bool PolygonTriangulator::LocallyInside(int a, const Vec2& b) const
+{
+  // Whether the diagonal from node a towards b starts inside the polygon at a.
+  const Node& n = this->Nodes[static_cast<std::size_t>(a)];
+  const Vec2& prev = this->Nodes[static_cast<std::size_t>(n.Prev)].P;
+  const Vec2& next = this->Nodes[static_cast<std::size_t>(n.Next)].P;
+  if (Orient(prev, n.P, next) >= 0.0) // convex corner
+  {
+    return Orient(n.P, next, b) >= 0.0 && Orient(prev, n.P, b) >= 0.0;
+  }
+  return Orient(n.P, next, b) >= 0.0 || Orient(prev, n.P, b) >= 0.0;
+}
+
+int PolygonTriangulator::FindBridge(int hole, int outerStart) const
+{
+  // David Eberly's hole bridging (as in earcut): cast a ray from the hole's leftmost vertex
+  // towards -u, take the nearest outer edge it hits, then the visible vertex of least angle.
+  const Vec2 h = this->Nodes[static_cast<std::size_t>(hole)].P;
+  double qx = -std::numeric_limits<double>::infinity();
+  int m = -1;
+  int p = outerStart;
+  do
+  {
+    const Node& a = this->Nodes[static_cast<std::size_t>(p)];
+    const Node& b = this->Nodes[static_cast<std::size_t>(a.Next)];
+    if (h.v <= a.P.v && h.v >= b.P.v && b.P.v != a.P.v)
+    {
+      const double x = a.P.u + (h.v - a.P.v) * (b.P.u - a.P.u) / (b.P.v - a.P.v);
+      if (x <= h.u && x > qx)
+      {
+        qx = x;
+        m = a.P.u < b.P.u ? p : a.Next;
+        if (x == h.u)
+        {
+          return m;
+        }
+      }
+    }
+    p = a.Next;
+  } while (p != outerStart);
+  if (m < 0)
+  {
+    return -1;
+  }
+  const int stop = m;
+  const Vec2 mp = this->Nodes[static_cast<std::size_t>(m)].P;
+  double tanMin = std::numeric_limits<double>::infinity();
+  p = m;
+  do
+  {
+    const Vec2& pp = this->Nodes[static_cast<std::size_t>(p)].P;
+    if (h.u >= pp.u && pp.u >= mp.u && h.u != pp.u)
+    {
+      const Vec2 t0{ h.v < mp.v ? h.u : qx, h.v };
+      const Vec2 t2{ h.v < mp.v ? qx : h.u, h.v };
+      // Triangle (t0, mp, t2) in either orientation.
+      const bool inside = Orient(t0, mp, t2) >= 0.0 ? InTriangle(t0, mp, t2, pp)
+                                                    : InTriangle(t0, t2, mp, pp);
+      if (inside)
+      {
+        const double tanAngle = std::abs(h.v - pp.v) / (h.u - pp.u);
+        const Vec2 cur = this->Nodes[static_cast<std::size_t>(m)].P;
+        if (this->LocallyInside(p, h) && (tanAngle < tanMin || (tanAngle == tanMin && pp.u > cur.u)))
+        {
+          m = p;
+          tanMin = tanAngle;
+        }
+      }
+    }
+    p = this->Nodes[static_cast<std::size_t>(p)].Next;
+  } while (p != stop);
+  return m;
+}
+
+int PolygonTriangulator::BridgeHole(int outerStart, int hole)
+{
+  const int bridge = this->FindBridge(hole, outerStart);
+  if (bridge < 0)
+  {
+    return outerStart;
+  }
+  this->Split(bridge, hole);
+  return outerStart;
+}
+
+bool PolygonTriangulator::IsEar(int ear) const
+{
+  const Node& b = this->Nodes[static_cast<std::size_t>(ear)];
+  const Vec2& a = this->Nodes[static_cast<std::size_t>(b.Prev)].P;
+  const Vec2& c = this->Nodes[static_cast<std::size_t>(b.Next)].P;
+  if (Orient(a, b.P, c) <= 0.0)
+  {
+    return false;
+  }
+  // No other vertex may lie inside or on the candidate triangle (vertices at the triangle's
+  // own corners, e.g. the two copies of a bridge end, do not count).
+  for (int p = this->Nodes[static_cast<std::size_t>(b.Next)].Next; p != b.Prev;
+       p = this->Nodes[static_cast<std::size_t>(p)].Next)
+  {
+    const Vec2& q = this->Nodes[static_cast<std::size_t>(p)].P;
+    if (q == a || q == b.P || q == c)
+    {
+      continue;
+    }
+    if (InTriangle(a, b.P, c, q))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::size_t PolygonTriangulator::Triangulate(const Vec2* points,
+  const std::vector<std::int64_t>& outer, const std::vector<std::vector<std::int64_t>>& holes,
+  std::vector<std::int64_t>& triangles)
+{
+  this->Nodes.clear();
+  int start = this->AppendRing(points, outer);
+  if (start < 0)
+  {
+    return 0;
+  }
+  if (!holes.empty())
+  {
+    // Bridge holes from right to left (by their leftmost vertex) so that later bridges never
+    // cross earlier ones.
+    std::vector<int> holeStarts;
+    for (const auto& hole : holes)
+    {
+      int h = this->AppendRing(points, hole);
+      if (h < 0)
+      {
+        continue;
+      }
+      int leftmost = h;
+      for (int p = this->Nodes[static_cast<std::size_t>(h)].Next; p != h;
+           p = this->Nodes[static_cast<std::size_t>(p)].Next)
+      {
+        const Vec2& q = this->Nodes[static_cast<std::size_t>(p)].P;
+        const Vec2& l = this->Nodes[static_cast<std::size_t>(leftmost)].P;
+        if (q.u < l.u || (q.u == l.u && q.v < l.v))
+        {
+          leftmost = p;
+        }
+      }
+      holeStarts.push_back(leftmost);
+    }
+    std::sort(holeStarts.begin(), holeStarts.end(), [this](int a, int b) {
+      const Vec2& pa = this->Nodes[static_cast<std::size_t>(a)].P;
+      const Vec2& pb = this->Nodes[static_cast<std::size_t>(b)].P;
+      return pa.u < pb.u || (pa.u == pb.u && pa.v < pb.v);
+    });
+    for (int h : holeStarts)
+    {
+      start = this->BridgeHole(start, h);
+    }
+  }
+
+  std::size_t written = 0;
+  int remaining = 1;
+  for (int p = this->Nodes[static_cast<std::size_t>(start)].Next; p != start;
+       p = this->Nodes[static_cast<std::size_t>(p)].Next)
+  {
+    ++remaining;
+  }
+  int ear = start;
+  int sinceLastClip = 0;
+  while (remaining > 2)
+  {
+    const Node& n = this->Nodes[static_cast<std::size_t>(ear)];
+    const int prev = n.Prev;
+    const int next = n.Next;
+    const Vec2& a = this->Nodes[static_cast<std::size_t>(prev)].P;
+    const Vec2& c = this->Nodes[static_cast<std::size_t>(next)].P;
+    const double area = Orient(a, n.P, c);
+    // A full lap without an ear only happens with degenerate leftovers: then drop a flat
+    // vertex, later force a convex one, and finally drop anything, so the loop terminates.
+    const bool isEar = this->IsEar(ear);
+    const bool forceConvex = sinceLastClip > 2 * remaining && area > 0.0;
+    const bool clip = isEar || forceConvex || (sinceLastClip > remaining && area == 0.0) ||
+      sinceLastClip > 3 * remaining;
+    if (clip)
+    {
+      if (isEar || forceConvex)
+      {
+        triangles.push_back(this->Nodes[static_cast<std::size_t>(prev)].Id);
+        triangles.push_back(n.Id);
+        triangles.push_back(this->Nodes[static_cast<std::size_t>(next)].Id);
+        ++written;
+      }
+      this->Remove(ear);
+      --remaining;
+      ear = next;
+      sinceLastClip = 0;
+      continue;
+    }
+    ear = next;
+    ++sinceLastClip;
+  }
+  return written;
+}
+
+} // namespace lattice

@@ -1,0 +1,47 @@
+// Triangulation of the small polygons "cell ∩ region" produced by the cell clipper: a
+// counter-clockwise outer boundary with optional clockwise holes, vertices given as indices
+// into a shared point array so that the triangles reference the mesh's own point ids.
+#ifndef LatticeTriangulation_PolygonTriangulator_h
+#define LatticeTriangulation_PolygonTriangulator_h
+
+#include "Geometry.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace lattice
+{
+
+class PolygonTriangulator
+{
+public:
+  /// Appends counter-clockwise triangles (3 ids each) covering `outer` minus `holes` to
+  /// `triangles`; returns the number appended. Holes are bridged to the outer boundary, then
+  /// ears are clipped. Zero-area ears (collinear or repeated vertices) are dropped, so every
+  /// triangle written has positive area.
+  std::size_t Triangulate(const Vec2* points, const std::vector<std::int64_t>& outer,
+    const std::vector<std::vector<std::int64_t>>& holes, std::vector<std::int64_t>& triangles);
+
+private:
+  struct Node
+  {
+    std::int64_t Id;
+    Vec2 P;
+    int Prev;
+    int Next;
+  };
+
+  int AppendRing(const Vec2* points, const std::vector<std::int64_t>& ids);
+  int BridgeHole(int outerStart, int hole);
+  int FindBridge(int hole, int outerStart) const;
+  int Split(int a, int b);
+  bool IsEar(int ear) const;
+  bool LocallyInside(int a, const Vec2& b) const;
+  void Remove(int n);
+
+  std::vector<Node> Nodes;
+};
+
+} // namespace lattice
+
+#endif

@@ -1,0 +1,165 @@
+#include "Surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+namespace lattice
+{
+
+void PlaneSurface::Evaluate(double u, double v, double p[3], double du[3], double dv[3]) const
+{
+  p[0] = u;
+  p[1] = v;
+  p[2] = 0.0;
+  du[0] = 1.0;
+  du[1] = 0.0;
+  du[2] = 0.0;
+  dv[0] = 0.0;
+  dv[1] = 1.0;
+  dv[2] = 0.0;
+}
+
+namespace
+{
+
+void Derivatives(const Surface& s, const Domain& d, double u, double v, double p[3], double du[3],
+  double dv[3])
+{
+  s.Evaluate(u, v, p, du, dv);
+  if (s.HasDerivatives())
+  {
+    return;
+  }
+  // Central differences, one-sided at the domain border.
+  const double hu = 1e-6 * (d.u1 - d.u0);
+  const double hv = 1e-6 * (d.v1 - d.v0);
+  double a[3], b[3], scratch0[3], scratch1[3];
+  const double ua = std::max(d.u0, u - hu), ub = std::min(d.u1, u + hu);
+  s.Evaluate(ua, v, a, scratch0, scratch1);
+  s.Evaluate(ub, v, b, scratch0, scratch1);
+  for (int k = 0; k < 3; ++k)
+  {
+    du[k] = (b[k] - a[k]) / (ub - ua);
+  }
+  const double va = std::max(d.v0, v - hv), vb = std::min(d.v1, v + hv);
+  s.Evaluate(u, va, a, scratch0, scratch1);
+  s.Evaluate(u, vb, b, scratch0, scratch1);
+  for (int k = 0; k < 3; ++k)
+  {
+    dv[k] = (b[k] - a[k]) / (vb - va);
+  }
+}
+
+// Unit S_u x S_v; false when it vanishes relative to the derivatives' size.
+bool UnitNormal(const double du[3], const double dv[3], double n[3])
+{
+  n[0] = du[1] * dv[2] - du[2] * dv[1];
+  n[1] = du[2] * dv[0] - du[0] * dv[2];
+  n[2] = du[0] * dv[1] - du[1] * dv[0];
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const double scale = std::sqrt(du[0] * du[0] + du[1] * du[1] + du[2] * du[2]) *
+    std::sqrt(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
+  if (!(len > 1e-12 * scale) || len == 0.0)
+  {
+    return false;
+  }
+  n[0] /= len;
+  n[1] /= len;
+  n[2] /= len;
+  return true;
+}
+
+template <typename Real>
+void AssembleRange(const Surface& surface, const PlanarMesh& mesh, const Domain& d,
+  const SurfacePointBuffers<Real>& out, std::size_t begin, std::size_t end)
+{
+  const double su = 1.0 / (d.u1 - d.u0);
+  const double sv = 1.0 / (d.v1 - d.v0);
+  const double cu = 0.5 * (d.u0 + d.u1);
+  const double cv = 0.5 * (d.v0 + d.v1);
+  for (std::size_t k = begin; k < end; ++k)
+  {
+    const Vec2 uv = mesh.Points[k];
+    double p[3], du[3], dv[3], n[3];
+    Derivatives(surface, d, uv.u, uv.v, p, du, dv);
+    if (out.Points)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out.Points[3 * k + c] = static_cast<Real>(p[c]);
+      }
+    }
+    if (out.Normals)
+    {
+      // At a pole the normal is the limit from inside the domain: step towards the centre.
+      for (double t = 1e-7; !UnitNormal(du, dv, n); t *= 10.0)
+      {
+        if (t > 1e-2)
+        {
+          n[0] = 0.0;
+          n[1] = 0.0;
+          n[2] = 1.0;
+          break;
+        }
+        double q[3];
+        Derivatives(surface, d, uv.u + t * (cu - uv.u), uv.v + t * (cv - uv.v), q, du, dv);
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        out.Normals[3 * k + c] = static_cast<float>(n[c]);
+      }
+    }
+    if (out.TCoords)
+    {
+      out.TCoords[2 * k] = static_cast<float>((uv.u - d.u0) * su);
+      out.TCoords[2 * k + 1] = static_cast<float>((uv.v - d.v0) * sv);
+    }
+    if (out.UV)
+    {
+      out.UV[2 * k] = uv.u;
+      out.UV[2 * k + 1] = uv.v;
+    }
+  }
+}
+
+}
+
+template <typename Real>
+void AssembleSurfacePoints(const Surface& surface, const PlanarMesh& mesh, const Domain& domain,
+  const SurfacePointBuffers<Real>& out, int threads)
+{
+  const std::size_t n = mesh.Points.size();
+  unsigned count = threads > 0 ? static_cast<unsigned>(threads) : std::thread::hardware_concurrency();
+  if (count == 0 || !surface.IsThreadSafe())
+  {
+    count = 1;
+  }
+  const std::size_t minimumPerThread = 4096;
+  count = static_cast<unsigned>(std::min<std::size_t>(count, n / minimumPerThread + 1));
+  if (count <= 1)
+  {
+    AssembleRange(surface, mesh, domain, out, 0, n);
+    return;
+  }
+  std::vector<std::thread> pool;
+  const std::size_t chunk = (n + count - 1) / count;
+  for (unsigned t = 0; t < count; ++t)
+  {
+    const std::size_t begin = std::min(n, t * chunk);
+    const std::size_t end = std::min(n, begin + chunk);
+    pool.emplace_back([&, begin, end] { AssembleRange(surface, mesh, domain, out, begin, end); });
+  }
+  for (std::thread& th : pool)
+  {
+    th.join();
+  }
+}
+
+template void AssembleSurfacePoints<float>(
+  const Surface&, const PlanarMesh&, const Domain&, const SurfacePointBuffers<float>&, int);
+template void AssembleSurfacePoints<double>(
+  const Surface&, const PlanarMesh&, const Domain&, const SurfacePointBuffers<double>&, int);
+
+} // namespace lattice

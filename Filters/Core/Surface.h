@@ -1,0 +1,56 @@
+// Surface evaluation: the map S(u,v) -> R^3 that the planar mesh is lifted through, and the
+// assembly of the output point attributes (positions, unit normals, texture coordinates).
+#ifndef LatticeTriangulation_Surface_h
+#define LatticeTriangulation_Surface_h
+
+#include "Lattice.h"
+#include "LatticeTriangulator.h"
+
+namespace lattice
+{
+
+class Surface
+{
+public:
+  virtual ~Surface() = default;
+  /// Position and first derivatives at (u, v). When HasDerivatives() is false, du and dv may
+  /// be left untouched and are estimated by central differences instead.
+  virtual void Evaluate(double u, double v, double p[3], double du[3], double dv[3]) const = 0;
+  virtual bool HasDerivatives() const { return true; }
+  /// Whether Evaluate may be called from several threads at once.
+  virtual bool IsThreadSafe() const { return true; }
+};
+
+/// S(u,v) = (u, v, 0): shows the planar result itself.
+class PlaneSurface : public Surface
+{
+public:
+  void Evaluate(double u, double v, double p[3], double du[3], double dv[3]) const override;
+};
+
+/// Where AssembleSurfacePoints writes; a null pointer skips that attribute.
+template <typename Real>
+struct SurfacePointBuffers
+{
+  Real* Points = nullptr; // 3 per point
+  float* Normals = nullptr; // 3 per point, unit length
+  float* TCoords = nullptr; // 2 per point, (u,v) normalised to [0,1] over the domain
+  double* UV = nullptr; // 2 per point, raw (u,v)
+};
+
+/// Maps every point of `mesh` through `surface`. Normals are S_u x S_v normalised; where that
+/// vanishes (poles, cone apexes) the normal of a point nudged towards the domain centre is
+/// used. Runs on `threads` threads (0 = all hardware threads) when the surface allows it;
+/// the result does not depend on the thread count.
+template <typename Real>
+void AssembleSurfacePoints(const Surface& surface, const PlanarMesh& mesh, const Domain& domain,
+  const SurfacePointBuffers<Real>& out, int threads);
+
+extern template void AssembleSurfacePoints<float>(
+  const Surface&, const PlanarMesh&, const Domain&, const SurfacePointBuffers<float>&, int);
+extern template void AssembleSurfacePoints<double>(
+  const Surface&, const PlanarMesh&, const Domain&, const SurfacePointBuffers<double>&, int);
+
+} // namespace lattice
+
+#endif

@@ -1,0 +1,171 @@
+#include "TrimLoops.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace lattice
+{
+
+namespace
+{
+
+std::string LoopName(std::size_t index)
+{
+  return "trim loop " + std::to_string(index);
+}
+
+// Number of loop edges (over all loops, except `skipLoop`'s edge `skipEdge`) crossed by the ray
+// from `p` towards +u, with the half-open rule on the edges' v-range.
+std::size_t RayCrossings(
+  const Vec2& p, Span<const Loop> loops, std::size_t skipLoop, std::size_t skipEdge)
+{
+  std::size_t crossings = 0;
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    const std::vector<Vec2>& pts = loops[l].Points;
+    const std::size_t n = pts.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (l == skipLoop && i == skipEdge)
+      {
+        continue;
+      }
+      const Vec2& a = pts[i];
+      const Vec2& b = pts[(i + 1) % n];
+      if ((a.v > p.v) != (b.v > p.v))
+      {
+        const double x = a.u + (p.v - a.v) * (b.u - a.u) / (b.v - a.v);
+        if (x > p.u)
+        {
+          ++crossings;
+        }
+      }
+    }
+  }
+  return crossings;
+}
+
+}
+
+void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop>& prepared,
+  Diagnostics& diagnostics)
+{
+  prepared.clear();
+  std::vector<std::size_t> sourceIndex;
+  for (std::size_t l = 0; l < input.size(); ++l)
+  {
+    const std::vector<Vec2>& pts = input[l].Points;
+    Loop cleaned;
+    cleaned.Points.reserve(pts.size());
+    bool finite = true;
+    bool inDomain = true;
+    for (const Vec2& p : pts)
+    {
+      if (!std::isfinite(p.u) || !std::isfinite(p.v))
+      {
+        finite = false;
+        break;
+      }
+      if (p.u < domain.u0 || p.u > domain.u1 || p.v < domain.v0 || p.v > domain.v1)
+      {
+        inDomain = false;
+      }
+      if (cleaned.Points.empty() || cleaned.Points.back() != p)
+      {
+        cleaned.Points.push_back(p);
+      }
+    }
+    if (!finite)
+    {
+      diagnostics.Errors.push_back(LoopName(l) + " has a NaN or infinite coordinate");
+      continue;
+    }
+    while (cleaned.Points.size() > 1 && cleaned.Points.back() == cleaned.Points.front())
+    {
+      cleaned.Points.pop_back();
+    }
+    if (cleaned.Points.size() < 3)
+    {
+      std::ostringstream msg;
+      msg << LoopName(l) << " has fewer than 3 distinct points (" << cleaned.Points.size()
+          << ")";
+      diagnostics.Errors.push_back(msg.str());
+      continue;
+    }
+    if (!inDomain)
+    {
+      std::ostringstream msg;
+      msg << LoopName(l) << " leaves the domain [" << domain.u0 << ", " << domain.u1 << "] x ["
+          << domain.v0 << ", " << domain.v1 << "]";
+      diagnostics.Errors.push_back(msg.str());
+      continue;
+    }
+    if (SignedArea(cleaned.Points) == 0.0)
+    {
+      diagnostics.Warnings.push_back(LoopName(l) + " has zero area and was ignored");
+      continue;
+    }
+    prepared.push_back(std::move(cleaned));
+    sourceIndex.push_back(l);
+  }
+
+  // Orient every loop so that the even-odd region is on its left. Take the loop's steepest
+  // edge e and its midpoint m: the point just left of e is inside iff the number of other
+  // edges crossed by a ray from m, plus one when e points up (the ray from the left point
+  // then crosses e itself), is odd.
+  std::vector<bool> reverse(prepared.size(), false);
+  for (std::size_t l = 0; l < prepared.size(); ++l)
+  {
+    const std::vector<Vec2>& pts = prepared[l].Points;
+    const std::size_t n = pts.size();
+    std::size_t steepest = 0;
+    double steepestDv = -1.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double dv = std::abs(pts[(i + 1) % n].v - pts[i].v);
+      if (dv > steepestDv)
+      {
+        steepestDv = dv;
+        steepest = i;
+      }
+    }
+    const Vec2& a = pts[steepest];
+    const Vec2& b = pts[(steepest + 1) % n];
+    const Vec2 m{ 0.5 * (a.u + b.u), 0.5 * (a.v + b.v) };
+    const std::size_t crossings = RayCrossings(m, prepared, l, steepest) + (b.v > a.v ? 1 : 0);
+    reverse[l] = (crossings % 2) == 0;
+  }
+  for (std::size_t l = 0; l < prepared.size(); ++l)
+  {
+    if (reverse[l])
+    {
+      std::reverse(prepared[l].Points.begin(), prepared[l].Points.end());
+    }
+  }
+}
+
+double RegionArea(Span<const Loop> prepared)
+{
+  double area = 0.0;
+  for (const Loop& loop : prepared)
+  {
+    area += SignedArea(loop.Points);
+  }
+  return area;
+}
+
+bool InRegion(const Vec2& p, Span<const Loop> loops)
+{
+  bool inside = false;
+  for (const Loop& loop : loops)
+  {
+    if (PointInPolygon(p, loop.Points))
+    {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+} // namespace lattice

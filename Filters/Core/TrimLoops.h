@@ -1,0 +1,48 @@
+// Trimming loops: closed polylines in the (u,v) domain that cut the usable region out of it.
+//
+// The region is defined by the even-odd rule over all loops, so the orientation of a loop in
+// the input does not matter. PrepareLoops validates and cleans the input and orients every
+// loop so that the region lies on its left (outer boundaries counter-clockwise, holes
+// clockwise), which is what the cell clipper relies on.
+#ifndef LatticeTriangulation_TrimLoops_h
+#define LatticeTriangulation_TrimLoops_h
+
+#include "Geometry.h"
+#include "Lattice.h"
+
+#include <string>
+#include <vector>
+
+namespace lattice
+{
+
+/// One closed loop; the closing segment from the last point back to the first is implied
+/// (repeating the first point at the end is allowed).
+struct Loop
+{
+  std::vector<Vec2> Points;
+};
+
+/// Errors make the whole input unusable; warnings describe input that was dropped or changed.
+struct Diagnostics
+{
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+  bool Ok() const { return this->Errors.empty(); }
+};
+
+/// Validates and cleans `input` into `prepared` (region on the left of every loop).
+/// Errors: a non-finite coordinate, a loop with fewer than 3 distinct points, a point outside
+/// the domain. Warnings: a loop with zero area (dropped). Loops are numbered from 0 in messages.
+void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop>& prepared,
+  Diagnostics& diagnostics);
+
+/// Area of the even-odd region of loops prepared by PrepareLoops (sum of their signed areas).
+double RegionArea(Span<const Loop> prepared);
+
+/// Even-odd membership of `p` in the region bounded by `loops`.
+bool InRegion(const Vec2& p, Span<const Loop> loops);
+
+} // namespace lattice
+
+#endif

@@ -1,0 +1,304 @@
+#include "vtkTrimmedSurfaceTriangulator.h"
+
+#include "LatticeTriangulator.h"
+#include "Surface.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkParametricFunction.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkVersion.h"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkTrimmedSurfaceTriangulator);
+vtkCxxSetObjectMacro(vtkTrimmedSurfaceTriangulator, ParametricFunction, vtkParametricFunction);
+
+static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "64-bit vtkIdType is required");
+
+namespace
+{
+// Adapts a vtkParametricFunction to the core's surface interface.
+class ParametricFunctionSurface : public lattice::Surface
+{
+public:
+  ParametricFunctionSurface(vtkParametricFunction* f, bool threadSafe)
+    : Function(f)
+    , ThreadSafe(threadSafe)
+  {
+  }
+  void Evaluate(double u, double v, double p[3], double du[3], double dv[3]) const override
+  {
+    double uvw[3] = { u, v, 0.0 };
+    double d[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+    this->Function->Evaluate(uvw, p, d);
+    std::copy(d, d + 3, du);
+    std::copy(d + 3, d + 6, dv);
+  }
+  bool HasDerivatives() const override { return this->Function->GetDerivativesAvailable() != 0; }
+  bool IsThreadSafe() const override { return this->ThreadSafe; }
+
+private:
+  vtkParametricFunction* Function;
+  bool ThreadSafe;
+};
+
+// Every polyline and polygon of the input is one loop.
+std::vector<lattice::Loop> ExtractLoops(vtkPolyData* input, const lattice::Domain& domain, bool normalized)
+{
+  std::vector<lattice::Loop> loops;
+  if (!input || !input->GetPoints())
+  {
+    return loops;
+  }
+  vtkPoints* points = input->GetPoints();
+  const double su = normalized ? domain.u1 - domain.u0 : 1.0;
+  const double sv = normalized ? domain.v1 - domain.v0 : 1.0;
+  const double ou = normalized ? domain.u0 : 0.0;
+  const double ov = normalized ? domain.v0 : 0.0;
+  for (vtkCellArray* cells : { input->GetLines(), input->GetPolys() })
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      lattice::Loop loop;
+      loop.Points.reserve(static_cast<std::size_t>(n));
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        double x[3];
+        points->GetPoint(ids[k], x);
+        loop.Points.push_back({ ou + su * x[0], ov + sv * x[1] });
+      }
+      loops.push_back(std::move(loop));
+    }
+  }
+  return loops;
+}
+
+template <typename Real, typename ArrayT>
+void FillPoints(const lattice::Surface& surface, const lattice::PlanarMesh& mesh,
+  const lattice::Domain& domain, vtkPolyData* output, bool normals, bool tcoords, int threads)
+{
+  const vtkIdType n = static_cast<vtkIdType>(mesh.Points.size());
+  vtkNew<ArrayT> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(n);
+  vtkNew<vtkFloatArray> normalArray;
+  normalArray->SetName("Normals");
+  normalArray->SetNumberOfComponents(3);
+  vtkNew<vtkFloatArray> tcoordArray;
+  tcoordArray->SetName("TCoords");
+  tcoordArray->SetNumberOfComponents(2);
+  vtkNew<vtkDoubleArray> uv;
+  uv->SetName("UV");
+  uv->SetNumberOfComponents(2);
+  uv->SetNumberOfTuples(n);
+
+  lattice::SurfacePointBuffers<Real> buffers;
+  buffers.Points = xyz->GetPointer(0);
+  buffers.UV = uv->GetPointer(0);
+  if (normals)
+  {
+    normalArray->SetNumberOfTuples(n);
+    buffers.Normals = normalArray->GetPointer(0);
+  }
+  if (tcoords)
+  {
+    tcoordArray->SetNumberOfTuples(n);
+    buffers.TCoords = tcoordArray->GetPointer(0);
+  }
+  lattice::AssembleSurfacePoints(surface, mesh, domain, buffers, threads);
+
+  vtkNew<vtkPoints> points;
+  points->SetData(xyz);
+  output->SetPoints(points);
+  output->GetPointData()->AddArray(uv);
+  if (normals)
+  {
+    output->GetPointData()->SetNormals(normalArray);
+  }
+  if (tcoords)
+  {
+    output->GetPointData()->SetTCoords(tcoordArray);
+  }
+}
+
+vtkSmartPointer<vtkIdTypeArray> CopyIds(const std::vector<std::int64_t>& ids)
+{
+  auto array = vtkSmartPointer<vtkIdTypeArray>::New();
+  array->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));
+  if (!ids.empty())
+  {
+    std::memcpy(array->GetPointer(0), ids.data(), ids.size() * sizeof(vtkIdType));
+  }
+  return array;
+}
+}
+
+vtkTrimmedSurfaceTriangulator::vtkTrimmedSurfaceTriangulator()
+{
+  this->SetNumberOfInputPorts(1);
+}
+
+vtkTrimmedSurfaceTriangulator::~vtkTrimmedSurfaceTriangulator()
+{
+  this->SetParametricFunction(nullptr);
+}
+
+int vtkTrimmedSurfaceTriangulator::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+vtkMTimeType vtkTrimmedSurfaceTriangulator::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->ParametricFunction)
+  {
+    t = std::max(t, this->ParametricFunction->GetMTime());
+  }
+  return t;
+}
+
+int vtkTrimmedSurfaceTriangulator::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* input =
+    inputVector[0]->GetNumberOfInformationObjects() > 0 ? vtkPolyData::GetData(inputVector[0], 0) : nullptr;
+  output->Initialize();
+
+  if (!this->ParametricFunction)
+  {
+    vtkErrorMacro("No parametric function: call SetParametricFunction() first.");
+    return 0;
+  }
+  lattice::TriangulationOptions options;
+  if (this->UseFunctionDomain)
+  {
+    options.Domain = { this->ParametricFunction->GetMinimumU(),
+      this->ParametricFunction->GetMaximumU(), this->ParametricFunction->GetMinimumV(),
+      this->ParametricFunction->GetMaximumV() };
+  }
+  else
+  {
+    options.Domain = { this->Domain[0], this->Domain[1], this->Domain[2], this->Domain[3] };
+  }
+  options.NU = this->Resolution[0];
+  options.NV = this->Resolution[1];
+  options.Progress = [this](double f) {
+    this->UpdateProgress(0.7 * f);
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 20221220)
+    return !this->CheckAbort();
+#else
+    return !this->GetAbortExecute();
+#endif
+  };
+
+  const std::vector<lattice::Loop> loops =
+    ExtractLoops(input, options.Domain, this->TrimCoordinates == NORMALIZED_TRIMS);
+  if (input && loops.empty() && input->GetNumberOfPoints() > 0)
+  {
+    vtkWarningMacro("The input has " << input->GetNumberOfPoints()
+                                     << " points but no polylines or polygons: meshing the "
+                                        "whole domain.");
+  }
+
+  lattice::PlanarMesh mesh;
+  lattice::Diagnostics diagnostics;
+  lattice::TriangulateDomain(options, loops, mesh, diagnostics);
+  for (const std::string& w : diagnostics.Warnings)
+  {
+    vtkWarningMacro(<< w);
+  }
+  if (!diagnostics.Ok())
+  {
+    for (const std::string& e : diagnostics.Errors)
+    {
+      vtkErrorMacro(<< e);
+    }
+    output->Initialize();
+    return 0;
+  }
+
+  const ParametricFunctionSurface surface(this->ParametricFunction, this->NumberOfThreads != 1);
+  const int threads = this->NumberOfThreads;
+  if (this->OutputPointsPrecision == SINGLE_PRECISION)
+  {
+    FillPoints<float, vtkFloatArray>(surface, mesh, options.Domain, output,
+      this->GenerateNormals != 0, this->GenerateTextureCoordinates != 0, threads);
+  }
+  else
+  {
+    FillPoints<double, vtkDoubleArray>(surface, mesh, options.Domain, output,
+      this->GenerateNormals != 0, this->GenerateTextureCoordinates != 0, threads);
+  }
+  this->UpdateProgress(0.9);
+
+  // Connectivity straight from the core's buffers: offsets 0, 3, 6, ...
+  const vtkIdType numTriangles = static_cast<vtkIdType>(mesh.NumberOfTriangles());
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(numTriangles + 1);
+  vtkIdType* o = offsets->GetPointer(0);
+  for (vtkIdType t = 0; t <= numTriangles; ++t)
+  {
+    o[t] = 3 * t;
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, CopyIds(mesh.Triangles));
+  output->SetPolys(polys);
+
+  vtkSmartPointer<vtkIdTypeArray> cells = CopyIds(mesh.TriangleCells);
+  cells->SetName("LatticeCell");
+  output->GetCellData()->AddArray(cells);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTrimmedSurfaceTriangulator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ParametricFunction: ";
+  if (this->ParametricFunction)
+  {
+    os << "\n";
+    this->ParametricFunction->PrintSelf(os, indent.GetNextIndent());
+  }
+  else
+  {
+    os << "(none)\n";
+  }
+  os << indent << "Resolution: " << this->Resolution[0] << " x " << this->Resolution[1] << "\n";
+  os << indent << "UseFunctionDomain: " << (this->UseFunctionDomain ? "On" : "Off") << "\n";
+  os << indent << "Domain: [" << this->Domain[0] << ", " << this->Domain[1] << "] x ["
+     << this->Domain[2] << ", " << this->Domain[3] << "]\n";
+  os << indent << "TrimCoordinates: "
+     << (this->TrimCoordinates == NORMALIZED_TRIMS ? "Normalized" : "Parametric") << "\n";
+  os << indent << "GenerateNormals: " << (this->GenerateNormals ? "On" : "Off") << "\n";
+  os << indent << "GenerateTextureCoordinates: " << (this->GenerateTextureCoordinates ? "On" : "Off")
+     << "\n";
+  os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}

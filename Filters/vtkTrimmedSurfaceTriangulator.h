@@ -1,0 +1,130 @@
+/**
+ * @class   vtkTrimmedSurfaceTriangulator
+ * @brief   triangulate a trimmed parametric surface on a uniform (u,v) lattice
+ *
+ * Implements the lattice triangulation of Sadoyan, Zakarian, Avagyan and Mohanty, "Robust
+ * uniform triangulation algorithm for computer aided design", Computer-Aided Design 38
+ * (2006). A Cartesian lattice of Resolution[0] x Resolution[1] equal cells covers the (u,v)
+ * domain; cells wholly inside the trimmed region become two triangles, cells cut by the
+ * trimming loops become the polygons "cell ∩ region", which are triangulated. Every triangle
+ * lies in one lattice cell, and every vertex is mapped through the ParametricFunction.
+ *
+ * Input port 0 (optional): vtkPolyData whose polylines and polygons are the trimming loops,
+ * point coordinates (x, y) = (u, v) (or normalised [0,1] coordinates, see TrimCoordinates).
+ * Each cell is one closed loop (the closing segment is implied). The region is given by the
+ * even-odd rule over all loops, so loop orientation does not matter. No input, or an input
+ * without lines and polygons, gives the whole domain.
+ *
+ * Output: triangles; points S(u,v) (precision: OutputPointsPrecision); point data `Normals`
+ * (unit S_u x S_v), `TCoords` ((u,v) normalised to [0,1] over the domain) and `UV` (raw
+ * (u,v), double); cell data `LatticeCell` (index j * NU + i of the lattice cell holding each
+ * triangle). Points shared by neighbouring triangles are stored once.
+ *
+ * Bad input (no function, resolution < 1, an empty or non-finite domain, a NaN or infinite loop
+ * coordinate, a loop with fewer than 3 distinct points or leaving the domain, a resolution
+ * needing more memory than the machine has) is reported with vtkErrorMacro and gives an empty
+ * output and a failed RequestData.
+ */
+#ifndef vtkTrimmedSurfaceTriangulator_h
+#define vtkTrimmedSurfaceTriangulator_h
+
+#include "LatticeTriangulationFiltersModule.h" // export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkParametricFunction;
+
+class LATTICETRIANGULATIONFILTERS_EXPORT vtkTrimmedSurfaceTriangulator
+  : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTrimmedSurfaceTriangulator* New();
+  vtkTypeMacro(vtkTrimmedSurfaceTriangulator, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The surface S(u,v). Required.
+  virtual void SetParametricFunction(vtkParametricFunction*);
+  vtkGetObjectMacro(ParametricFunction, vtkParametricFunction);
+  ///@}
+
+  ///@{
+  /// Number of lattice cells along u and v (default 64 x 64). Values below 1 are an error
+  /// reported by RequestData.
+  vtkSetVector2Macro(Resolution, int);
+  vtkGetVector2Macro(Resolution, int);
+  ///@}
+
+  ///@{
+  /// Take the (u,v) domain from the function's MinimumU/MaximumU/MinimumV/MaximumV (default
+  /// on); when off, Domain = (u0, u1, v0, v1) is used.
+  vtkSetMacro(UseFunctionDomain, vtkTypeBool);
+  vtkGetMacro(UseFunctionDomain, vtkTypeBool);
+  vtkBooleanMacro(UseFunctionDomain, vtkTypeBool);
+  vtkSetVector4Macro(Domain, double);
+  vtkGetVector4Macro(Domain, double);
+  ///@}
+
+  enum TrimCoordinatesTypes
+  {
+    PARAMETRIC_TRIMS = 0, ///< loop coordinates are (u, v)
+    NORMALIZED_TRIMS = 1  ///< loop coordinates are in [0,1]^2, mapped onto the domain
+  };
+  ///@{
+  /// How the input loop coordinates are read (default PARAMETRIC_TRIMS).
+  vtkSetClampMacro(TrimCoordinates, int, PARAMETRIC_TRIMS, NORMALIZED_TRIMS);
+  vtkGetMacro(TrimCoordinates, int);
+  void SetTrimCoordinatesToParametric() { this->SetTrimCoordinates(PARAMETRIC_TRIMS); }
+  void SetTrimCoordinatesToNormalized() { this->SetTrimCoordinates(NORMALIZED_TRIMS); }
+  ///@}
+
+  ///@{
+  /// Generate the `Normals` and `TCoords` point arrays (default on). `UV` is always written.
+  vtkSetMacro(GenerateNormals, vtkTypeBool);
+  vtkGetMacro(GenerateNormals, vtkTypeBool);
+  vtkBooleanMacro(GenerateNormals, vtkTypeBool);
+  vtkSetMacro(GenerateTextureCoordinates, vtkTypeBool);
+  vtkGetMacro(GenerateTextureCoordinates, vtkTypeBool);
+  vtkBooleanMacro(GenerateTextureCoordinates, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// vtkAlgorithm::SINGLE_PRECISION or DOUBLE_PRECISION points; DEFAULT_PRECISION (the
+  /// default) means double, since the surface is evaluated in double.
+  vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
+  vtkGetMacro(OutputPointsPrecision, int);
+  ///@}
+
+  ///@{
+  /// Threads used to evaluate the surface (0 = all hardware threads; default 1, because a
+  /// user's vtkParametricFunction need not be safe to call concurrently). The mesh does not
+  /// depend on this value.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  /// Includes the parametric function's modification time.
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkTrimmedSurfaceTriangulator();
+  ~vtkTrimmedSurfaceTriangulator() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkParametricFunction* ParametricFunction = nullptr;
+  int Resolution[2] = { 64, 64 };
+  vtkTypeBool UseFunctionDomain = 1;
+  double Domain[4] = { 0.0, 1.0, 0.0, 1.0 };
+  int TrimCoordinates = PARAMETRIC_TRIMS;
+  vtkTypeBool GenerateNormals = 1;
+  vtkTypeBool GenerateTextureCoordinates = 1;
+  int OutputPointsPrecision = DEFAULT_PRECISION;
+  int NumberOfThreads = 1;
+
+private:
+  vtkTrimmedSurfaceTriangulator(const vtkTrimmedSurfaceTriangulator&) = delete;
+  void operator=(const vtkTrimmedSurfaceTriangulator&) = delete;
+};
+
+#endif

@@ -1,0 +1,524 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="lattice_parametric_functions">
+    <!-- Surfaces for the Trimmed Surface Triangulator; adapted from ParaView's
+         ParametricSurfaces plugin (BSD licence), in a group of our own so that loading both
+         plugins does not clash. -->
+    <Proxy name="Plane" label="Plane (u, v, 0)" class="vtkParametricPlane">
+      <DoubleVectorProperty name="MinimumU" command="SetMinimumU" number_of_elements="1" default_values="0"/>
+      <DoubleVectorProperty name="MaximumU" command="SetMaximumU" number_of_elements="1" default_values="1"/>
+      <DoubleVectorProperty name="MinimumV" command="SetMinimumV" number_of_elements="1" default_values="0"/>
+      <DoubleVectorProperty name="MaximumV" command="SetMaximumV" number_of_elements="1" default_values="1"/>
+    </Proxy>
+    <Proxy name="Boy" label="Boy's surface" class="vtkParametricBoy">
+      <DoubleVectorProperty name="Z Scale"
+                            command="SetZScale"
+                            number_of_elements="1"
+                            default_values="0.125">
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="ConicSpiral" label="Conic spiral" class="vtkParametricConicSpiral">
+      <DoubleVectorProperty name="TubeRadius"
+                            command="SetA"
+                            animateable="1"
+                            number_of_elements="1"
+                            default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Height"
+                            command="SetB"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Radius"
+                            command="SetC"
+                            number_of_elements="1"
+                            default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="NumberOfWindings"
+                            command="SetN"
+                            number_of_elements="1"
+                            default_values="2">
+         <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="CrossCap" label="Cross-cap" class="vtkParametricCrossCap">
+    </Proxy>
+    <Proxy name="Dini" label="Dini's surface" class="vtkParametricDini">
+      <DoubleVectorProperty name="A"
+                            command="SetA"
+                            animateable="1"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="B"
+                            command="SetB"
+                            number_of_elements="1"
+                            default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="Ellipsoid" label="Ellipsoid" class="vtkParametricEllipsoid">
+      <DoubleVectorProperty name="X Radius"
+                            command="SetXRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Y Radius"
+                            command="SetYRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Z Radius"
+                            command="SetZRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="Enneper" label="Enneper's minimal surface" class="vtkParametricEnneper"/>
+    <Proxy name="Figure8Klein" label="Figure 8 klein bottle" class="vtkParametricFigure8Klein">
+      <DoubleVectorProperty name="Radius"
+                            command="SetRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="Klein" label="Klein bottle" class="vtkParametricKlein">
+    </Proxy>
+    <Proxy name="Mobius" label="Mobius strip" class="vtkParametricMobius">
+      <DoubleVectorProperty name="Radius"
+                            command="SetRadius"
+                            number_of_elements="1"
+                            default_values="1">
+         <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumV"
+                            command="SetMinimumV"
+                            number_of_elements="1"
+                            default_values="-1">
+         <DoubleRangeDomain name="range" min="-1" max="1" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumV"
+                            command="SetMaximumV"
+                            number_of_elements="1"
+                            default_values="1">
+         <DoubleRangeDomain name="range" min="-1"  max="1" />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="RandomHills" label="Random Hills" class="vtkParametricRandomHills">
+      <IntVectorProperty name="Number of Hills"
+                            command="SetNumberOfHills"
+                            number_of_elements="1"
+                            default_values="30">
+         <IntRangeDomain name="range" min="1" />
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Hill X-variance"
+                            command="SetHillXVariance"
+                            number_of_elements="1"
+                            default_values="2.5">
+         <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Hill Y-variance"
+                            command="SetHillYVariance"
+                            number_of_elements="1"
+                            default_values="2.5">
+         <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Hill Amplitude"
+                            command="SetHillAmplitude"
+                            number_of_elements="1"
+                            default_values="2">
+         <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Allow Random Generation"
+                         command="SetAllowRandomGeneration"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="Random Seed"
+                            command="SetRandomSeed"
+                            number_of_elements="1"
+                            default_values="1">
+      </IntVectorProperty>
+      <DoubleVectorProperty name="X-Variance Scale Factor"
+                            command="SetXVarianceScaleFactor"
+                            number_of_elements="1"
+                            default_values="0.333333333333333">
+         <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Y-Variance Scale Factor"
+                            command="SetYVarianceScaleFactor"
+                            number_of_elements="1"
+                            default_values="0.333333333333333">
+         <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Amplitude Scale Factor"
+                            command="SetAmplitudeScaleFactor"
+                            number_of_elements="1"
+                            default_values="0.333333333333333">
+         <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="Roman" label="Roman surface" class="vtkParametricRoman">
+      <DoubleVectorProperty name="Radius"
+                            command="SetRadius"
+                            number_of_elements="1"
+                            default_values="1">
+         <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="SuperEllipsoid" label="Super Ellipsoid" class="vtkParametricSuperEllipsoid">
+      <DoubleVectorProperty name="X Radius"
+                            command="SetXRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Y Radius"
+                            command="SetYRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Z Radius"
+                            command="SetZRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="N1"
+                            command="SetN1"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="N2"
+                            command="SetN2"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="SuperToroid" label="Super Toroid" class="vtkParametricSuperToroid">
+      <DoubleVectorProperty name="Ring Radius"
+                            command="SetRingRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Cross-section Radius"
+                            command="SetCrossSectionRadius"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="X Radius"
+                            command="SetXRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Y Radius"
+                            command="SetYRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Z Radius"
+                            command="SetZRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="N1"
+                            command="SetN1"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="N2"
+                            command="SetN2"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="Torus" label="Torus" class="vtkParametricTorus">
+      <DoubleVectorProperty name="Ring Radius"
+                            command="SetRingRadius"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Cross-section Radius"
+                            command="SetCrossSectionRadius"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+    </Proxy>
+    <!-- More Parametric Surfaces-->
+    <Proxy name="BohemianDome" label="Bohemian Dome" class="vtkParametricBohemianDome">
+      <DoubleVectorProperty name="A"
+                            command="SetA"
+                            animateable="1"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="B"
+                            command="SetB"
+                            number_of_elements="1"
+                            default_values="1.5">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="C"
+                            command="SetC"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="Bour" label="Bour's minimal surface" class="vtkParametricBour">
+      <DoubleVectorProperty name="MinimumU"
+                            command="SetMinimumU"
+                            number_of_elements="1"
+                            default_values="0.0">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumU"
+                            command="SetMaximumU"
+                            number_of_elements="1"
+                            default_values="1.0">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumV"
+                            command="SetMinimumV"
+                            number_of_elements="1"
+                            default_values="0.0">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumV"
+                            command="SetMaximumV"
+                            number_of_elements="1"
+                            default_values="12.5663706144">
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="CatalanMinimal" label="Catalan's minimal surface" class="vtkParametricCatalanMinimal">
+      <DoubleVectorProperty name="MinimumU"
+                            command="SetMinimumU"
+                            number_of_elements="1"
+                            default_values="-12.5663706144">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumU"
+                            command="SetMaximumU"
+                            number_of_elements="1"
+                            default_values="12.5663706144">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumV"
+                            command="SetMinimumV"
+                            number_of_elements="1"
+                            default_values="-1.5">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumV"
+                            command="SetMaximumV"
+                            number_of_elements="1"
+                            default_values="1.5">
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="Henneberg" label="Henneberg's minimal surface" class="vtkParametricHenneberg">
+      <DoubleVectorProperty name="MinimumU"
+                            command="SetMinimumU"
+                            number_of_elements="1"
+                            default_values="-1.0">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumU"
+                            command="SetMaximumU"
+                            number_of_elements="1"
+                            default_values="1.0">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumV"
+                            command="SetMinimumV"
+                            number_of_elements="1"
+                            default_values="-1.57079632679">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumV"
+                            command="SetMaximumV"
+                            number_of_elements="1"
+                            default_values="1.57079632679">
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="Kuen" label="Kuen's surface" class="vtkParametricKuen">
+      <DoubleVectorProperty name="MinimumU"
+                            command="SetMinimumU"
+                            number_of_elements="1"
+                            default_values="-9.42477796077">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumU"
+                            command="SetMaximumU"
+                            number_of_elements="1"
+                            default_values="9.42477796077">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumV"
+                            command="SetMinimumV"
+                            number_of_elements="1"
+                            default_values="0.0">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumV"
+                            command="SetMaximumV"
+                            number_of_elements="1"
+                            default_values="3.14159265359">
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="PluckerConoid" label="Plucker's conoid" class="vtkParametricPluckerConoid">
+      <DoubleVectorProperty name="MinimumU"
+                            command="SetMinimumU"
+                            number_of_elements="1"
+                            default_values="0.0">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumU"
+                            command="SetMaximumU"
+                            number_of_elements="1"
+                            default_values="3.0">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumV"
+                            command="SetMinimumV"
+                            number_of_elements="1"
+                            default_values="0.0">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumV"
+                            command="SetMaximumV"
+                            number_of_elements="1"
+                            default_values="6.28318530718">
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="Pseudosphere" label="Pseudosphere" class="vtkParametricPseudosphere">
+      <DoubleVectorProperty name="MinimumU"
+                            command="SetMinimumU"
+                            number_of_elements="1"
+                            default_values="-5.0">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumU"
+                            command="SetMaximumU"
+                            number_of_elements="1"
+                            default_values="5.0">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumV"
+                            command="SetMinimumV"
+                            number_of_elements="1"
+                            default_values="-3.14159265359">
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumV"
+                            command="SetMaximumV"
+                            number_of_elements="1"
+                            default_values="3.14159265359">
+      </DoubleVectorProperty>
+    </Proxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="TrimmedSurfaceTriangulator" class="vtkTrimmedSurfaceTriangulator"
+                 label="Trimmed Surface Triangulator">
+      <Documentation short_help="Triangulate a trimmed parametric surface on a uniform lattice."
+                     long_help="Cuts the (u,v) domain of a parametric surface into a uniform lattice, keeps the part inside the input trimming loops (even-odd rule), triangulates it and maps it through the surface.">
+        The input's polylines and polygons are the trimming loops, with (x, y) = (u, v)
+        (or normalised [0,1] coordinates). Cells wholly inside the region become two
+        triangles; cells cut by the loops become the polygons cell ∩ region, triangulated.
+        Output arrays: Normals, TCoords, UV (point data) and LatticeCell (cell data).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>Trimming loops: polylines or polygons with (x, y) = (u, v).</Documentation>
+      </InputProperty>
+      <ProxyProperty name="ParametricFunction" command="SetParametricFunction"
+                     label="Parametric Function">
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="lattice_parametric_functions" name="Torus" />
+          <Proxy group="lattice_parametric_functions" name="Plane" />
+          <Proxy group="lattice_parametric_functions" name="Ellipsoid" />
+          <Proxy group="lattice_parametric_functions" name="Boy" />
+          <Proxy group="lattice_parametric_functions" name="Klein" />
+          <Proxy group="lattice_parametric_functions" name="Mobius" />
+          <Proxy group="lattice_parametric_functions" name="ConicSpiral" />
+          <Proxy group="lattice_parametric_functions" name="CrossCap" />
+          <Proxy group="lattice_parametric_functions" name="Dini" />
+          <Proxy group="lattice_parametric_functions" name="Enneper" />
+          <Proxy group="lattice_parametric_functions" name="Figure8Klein" />
+          <Proxy group="lattice_parametric_functions" name="RandomHills" />
+          <Proxy group="lattice_parametric_functions" name="Roman" />
+          <Proxy group="lattice_parametric_functions" name="SuperEllipsoid" />
+          <Proxy group="lattice_parametric_functions" name="SuperToroid" />
+          <Proxy group="lattice_parametric_functions" name="BohemianDome" />
+          <Proxy group="lattice_parametric_functions" name="Bour" />
+          <Proxy group="lattice_parametric_functions" name="CatalanMinimal" />
+          <Proxy group="lattice_parametric_functions" name="Henneberg" />
+          <Proxy group="lattice_parametric_functions" name="Kuen" />
+          <Proxy group="lattice_parametric_functions" name="PluckerConoid" />
+          <Proxy group="lattice_parametric_functions" name="Pseudosphere" />
+        </ProxyListDomain>
+        <Documentation>The surface S(u,v).</Documentation>
+      </ProxyProperty>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="2"
+                         default_values="64 64">
+        <IntRangeDomain name="range" min="1 1"/>
+        <Documentation>Number of lattice cells along u and v.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TrimCoordinates" command="SetTrimCoordinates"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Parametric (u, v)"/>
+          <Entry value="1" text="Normalized [0,1]"/>
+        </EnumerationDomain>
+        <Documentation>How the loop coordinates are read: as (u, v), or as [0,1] x [0,1]
+        mapped onto the domain.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UseFunctionDomain" command="SetUseFunctionDomain"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Use the surface's own (u,v) range; when off, Domain is used.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Domain" command="SetDomain" number_of_elements="4"
+                            default_values="0 1 0 1">
+        <Documentation>The (u,v) domain u0 u1 v0 v1 when UseFunctionDomain is off.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="UseFunctionDomain" value="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GenerateNormals" command="SetGenerateNormals"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateTextureCoordinates" command="SetGenerateTextureCoordinates"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="OutputPointsPrecision" command="SetOutputPointsPrecision"
+                         number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Single"/>
+          <Entry value="1" text="Double"/>
+          <Entry value="2" text="Default (double)"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Threads evaluating the surface (0 = all cores).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Lattice Triangulation"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

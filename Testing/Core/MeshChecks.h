@@ -1,0 +1,293 @@
+// Invariant checks for a triangulated (u,v) domain, written independently of the core's own
+// geometry code so that a bug there cannot hide itself here.
+#ifndef LatticeTriangulation_MeshChecks_h
+#define LatticeTriangulation_MeshChecks_h
+
+#include "LatticeTriangulator.h"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace meshchecks
+{
+using lattice::Vec2;
+
+inline double Shoelace(const std::vector<Vec2>& p)
+{
+  double s = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    const Vec2& a = p[i];
+    const Vec2& b = p[(i + 1) % p.size()];
+    s += a.u * b.v - b.u * a.v;
+  }
+  return 0.5 * s;
+}
+
+inline bool EvenOddInside(const Vec2& q, const std::vector<lattice::Loop>& loops)
+{
+  bool inside = false;
+  for (const auto& loop : loops)
+  {
+    const auto& p = loop.Points;
+    for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++)
+    {
+      if ((p[i].v > q.v) != (p[j].v > q.v) &&
+        q.u < (p[j].u - p[i].u) * (q.v - p[i].v) / (p[j].v - p[i].v) + p[i].u)
+      {
+        inside = !inside;
+      }
+    }
+  }
+  return inside;
+}
+
+inline double DistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b)
+{
+  const double dx = b.u - a.u, dy = b.v - a.v;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p.u - a.u) * dx + (p.v - a.v) * dy) / len2 : 0.0;
+  t = t < 0 ? 0 : (t > 1 ? 1 : t);
+  const double ex = a.u + t * dx - p.u, ey = a.v + t * dy - p.v;
+  return std::sqrt(ex * ex + ey * ey);
+}
+
+// Whether segment (a,b) meets the open rectangle (x0,x1) x (y0,y1) or its boundary.
+inline bool SegmentTouchesRect(Vec2 a, Vec2 b, double x0, double x1, double y0, double y1)
+{
+  // Liang-Barsky clipping against the closed rectangle.
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = b.u - a.u, dy = b.v - a.v;
+  const double p[4] = { -dx, dx, -dy, dy };
+  const double q[4] = { a.u - x0, x1 - a.u, a.v - y0, y1 - a.v };
+  for (int k = 0; k < 4; ++k)
+  {
+    if (p[k] == 0.0)
+    {
+      if (q[k] < 0.0)
+        return false;
+    }
+    else
+    {
+      const double r = q[k] / p[k];
+      if (p[k] < 0.0)
+        t0 = std::max(t0, r);
+      else
+        t1 = std::min(t1, r);
+    }
+  }
+  return t0 <= t1;
+}
+
+struct Report
+{
+  std::vector<std::string> Failures;
+  double Area = 0.0;
+  double MinTriangleArea = 0.0;
+  std::size_t BoundaryEdges = 0;
+  void Fail(const std::string& s)
+  {
+    if (this->Failures.size() < 20)
+      this->Failures.push_back(s);
+  }
+  std::string Text() const
+  {
+    std::string t;
+    for (const auto& f : this->Failures)
+      t += f + "\n";
+    return t;
+  }
+};
+
+/// Checks: area == expectedArea (relative 1e-12); triangles CCW with positive area, inside
+/// their LatticeCell, centroid in the region; the boundary edges lie on the loops and their
+/// total length equals the loops' perimeter; every loop vertex is a mesh vertex; edges are
+/// manifold and consistently oriented; uncut cells give 2 triangles (inside) or 0 (outside).
+inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& d, int nu,
+  int nv, const std::vector<lattice::Loop>& loops, double expectedArea)
+{
+  Report r;
+  const double du = (d.u1 - d.u0) / nu, dv = (d.v1 - d.v0) / nv;
+  const double scale = std::max(d.u1 - d.u0, d.v1 - d.v0);
+  const double tol = 1e-12 * scale;
+  const std::size_t nt = mesh.NumberOfTriangles();
+  if (mesh.Triangles.size() != 3 * nt)
+  {
+    r.Fail("Triangles and TriangleCells sizes disagree");
+    return r;
+  }
+  std::map<std::pair<std::int64_t, std::int64_t>, int> directed;
+  std::vector<int> perCell(static_cast<std::size_t>(nu) * nv, 0);
+  double area = 0.0;
+  r.MinTriangleArea = 1e300;
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    const std::int64_t* ids = &mesh.Triangles[3 * t];
+    bool badId = false;
+    for (int k = 0; k < 3; ++k)
+      badId |= ids[k] < 0 || ids[k] >= static_cast<std::int64_t>(mesh.Points.size());
+    if (badId)
+    {
+      r.Fail("triangle " + std::to_string(t) + " has an invalid point id");
+      continue;
+    }
+    const Vec2 a = mesh.Points[ids[0]], b = mesh.Points[ids[1]], c = mesh.Points[ids[2]];
+    const double ta = 0.5 * ((b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u));
+    area += ta;
+    r.MinTriangleArea = std::min(r.MinTriangleArea, ta);
+    if (!(ta > 0.0))
+    {
+      std::ostringstream s;
+      s << "triangle " << t << " is not counter-clockwise with positive area (" << ta << ")";
+      r.Fail(s.str());
+    }
+    const std::int64_t cell = mesh.TriangleCells[t];
+    if (cell < 0 || cell >= static_cast<std::int64_t>(nu) * nv)
+    {
+      r.Fail("triangle " + std::to_string(t) + " has an invalid LatticeCell");
+      continue;
+    }
+    ++perCell[static_cast<std::size_t>(cell)];
+    const int ci = static_cast<int>(cell % nu), cj = static_cast<int>(cell / nu);
+    const double x0 = d.u0 + ci * du, x1 = d.u0 + (ci + 1) * du;
+    const double y0 = d.v0 + cj * dv, y1 = d.v0 + (cj + 1) * dv;
+    for (const Vec2& p : { a, b, c })
+    {
+      if (p.u < x0 - tol || p.u > x1 + tol || p.v < y0 - tol || p.v > y1 + tol)
+      {
+        r.Fail("triangle " + std::to_string(t) + " leaves its lattice cell");
+        break;
+      }
+    }
+    const Vec2 centroid{ (a.u + b.u + c.u) / 3.0, (a.v + b.v + c.v) / 3.0 };
+    if (!loops.empty() && !EvenOddInside(centroid, loops))
+    {
+      r.Fail("triangle " + std::to_string(t) + " in cell " + std::to_string(cell) +
+        " has its centroid outside the region");
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      if (++directed[{ ids[k], ids[(k + 1) % 3] }] > 1)
+        r.Fail("directed edge used twice (overlap or flipped triangle) near triangle " +
+          std::to_string(t));
+    }
+  }
+  r.Area = area;
+  if (std::abs(area - expectedArea) > 1e-12 * std::max(std::abs(expectedArea), 1e-300))
+  {
+    std::ostringstream s;
+    s.precision(17);
+    s << "area " << area << " != expected " << expectedArea << " (relative error "
+      << std::abs(area - expectedArea) / std::abs(expectedArea) << ")";
+    r.Fail(s.str());
+  }
+
+  // Boundary: directed edges without their reverse.
+  double boundaryLength = 0.0;
+  for (const auto& e : directed)
+  {
+    if (directed.count({ e.first.second, e.first.first }))
+      continue;
+    ++r.BoundaryEdges;
+    const Vec2 a = mesh.Points[e.first.first], b = mesh.Points[e.first.second];
+    boundaryLength += std::hypot(b.u - a.u, b.v - a.v);
+    const Vec2 mid{ 0.5 * (a.u + b.u), 0.5 * (a.v + b.v) };
+    double best = 1e300;
+    if (loops.empty())
+    {
+      best = std::min({ std::abs(mid.u - d.u0), std::abs(mid.u - d.u1), std::abs(mid.v - d.v0),
+        std::abs(mid.v - d.v1) });
+    }
+    for (const auto& loop : loops)
+    {
+      for (std::size_t i = 0; i < loop.Points.size(); ++i)
+      {
+        best = std::min(best,
+          DistanceToSegment(mid, loop.Points[i], loop.Points[(i + 1) % loop.Points.size()]));
+      }
+    }
+    if (best > 1e-9 * scale)
+    {
+      std::ostringstream s;
+      s << "boundary edge (" << a.u << "," << a.v << ")-(" << b.u << "," << b.v
+        << ") is not on a trim loop (distance " << best << ")";
+      r.Fail(s.str());
+    }
+  }
+  double perimeter = 0.0;
+  if (loops.empty())
+  {
+    perimeter = 2.0 * ((d.u1 - d.u0) + (d.v1 - d.v0));
+  }
+  for (const auto& loop : loops)
+  {
+    for (std::size_t i = 0; i < loop.Points.size(); ++i)
+    {
+      const Vec2 a = loop.Points[i], b = loop.Points[(i + 1) % loop.Points.size()];
+      perimeter += std::hypot(b.u - a.u, b.v - a.v);
+    }
+  }
+  if (std::abs(boundaryLength - perimeter) > 1e-9 * perimeter)
+  {
+    std::ostringstream s;
+    s.precision(17);
+    s << "boundary length " << boundaryLength << " != trim perimeter " << perimeter;
+    r.Fail(s.str());
+  }
+
+  // Every loop vertex is a mesh vertex.
+  std::map<std::pair<double, double>, int> vertexSet;
+  for (const Vec2& p : mesh.Points)
+    vertexSet[{ p.u, p.v }] = 1;
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    for (const Vec2& p : loops[l].Points)
+    {
+      if (!vertexSet.count({ p.u, p.v }))
+      {
+        std::ostringstream s;
+        s << "loop " << l << " vertex (" << p.u << "," << p.v << ") is not a mesh vertex";
+        r.Fail(s.str());
+      }
+    }
+  }
+
+  // Uncut cells: 2 triangles inside, none outside.
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      const double x0 = d.u0 + i * du, x1 = x0 + du, y0 = d.v0 + j * dv, y1 = y0 + dv;
+      bool cut = false;
+      for (const auto& loop : loops)
+      {
+        for (std::size_t k = 0; k < loop.Points.size() && !cut; ++k)
+        {
+          cut = SegmentTouchesRect(loop.Points[k], loop.Points[(k + 1) % loop.Points.size()],
+            x0 - tol, x1 + tol, y0 - tol, y1 + tol);
+        }
+      }
+      if (cut)
+        continue;
+      const bool inside = loops.empty() || EvenOddInside({ 0.5 * (x0 + x1), 0.5 * (y0 + y1) }, loops);
+      const int expected = inside ? 2 : 0;
+      const int got = perCell[static_cast<std::size_t>(j) * nu + i];
+      if (got != expected)
+      {
+        std::ostringstream s;
+        s << "uncut cell (" << i << "," << j << ") has " << got << " triangles, expected "
+          << expected;
+        r.Fail(s.str());
+      }
+    }
+  }
+  return r;
+}
+
+} // namespace meshchecks
+
+#endif

@@ -1,0 +1,296 @@
+// Core tests: the lattice triangulation of trimmed domains, checked by invariants over many
+// generated loop sets (see MeshChecks.h).
+#include "LatticeTriangulator.h"
+#include "MeshChecks.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+using lattice::Domain;
+using lattice::Loop;
+using lattice::Vec2;
+
+namespace
+{
+const double Pi = 3.14159265358979323846;
+
+Loop Circle(double cu, double cv, double r, int n, double phase = 0.0)
+{
+  Loop loop;
+  for (int k = 0; k < n; ++k)
+  {
+    const double a = phase + 2.0 * Pi * k / n;
+    loop.Points.push_back({ cu + r * std::cos(a), cv + r * std::sin(a) });
+  }
+  return loop;
+}
+
+Loop Reversed(Loop loop)
+{
+  std::reverse(loop.Points.begin(), loop.Points.end());
+  return loop;
+}
+
+// Area of nested, non-touching loops under the even-odd rule: each loop's area counts with
+// the sign given by its nesting depth.
+double NestedArea(const std::vector<Loop>& loops)
+{
+  double area = 0.0;
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    int depth = 0;
+    for (std::size_t m = 0; m < loops.size(); ++m)
+    {
+      if (m != l && meshchecks::EvenOddInside(loops[l].Points[0], { loops[m] }))
+        ++depth;
+    }
+    const double a = std::abs(meshchecks::Shoelace(loops[l].Points));
+    area += (depth % 2 == 0) ? a : -a;
+  }
+  return area;
+}
+
+struct TriangulationRun
+{
+  lattice::PlanarMesh Mesh;
+  lattice::Diagnostics Diagnostics;
+};
+
+TriangulationRun Triangulate(const Domain& d, int nu, int nv, const std::vector<Loop>& loops)
+{
+  TriangulationRun run;
+  lattice::TriangulationOptions options;
+  options.Domain = d;
+  options.NU = nu;
+  options.NV = nv;
+  lattice::TriangulateDomain(options, loops, run.Mesh, run.Diagnostics);
+  return run;
+}
+
+void ExpectValid(const Domain& d, int nu, int nv, const std::vector<Loop>& loops,
+  double expectedArea, const std::string& what)
+{
+  const TriangulationRun run = Triangulate(d, nu, nv, loops);
+  ASSERT_TRUE(run.Diagnostics.Ok()) << what << ": " << run.Diagnostics.Errors.front();
+  const meshchecks::Report report =
+    meshchecks::CheckMesh(run.Mesh, d, nu, nv, loops, expectedArea);
+  EXPECT_TRUE(report.Failures.empty()) << what << " at " << nu << "x" << nv << ":\n"
+                                       << report.Text();
+}
+
+// A random star-shaped polygon around (cu, cv) with radii in [rmin, rmax].
+Loop RandomStar(std::mt19937_64& rng, double cu, double cv, double rmin, double rmax, int n)
+{
+  std::uniform_real_distribution<double> radius(rmin, rmax);
+  std::uniform_real_distribution<double> jitter(-0.4, 0.4);
+  Loop loop;
+  for (int k = 0; k < n; ++k)
+  {
+    const double a = 2.0 * Pi * (k + jitter(rng)) / n;
+    const double r = radius(rng);
+    loop.Points.push_back({ cu + r * std::cos(a), cv + r * std::sin(a) });
+  }
+  return loop;
+}
+}
+
+TEST(LatticeTriangulator, UntrimmedDomainIsTwoTrianglesPerCell)
+{
+  const Domain d{ -1.0, 2.0, 0.5, 1.5 };
+  for (int n : { 1, 2, 7, 64 })
+  {
+    const TriangulationRun run = Triangulate(d, n, n + 3, {});
+    ASSERT_TRUE(run.Diagnostics.Ok());
+    EXPECT_EQ(run.Mesh.NumberOfTriangles(), static_cast<std::size_t>(2 * n * (n + 3)));
+    EXPECT_EQ(run.Mesh.Points.size(), static_cast<std::size_t>((n + 1) * (n + 4)));
+    const auto report = meshchecks::CheckMesh(run.Mesh, d, n, n + 3, {}, 3.0 * 1.0);
+    EXPECT_TRUE(report.Failures.empty()) << report.Text();
+  }
+}
+
+TEST(LatticeTriangulator, DiskWithHolesAtManyResolutions)
+{
+  const Domain d{ 0.0, 1.0, 0.0, 1.0 };
+  const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.41, 97, 0.1), Circle(0.35, 0.55, 0.1, 31),
+    Reversed(Circle(0.65, 0.4, 0.12, 40)), Circle(0.6, 0.7, 0.004, 9) };
+  const double area = NestedArea(loops);
+  for (int n : { 1, 2, 3, 5, 8, 17, 64, 301 })
+  {
+    ExpectValid(d, n, n, loops, area, "disk with holes");
+  }
+  ExpectValid(d, 3, 40, loops, area, "disk with holes, anisotropic");
+}
+
+TEST(LatticeTriangulator, HoleInsideOneCell)
+{
+  // A hole far smaller than a cell: the cell becomes a square with a hole.
+  const Domain d{ 0.0, 1.0, 0.0, 1.0 };
+  const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.45, 64), Circle(0.53, 0.47, 0.01, 12) };
+  const double area = NestedArea(loops);
+  ExpectValid(d, 10, 10, loops, area, "hole in one cell");
+  const TriangulationRun run = Triangulate(d, 10, 10, loops);
+  // The cell (5,4) holding the hole: 4 corners + 12 hole vertices -> 16 triangles.
+  const std::int64_t cell = 4 * 10 + 5;
+  EXPECT_EQ(std::count(run.Mesh.TriangleCells.begin(), run.Mesh.TriangleCells.end(), cell), 16);
+}
+
+TEST(LatticeTriangulator, IslandInsideHoleInsideOneCell)
+{
+  const Domain d{ 0.0, 1.0, 0.0, 1.0 };
+  const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.45, 64), Circle(0.54, 0.46, 0.03, 12),
+    Circle(0.541, 0.459, 0.01, 7) };
+  ExpectValid(d, 10, 10, loops, NestedArea(loops), "island in a hole in one cell");
+}
+
+TEST(LatticeTriangulator, SeveralPiecesInOneCell)
+{
+  // A comb whose teeth cross a single coarse cell several times.
+  Loop comb;
+  comb.Points.push_back({ 0.05, 0.05 });
+  comb.Points.push_back({ 0.95, 0.05 });
+  for (int t = 0; t < 6; ++t)
+  {
+    const double x1 = 0.95 - t * 0.15;
+    comb.Points.push_back({ x1, 0.93 });
+    comb.Points.push_back({ x1 - 0.07, 0.93 });
+    comb.Points.push_back({ x1 - 0.07, 0.2 });
+    comb.Points.push_back({ x1 - 0.15, 0.2 });
+  }
+  comb.Points.back() = { 0.05, 0.2 };
+  const std::vector<Loop> loops = { comb };
+  const double area = NestedArea(loops);
+  for (int n : { 1, 2, 3, 4, 9, 33 })
+  {
+    ExpectValid({ 0.0, 1.0, 0.0, 1.0 }, n, n, loops, area, "comb");
+  }
+}
+
+TEST(LatticeTriangulator, OrientationOfInputDoesNotMatter)
+{
+  const Domain d{ 0.0, 1.0, 0.0, 1.0 };
+  const std::vector<Loop> a = { Circle(0.5, 0.5, 0.4, 50), Circle(0.5, 0.5, 0.2, 30) };
+  const std::vector<Loop> b = { Reversed(a[0]), a[1] };
+  const std::vector<Loop> c = { a[0], Reversed(a[1]) };
+  const double area = NestedArea(a);
+  for (const auto& loops : { a, b, c })
+  {
+    ExpectValid(d, 12, 12, loops, area, "orientation variant");
+  }
+}
+
+TEST(LatticeTriangulator, RandomPolygonsWithHoles)
+{
+  std::mt19937_64 rng(20061134);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<int> resolution(1, 40);
+  int cases = 0;
+  for (int c = 0; c < 300; ++c)
+  {
+    const Domain d{ -1.0 + unit(rng), 1.0 + unit(rng), -2.0 + unit(rng), 0.5 + unit(rng) };
+    const double cu = 0.5 * (d.u0 + d.u1), cv = 0.5 * (d.v0 + d.v1);
+    const double size = 0.5 * std::min(d.u1 - d.u0, d.v1 - d.v0);
+    std::vector<Loop> loops = { RandomStar(rng, cu, cv, 0.6 * size, 0.98 * size,
+      12 + static_cast<int>(unit(rng) * 60)) };
+    // Holes: small stars in disjoint slots around the centre, all inside the outer star
+    // (with at least 12 outer vertices its edges stay farther than 0.53 size from the centre).
+    const int holes = static_cast<int>(unit(rng) * 4);
+    for (int h = 0; h < holes; ++h)
+    {
+      const double a = 2.0 * Pi * h / 4.0;
+      loops.push_back(RandomStar(rng, cu + 0.3 * size * std::cos(a), cv + 0.3 * size * std::sin(a),
+        0.02 * size, 0.2 * size, 3 + static_cast<int>(unit(rng) * 20)));
+    }
+    const int nu = resolution(rng), nv = resolution(rng);
+    ExpectValid(d, nu, nv, loops, NestedArea(loops), "random case " + std::to_string(c));
+    ++cases;
+  }
+  EXPECT_EQ(cases, 300);
+}
+
+TEST(LatticeTriangulator, SameInputSameMesh)
+{
+  const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.41, 97, 0.1), Circle(0.35, 0.55, 0.1, 31) };
+  const TriangulationRun a = Triangulate({ 0, 1, 0, 1 }, 37, 23, loops);
+  const TriangulationRun b = Triangulate({ 0, 1, 0, 1 }, 37, 23, loops);
+  ASSERT_EQ(a.Mesh.Points.size(), b.Mesh.Points.size());
+  EXPECT_EQ(a.Mesh.Triangles, b.Mesh.Triangles);
+  EXPECT_EQ(a.Mesh.TriangleCells, b.Mesh.TriangleCells);
+  for (std::size_t k = 0; k < a.Mesh.Points.size(); ++k)
+  {
+    EXPECT_EQ(a.Mesh.Points[k], b.Mesh.Points[k]);
+  }
+}
+
+TEST(LatticeTriangulator, BadInputIsRefusedWithAMessage)
+{
+  const Domain d{ 0, 1, 0, 1 };
+  const double nan = std::nan("");
+  struct Case
+  {
+    std::vector<Loop> Loops;
+    int NU, NV;
+    Domain D;
+    std::string Expect;
+  };
+  const Loop good = Circle(0.5, 0.5, 0.3, 8);
+  const std::vector<Case> cases = {
+    { { good, Loop{ { { 0.1, 0.1 }, { nan, 0.2 }, { 0.3, 0.1 } } } }, 8, 8, d, "trim loop 1 has a NaN" },
+    { { Loop{ { { 0.1, 0.1 }, { 0.1, 0.1 }, { 0.3, 0.3 }, { 0.1, 0.1 } } } }, 8, 8, d,
+      "trim loop 0 has fewer than 3 distinct points" },
+    { { Loop{ { { 0.1, 0.1 }, { 1.5, 0.1 }, { 0.3, 0.3 } } } }, 8, 8, d, "trim loop 0 leaves the domain" },
+    { { good }, 0, 8, d, "resolution must be at least 1 x 1" },
+    { { good }, 8, -3, d, "resolution must be at least 1 x 1" },
+    { { good }, 8, 8, Domain{ 1, 0, 0, 1 }, "domain must be finite" },
+    { { good }, 8, 8, Domain{ 0, std::numeric_limits<double>::infinity(), 0, 1 }, "domain must be finite" },
+    { {}, 2000000000, 2000000000, d, "needs about" },
+  };
+  for (const Case& c : cases)
+  {
+    const TriangulationRun run = Triangulate(c.D, c.NU, c.NV, c.Loops);
+    ASSERT_FALSE(run.Diagnostics.Ok()) << c.Expect;
+    EXPECT_NE(run.Diagnostics.Errors.front().find(c.Expect), std::string::npos)
+      << run.Diagnostics.Errors.front();
+    EXPECT_EQ(run.Mesh.NumberOfTriangles(), 0u);
+    EXPECT_TRUE(run.Mesh.Points.empty());
+  }
+}
+
+TEST(LatticeTriangulator, ZeroAreaLoopGivesEmptyMeshAndWarning)
+{
+  const std::vector<Loop> loops = { Loop{ { { 0.1, 0.1 }, { 0.5, 0.5 }, { 0.9, 0.9 } } } };
+  const TriangulationRun run = Triangulate({ 0, 1, 0, 1 }, 8, 8, loops);
+  EXPECT_TRUE(run.Diagnostics.Ok());
+  EXPECT_FALSE(run.Diagnostics.Warnings.empty());
+  EXPECT_EQ(run.Mesh.NumberOfTriangles(), 0u);
+}
+
+TEST(LatticeTriangulator, ProgressIsReportedAndCanAbort)
+{
+  lattice::TriangulationOptions options;
+  options.NU = 300;
+  options.NV = 300;
+  int calls = 0;
+  double last = -1.0;
+  bool monotone = true;
+  options.Progress = [&](double f) {
+    monotone = monotone && f >= last;
+    last = f;
+    ++calls;
+    return true;
+  };
+  lattice::PlanarMesh mesh;
+  lattice::Diagnostics diagnostics;
+  lattice::TriangulateDomain(options, {}, mesh, diagnostics);
+  EXPECT_TRUE(diagnostics.Ok());
+  EXPECT_GE(calls, 10);
+  EXPECT_TRUE(monotone);
+  EXPECT_EQ(last, 1.0);
+
+  options.Progress = [](double f) { return f < 0.5; };
+  lattice::TriangulateDomain(options, {}, mesh, diagnostics);
+  EXPECT_FALSE(diagnostics.Ok());
+  EXPECT_EQ(mesh.NumberOfTriangles(), 0u);
+}

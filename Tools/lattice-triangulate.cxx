@@ -1,0 +1,430 @@
+// lattice-triangulate: triangulate a trimmed parametric surface from the command line.
+#include "vtkParametricFunctionCatalog.h"
+#include "vtkTrimmedSurfaceTriangulator.h"
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkOBJWriter.h"
+#include "vtkPLYWriter.h"
+#include "vtkPNGWriter.h"
+#include "vtkParametricFunction.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPolyDataReader.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSTLWriter.h"
+#include "vtkSmartPointer.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+const char* const Usage = R"(usage: lattice-triangulate [options]
+
+Triangulates a trimmed parametric surface S(u,v) on a uniform (u,v) lattice.
+
+  --surface NAME        surface (default torus); one of:
+                        %NAMES%
+  --trims FILE          trimming loops: polylines/polygons in a .vtp or .vtk polydata file,
+                        (x, y) = (u, v); the region is even-odd over all loops (default:
+                        no trims, the whole domain)
+  --normalized-trims    trim coordinates are in [0,1] x [0,1], mapped onto the domain
+  --domain U0 U1 V0 V1  (u,v) domain (default: the surface's own)
+  --resolution NU NV    lattice cells along u and v (default 64 64)
+  --threads N           threads evaluating the surface (default 0 = all cores)
+  --single-precision    write float points (default double)
+  -o, --output FILE     write the mesh: .vtp, .stl, .ply or .obj (by extension)
+  --screenshot FILE     render the mesh to a PNG (needs an X display: use xvfb-run -a)
+  --stats               print triangle and point counts, time and triangles per second
+  -h, --help            this text
+
+Errors go to stderr and give a non-zero exit status.
+)";
+
+int Fail(const std::string& message)
+{
+  std::cerr << "lattice-triangulate: error: " << message << "\n";
+  return 2;
+}
+
+std::string Extension(const std::string& path)
+{
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos)
+  {
+    return "";
+  }
+  std::string ext = path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+bool ParseDouble(const char* s, double& out)
+{
+  char* end = nullptr;
+  out = std::strtod(s, &end);
+  return end && end != s && *end == '\0';
+}
+
+bool ParseInt(const char* s, int& out)
+{
+  char* end = nullptr;
+  const long v = std::strtol(s, &end, 10);
+  if (!end || end == s || *end != '\0' || v < -2147483647L || v > 2147483647L)
+  {
+    return false;
+  }
+  out = static_cast<int>(v);
+  return true;
+}
+
+// Collects VTK errors raised by an object so that they reach stderr with our prefix.
+struct ErrorCollector
+{
+  int Count = 0;
+  static void Callback(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ErrorCollector*>(clientData);
+    ++self->Count;
+    std::cerr << "lattice-triangulate: error: " << static_cast<const char*>(callData) << "\n";
+  }
+  void Watch(vtkObject* object)
+  {
+    vtkNew<vtkCallbackCommand> cb;
+    cb->SetCallback(&ErrorCollector::Callback);
+    cb->SetClientData(this);
+    object->AddObserver(vtkCommand::ErrorEvent, cb);
+  }
+};
+
+bool FileExists(const std::string& path)
+{
+  std::ifstream f(path);
+  return f.good();
+}
+
+template <typename WriterT>
+int WriteWith(WriterT* writer, vtkPolyData* mesh, const std::string& path, ErrorCollector& errors)
+{
+  errors.Watch(writer);
+  writer->SetInputData(mesh);
+  writer->SetFileName(path.c_str());
+  const int before = errors.Count;
+  if (!writer->Write() || errors.Count != before)
+  {
+    return Fail("could not write '" + path + "'");
+  }
+  return 0;
+}
+
+int WriteMesh(vtkPolyData* mesh, const std::string& path, ErrorCollector& errors)
+{
+  const std::string ext = Extension(path);
+  if (ext == "vtp")
+  {
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->SetDataModeToAppended();
+    return WriteWith(w.Get(), mesh, path, errors);
+  }
+  if (ext == "stl")
+  {
+    vtkNew<vtkSTLWriter> w;
+    w->SetFileTypeToBinary();
+    return WriteWith(w.Get(), mesh, path, errors);
+  }
+  if (ext == "ply")
+  {
+    vtkNew<vtkPLYWriter> w;
+    w->SetFileTypeToBinary();
+    return WriteWith(w.Get(), mesh, path, errors);
+  }
+  if (ext == "obj")
+  {
+    vtkNew<vtkOBJWriter> w;
+    return WriteWith(w.Get(), mesh, path, errors);
+  }
+  return Fail("cannot write '" + path + "': the extension must be .vtp, .stl, .ply or .obj");
+}
+
+int Screenshot(vtkPolyData* mesh, const std::string& path)
+{
+  if (!std::getenv("DISPLAY"))
+  {
+    return Fail("--screenshot needs an X display (DISPLAY is not set): run under 'xvfb-run -a'");
+  }
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(mesh);
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.85, 0.62, 0.32);
+  actor->GetProperty()->EdgeVisibilityOn();
+  actor->GetProperty()->SetEdgeColor(0.25, 0.15, 0.1);
+  actor->GetProperty()->SetSpecular(0.3);
+  vtkNew<vtkProperty> back;
+  back->SetColor(0.4, 0.55, 0.8);
+  actor->SetBackfaceProperty(back);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Elevation(35);
+  renderer->GetActiveCamera()->Azimuth(20);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Zoom(1.3);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(800, 600);
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> png;
+  png->SetFileName(path.c_str());
+  png->SetInputConnection(grab->GetOutputPort());
+  png->Write();
+  if (!FileExists(path))
+  {
+    return Fail("could not write '" + path + "'");
+  }
+  return 0;
+}
+
+}
+
+int main(int argc, char* argv[])
+{
+  std::string surfaceName = "torus";
+  std::string trimsPath;
+  std::string outputPath;
+  std::string screenshotPath;
+  bool normalized = false;
+  bool haveDomain = false;
+  double domain[4] = { 0, 1, 0, 1 };
+  int resolution[2] = { 64, 64 };
+  int threads = 0;
+  bool single = false;
+  bool stats = false;
+
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& a = args[i];
+    auto missing = [&](std::size_t count) {
+      if (i + count >= args.size())
+      {
+        return Fail(a + " needs " + std::to_string(count) + " value(s); see --help");
+      }
+      return 0;
+    };
+    if (a == "-h" || a == "--help")
+    {
+      std::string text = Usage;
+      text.replace(text.find("%NAMES%"), 7, vtkParametricFunctionCatalog::GetNames());
+      std::cout << text;
+      return 0;
+    }
+    else if (a == "--surface")
+    {
+      if (int rc = missing(1))
+        return rc;
+      surfaceName = args[++i];
+    }
+    else if (a == "--trims")
+    {
+      if (int rc = missing(1))
+        return rc;
+      trimsPath = args[++i];
+    }
+    else if (a == "--normalized-trims")
+    {
+      normalized = true;
+    }
+    else if (a == "--domain")
+    {
+      if (int rc = missing(4))
+        return rc;
+      for (int k = 0; k < 4; ++k)
+      {
+        if (!ParseDouble(args[i + 1 + static_cast<std::size_t>(k)].c_str(), domain[k]))
+        {
+          return Fail("--domain needs 4 numbers, got '" + args[i + 1 + static_cast<std::size_t>(k)] + "'");
+        }
+      }
+      i += 4;
+      haveDomain = true;
+    }
+    else if (a == "--resolution")
+    {
+      if (int rc = missing(2))
+        return rc;
+      for (int k = 0; k < 2; ++k)
+      {
+        if (!ParseInt(args[i + 1 + static_cast<std::size_t>(k)].c_str(), resolution[k]))
+        {
+          return Fail("--resolution needs 2 integers, got '" + args[i + 1 + static_cast<std::size_t>(k)] + "'");
+        }
+      }
+      i += 2;
+    }
+    else if (a == "--threads")
+    {
+      if (int rc = missing(1))
+        return rc;
+      if (!ParseInt(args[++i].c_str(), threads) || threads < 0)
+      {
+        return Fail("--threads needs a non-negative integer, got '" + args[i] + "'");
+      }
+    }
+    else if (a == "--single-precision")
+    {
+      single = true;
+    }
+    else if (a == "-o" || a == "--output")
+    {
+      if (int rc = missing(1))
+        return rc;
+      outputPath = args[++i];
+    }
+    else if (a == "--screenshot")
+    {
+      if (int rc = missing(1))
+        return rc;
+      screenshotPath = args[++i];
+    }
+    else if (a == "--stats")
+    {
+      stats = true;
+    }
+    else
+    {
+      return Fail("unknown option '" + a + "'; see --help");
+    }
+  }
+  if (!outputPath.empty())
+  {
+    const std::string ext = Extension(outputPath);
+    if (ext != "vtp" && ext != "stl" && ext != "ply" && ext != "obj")
+    {
+      return Fail("cannot write '" + outputPath + "': the extension must be .vtp, .stl, .ply or .obj");
+    }
+  }
+
+  vtkSmartPointer<vtkParametricFunction> surface =
+    vtkSmartPointer<vtkParametricFunction>::Take(vtkParametricFunctionCatalog::CreateFunction(surfaceName.c_str()));
+  if (!surface)
+  {
+    return Fail("unknown surface '" + surfaceName + "'; known: " + vtkParametricFunctionCatalog::GetNames());
+  }
+
+  ErrorCollector errors;
+  vtkNew<vtkTrimmedSurfaceTriangulator> triangulator;
+  errors.Watch(triangulator);
+  triangulator->SetParametricFunction(surface);
+  triangulator->SetResolution(resolution);
+  triangulator->SetNumberOfThreads(threads);
+  triangulator->SetOutputPointsPrecision(single ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
+  if (haveDomain)
+  {
+    triangulator->UseFunctionDomainOff();
+    triangulator->SetDomain(domain);
+  }
+  if (normalized)
+  {
+    triangulator->SetTrimCoordinatesToNormalized();
+  }
+
+  if (!trimsPath.empty())
+  {
+    if (!FileExists(trimsPath))
+    {
+      return Fail("cannot open trims file '" + trimsPath + "'");
+    }
+    const std::string ext = Extension(trimsPath);
+    vtkSmartPointer<vtkAlgorithm> reader;
+    if (ext == "vtp")
+    {
+      auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+      r->SetFileName(trimsPath.c_str());
+      reader = r;
+    }
+    else if (ext == "vtk")
+    {
+      auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+      r->SetFileName(trimsPath.c_str());
+      reader = r;
+    }
+    else
+    {
+      return Fail("trims file '" + trimsPath + "' must be .vtp or .vtk polydata");
+    }
+    errors.Watch(reader);
+    reader->Update();
+    if (errors.Count > 0)
+    {
+      return Fail("could not read trims file '" + trimsPath + "'");
+    }
+    vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+    if (!read)
+    {
+      return Fail("trims file '" + trimsPath + "' does not hold polydata");
+    }
+    vtkNew<vtkPolyData> trims;
+    trims->ShallowCopy(read);
+    triangulator->SetInputData(trims);
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  triangulator->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (errors.Count > 0)
+  {
+    return 1;
+  }
+  vtkPolyData* mesh = triangulator->GetOutput();
+  if (stats)
+  {
+    const double triangles = static_cast<double>(mesh->GetNumberOfCells());
+    std::cout << "surface            " << surfaceName << "\n"
+              << "resolution         " << resolution[0] << " x " << resolution[1] << "\n"
+              << "triangles          " << mesh->GetNumberOfCells() << "\n"
+              << "points             " << mesh->GetNumberOfPoints() << "\n"
+              << "time (s)           " << seconds << "\n"
+              << "triangles/s        " << (seconds > 0 ? triangles / seconds : 0.0) << "\n";
+  }
+  if (!outputPath.empty())
+  {
+    if (int rc = WriteMesh(mesh, outputPath, errors))
+    {
+      return rc;
+    }
+  }
+  if (!screenshotPath.empty())
+  {
+    if (int rc = Screenshot(mesh, screenshotPath))
+    {
+      return rc;
+    }
+  }
+  return 0;
+}
