@@ -3,7 +3,7 @@
     <!-- Surfaces for the Trimmed Surface Triangulator; adapted from ParaView's
          ParametricSurfaces plugin (BSD licence), in a group of our own so that loading both
          plugins does not clash. -->
-    <Proxy name="Plane" label="Plane (u, v, 0)" class="vtkParametricPlane">
+    <Proxy name="Plane" label="Plane" class="vtkParametricPlane">
       <DoubleVectorProperty name="MinimumU" command="SetMinimumU" number_of_elements="1" default_values="0"/>
       <DoubleVectorProperty name="MaximumU" command="SetMaximumU" number_of_elements="1" default_values="1"/>
       <DoubleVectorProperty name="MinimumV" command="SetMinimumV" number_of_elements="1" default_values="0"/>

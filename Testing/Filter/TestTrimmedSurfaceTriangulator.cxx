@@ -1,0 +1,367 @@
+// vtkTrimmedSurfaceTriangulator: output arrays, point sharing, precision, MTime, bad input.
+#include "vtkParametricFunctionCatalog.h"
+#include "vtkParametricPlane.h"
+#include "vtkTrimmedSurfaceTriangulator.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkParametricEllipsoid.h"
+#include "vtkParametricTorus.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace
+{
+const double Pi = 3.14159265358979323846;
+
+vtkSmartPointer<vtkPolyData> Loops(const std::vector<std::vector<std::array<double, 2>>>& loops,
+  bool asLines = false)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> cells;
+  for (const auto& loop : loops)
+  {
+    cells->InsertNextCell(static_cast<int>(loop.size()));
+    for (const auto& p : loop)
+    {
+      cells->InsertCellPoint(pts->InsertNextPoint(p[0], p[1], 0.0));
+    }
+  }
+  pd->SetPoints(pts);
+  if (asLines)
+    pd->SetLines(cells);
+  else
+    pd->SetPolys(cells);
+  return pd;
+}
+
+std::vector<std::array<double, 2>> Circle(double cx, double cy, double r, int n)
+{
+  std::vector<std::array<double, 2>> c;
+  for (int k = 0; k < n; ++k)
+    c.push_back({ cx + r * std::cos(2 * Pi * k / n), cy + r * std::sin(2 * Pi * k / n) });
+  return c;
+}
+
+// Counts errors raised by an object instead of printing them.
+struct ErrorCounter
+{
+  int Count = 0;
+  std::string All;
+  void Watch(vtkObjectBase* base)
+  {
+    vtkNew<vtkCallbackCommand> cb;
+    cb->SetClientData(this);
+    cb->SetCallback([](vtkObject*, unsigned long, void* self, void* msg) {
+      auto* me = static_cast<ErrorCounter*>(self);
+      ++me->Count;
+      me->All += static_cast<const char*>(msg);
+    });
+    vtkObject* o = static_cast<vtkObject*>(base);
+    o->AddObserver(vtkCommand::ErrorEvent, cb);
+    o->AddObserver(vtkCommand::WarningEvent, cb);
+  }
+};
+}
+
+TEST(TrimmedSurfaceTriangulator, TorusOutputArraysAreSane)
+{
+  vtkNew<vtkParametricTorus> torus;
+  vtkNew<vtkTrimmedSurfaceTriangulator> f;
+  f->SetParametricFunction(torus);
+  f->SetTrimCoordinatesToNormalized();
+  f->SetInputData(Loops({ Circle(0.5, 0.5, 0.4, 64), Circle(0.5, 0.5, 0.1, 16) }));
+  f->SetResolution(40, 30);
+  f->Update();
+  vtkPolyData* out = f->GetOutput();
+  ASSERT_GT(out->GetNumberOfCells(), 0);
+  EXPECT_EQ(out->GetNumberOfCells(), out->GetNumberOfPolys());
+
+  vtkDataArray* normals = out->GetPointData()->GetNormals();
+  vtkDataArray* tcoords = out->GetPointData()->GetTCoords();
+  vtkDataArray* uv = out->GetPointData()->GetArray("UV");
+  vtkDataArray* cells = out->GetCellData()->GetArray("LatticeCell");
+  ASSERT_NE(normals, nullptr);
+  ASSERT_NE(tcoords, nullptr);
+  ASSERT_NE(uv, nullptr);
+  ASSERT_NE(cells, nullptr);
+  EXPECT_STREQ(normals->GetName(), "Normals");
+  EXPECT_STREQ(tcoords->GetName(), "TCoords");
+  EXPECT_EQ(uv->GetNumberOfComponents(), 2);
+  EXPECT_EQ(uv->GetDataType(), VTK_DOUBLE);
+  EXPECT_EQ(out->GetPoints()->GetDataType(), VTK_DOUBLE);
+
+  const double ringRadius = torus->GetRingRadius(), crossRadius = torus->GetCrossSectionRadius();
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double n[3], t[2], p[3], q[3], d[9];
+    normals->GetTuple(i, n);
+    tcoords->GetTuple(i, t);
+    out->GetPoint(i, p);
+    double w[3] = { uv->GetComponent(i, 0), uv->GetComponent(i, 1), 0.0 };
+    ASSERT_NEAR(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0, 1e-6);
+    ASSERT_GE(t[0], 0.0);
+    ASSERT_LE(t[0], 1.0);
+    ASSERT_GE(t[1], 0.0);
+    ASSERT_LE(t[1], 1.0);
+    // TCoords are UV normalised over the domain; the point is S(UV) and lies on the torus.
+    ASSERT_NEAR(t[0], w[0] / (2 * Pi), 1e-6);
+    ASSERT_NEAR(t[1], w[1] / (2 * Pi), 1e-6);
+    torus->Evaluate(w, q, d);
+    ASSERT_NEAR(p[0], q[0], 1e-12);
+    ASSERT_NEAR(p[1], q[1], 1e-12);
+    ASSERT_NEAR(p[2], q[2], 1e-12);
+    const double rho = std::hypot(p[0], p[1]) - ringRadius;
+    ASSERT_NEAR(std::hypot(rho, p[2]), crossRadius, 1e-9);
+    // The normal is perpendicular to the tube's circle tangent plane: parallel to the
+    // vector from the tube centre to the point.
+    const double cx = ringRadius * p[0] / std::hypot(p[0], p[1]);
+    const double cy = ringRadius * p[1] / std::hypot(p[0], p[1]);
+    const double radial[3] = { (p[0] - cx) / crossRadius, (p[1] - cy) / crossRadius, p[2] / crossRadius };
+    ASSERT_NEAR(std::abs(n[0] * radial[0] + n[1] * radial[1] + n[2] * radial[2]), 1.0, 1e-5);
+  }
+  // LatticeCell is a valid cell index and the triangle's UV lie in that cell.
+  const double du = 2 * Pi / 40, dv = 2 * Pi / 30;
+  vtkIdType npts;
+  const vtkIdType* ids;
+  auto it = vtk::TakeSmartPointer(out->GetPolys()->NewIterator());
+  vtkIdType t = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++t)
+  {
+    it->GetCurrentCell(npts, ids);
+    ASSERT_EQ(npts, 3);
+    const vtkIdType c = static_cast<vtkIdType>(cells->GetTuple1(t));
+    ASSERT_GE(c, 0);
+    ASSERT_LT(c, 40 * 30);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double u = uv->GetComponent(ids[k], 0), v = uv->GetComponent(ids[k], 1);
+      ASSERT_GE(u, (c % 40) * du - 1e-12);
+      ASSERT_LE(u, (c % 40 + 1) * du + 1e-12);
+      ASSERT_GE(v, (c / 40) * dv - 1e-12);
+      ASSERT_LE(v, (c / 40 + 1) * dv + 1e-12);
+    }
+  }
+}
+
+TEST(TrimmedSurfaceTriangulator, NeighbouringTrianglesSharePoints)
+{
+  // Every (u,v) position appears once among the output points.
+  vtkNew<vtkParametricPlane> plane;
+  vtkNew<vtkTrimmedSurfaceTriangulator> f;
+  f->SetParametricFunction(plane);
+  f->SetInputData(Loops({ Circle(0.5, 0.5, 0.37, 50) }));
+  f->SetResolution(17, 17);
+  f->Update();
+  vtkPolyData* out = f->GetOutput();
+  std::map<std::pair<double, double>, int> seen;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    const int count = ++seen[std::make_pair(p[0], p[1])];
+    EXPECT_EQ(count, 1) << "duplicate point " << p[0] << ", " << p[1];
+  }
+  // Every point is used by a triangle.
+  std::vector<int> used(static_cast<std::size_t>(out->GetNumberOfPoints()), 0);
+  vtkIdType npts;
+  const vtkIdType* ids;
+  auto it = vtk::TakeSmartPointer(out->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(npts, ids);
+    for (vtkIdType k = 0; k < npts; ++k)
+      used[static_cast<std::size_t>(ids[k])] = 1;
+  }
+  for (int u : used)
+    EXPECT_EQ(u, 1);
+}
+
+TEST(TrimmedSurfaceTriangulator, UntrimmedAndPolylineInputs)
+{
+  vtkNew<vtkParametricPlane> plane;
+  vtkNew<vtkTrimmedSurfaceTriangulator> f;
+  f->SetParametricFunction(plane);
+  f->SetResolution(10, 5);
+  f->Update(); // no input connection: the whole domain
+  EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 100);
+  EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 66);
+
+  // Polylines and polygons give the same mesh; a repeated closing point is allowed.
+  auto square = std::vector<std::array<double, 2>>{ { 0.2, 0.2 }, { 0.8, 0.2 }, { 0.8, 0.8 },
+    { 0.2, 0.8 } };
+  auto closed = square;
+  closed.push_back(square.front());
+  f->SetInputData(Loops({ square }));
+  f->Update();
+  const vtkIdType polys = f->GetOutput()->GetNumberOfCells();
+  f->SetInputData(Loops({ closed }, true));
+  f->Update();
+  EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), polys);
+  EXPECT_GT(polys, 0);
+}
+
+TEST(TrimmedSurfaceTriangulator, PrecisionAndOptionalArrays)
+{
+  vtkNew<vtkParametricEllipsoid> sphere;
+  vtkNew<vtkTrimmedSurfaceTriangulator> f;
+  f->SetParametricFunction(sphere);
+  f->SetResolution(12, 12);
+  f->SetOutputPointsPrecision(vtkAlgorithm::SINGLE_PRECISION);
+  f->GenerateNormalsOff();
+  f->GenerateTextureCoordinatesOff();
+  f->Update();
+  EXPECT_EQ(f->GetOutput()->GetPoints()->GetDataType(), VTK_FLOAT);
+  EXPECT_EQ(f->GetOutput()->GetPointData()->GetNormals(), nullptr);
+  EXPECT_EQ(f->GetOutput()->GetPointData()->GetTCoords(), nullptr);
+  EXPECT_NE(f->GetOutput()->GetPointData()->GetArray("UV"), nullptr);
+
+  // Normals at the poles (where S_u vanishes) are still unit length.
+  f->GenerateNormalsOn();
+  f->Update();
+  vtkDataArray* n = f->GetOutput()->GetPointData()->GetNormals();
+  ASSERT_NE(n, nullptr);
+  for (vtkIdType i = 0; i < n->GetNumberOfTuples(); ++i)
+  {
+    double v[3];
+    n->GetTuple(i, v);
+    ASSERT_NEAR(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), 1.0, 1e-6);
+  }
+  // Clamped setters.
+  f->SetOutputPointsPrecision(17);
+  EXPECT_EQ(f->GetOutputPointsPrecision(), vtkAlgorithm::DEFAULT_PRECISION);
+  f->SetTrimCoordinates(-4);
+  EXPECT_EQ(f->GetTrimCoordinates(), vtkTrimmedSurfaceTriangulator::PARAMETRIC_TRIMS);
+}
+
+TEST(TrimmedSurfaceTriangulator, ThreadCountDoesNotChangeTheMesh)
+{
+  vtkNew<vtkParametricTorus> torus;
+  vtkNew<vtkTrimmedSurfaceTriangulator> a, b;
+  for (auto* f : { a.Get(), b.Get() })
+  {
+    f->SetParametricFunction(torus);
+    f->SetResolution(200, 150);
+    f->SetTrimCoordinatesToNormalized();
+    f->SetInputData(Loops({ Circle(0.5, 0.5, 0.4, 64) }));
+  }
+  a->SetNumberOfThreads(1);
+  b->SetNumberOfThreads(4);
+  a->Update();
+  b->Update();
+  vtkPoints* pa = a->GetOutput()->GetPoints();
+  vtkPoints* pb = b->GetOutput()->GetPoints();
+  ASSERT_EQ(pa->GetNumberOfPoints(), pb->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < pa->GetNumberOfPoints(); ++i)
+  {
+    double x[3], y[3];
+    pa->GetPoint(i, x);
+    pb->GetPoint(i, y);
+    ASSERT_EQ(x[0], y[0]);
+    ASSERT_EQ(x[1], y[1]);
+    ASSERT_EQ(x[2], y[2]);
+  }
+}
+
+TEST(TrimmedSurfaceTriangulator, MTimeIncludesTheFunction)
+{
+  vtkNew<vtkParametricTorus> torus;
+  vtkNew<vtkTrimmedSurfaceTriangulator> f;
+  f->SetParametricFunction(torus);
+  f->SetResolution(4, 4);
+  f->Update();
+  const vtkMTimeType before = f->GetMTime();
+  double before_bounds[6];
+  f->GetOutput()->GetBounds(before_bounds);
+  torus->SetRingRadius(3.0);
+  EXPECT_GT(f->GetMTime(), before);
+  f->Update(); // re-executes because the function changed
+  double after_bounds[6];
+  f->GetOutput()->GetBounds(after_bounds);
+  EXPECT_NEAR(after_bounds[1] - before_bounds[1], 2.0, 1e-9); // ring radius 1 -> 3
+}
+
+TEST(TrimmedSurfaceTriangulator, BadInputFailsCleanly)
+{
+  const double nan = std::nan("");
+  struct Case
+  {
+    std::string Name;
+    std::function<void(vtkTrimmedSurfaceTriangulator*)> Setup;
+    std::string Message;
+  };
+  vtkNew<vtkParametricPlane> plane;
+  const std::vector<Case> cases = {
+    { "no function", [](vtkTrimmedSurfaceTriangulator* f) { f->SetParametricFunction(nullptr); },
+      "No parametric function" },
+    { "zero resolution", [](vtkTrimmedSurfaceTriangulator* f) { f->SetResolution(0, 5); },
+      "resolution must be at least 1 x 1" },
+    { "NaN loop",
+      [nan](vtkTrimmedSurfaceTriangulator* f) {
+        const std::vector<std::array<double, 2>> bad = { { 0.1, 0.1 }, { nan, 0.5 }, { 0.3, 0.1 } };
+        f->SetInputData(Loops({ Circle(0.5, 0.5, 0.2, 8), bad }));
+      },
+      "trim loop 1 has a NaN" },
+    { "two-point loop",
+      [](vtkTrimmedSurfaceTriangulator* f) {
+        const std::vector<std::array<double, 2>> two = { { 0.1, 0.1 }, { 0.5, 0.5 } };
+        f->SetInputData(Loops({ two }));
+      },
+      "fewer than 3 distinct points" },
+    { "huge resolution",
+      [](vtkTrimmedSurfaceTriangulator* f) { f->SetResolution(1000000, 1000000); }, "MiB" },
+    { "empty domain",
+      [](vtkTrimmedSurfaceTriangulator* f) {
+        f->UseFunctionDomainOff();
+        f->SetDomain(1, 1, 0, 1);
+      },
+      "domain must be finite" },
+  };
+  for (const Case& c : cases)
+  {
+    vtkNew<vtkTrimmedSurfaceTriangulator> f;
+    f->SetParametricFunction(plane);
+    f->SetResolution(8, 8);
+    c.Setup(f);
+    ErrorCounter errors;
+    errors.Watch(f);
+    errors.Watch(f->GetExecutive());
+    f->Update();
+    EXPECT_GE(errors.Count, 1) << c.Name;
+    EXPECT_NE(errors.All.find(c.Message), std::string::npos) << c.Name << ": " << errors.All;
+    EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 0) << c.Name;
+    EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0) << c.Name;
+  }
+}
+
+TEST(TrimmedSurfaceTriangulator, CatalogKnowsTheSurfaces)
+{
+  for (const char* name : { "plane", "torus", "ellipsoid", "boy", "klein", "mobius", "TORUS" })
+  {
+    vtkSmartPointer<vtkParametricFunction> f =
+      vtkSmartPointer<vtkParametricFunction>::Take(vtkParametricFunctionCatalog::CreateFunction(name));
+    ASSERT_NE(f, nullptr) << name;
+    EXPECT_EQ(f->GetDimension(), 2) << name;
+  }
+  EXPECT_EQ(vtkParametricFunctionCatalog::CreateFunction("teapot"), nullptr);
+  EXPECT_NE(std::string(vtkParametricFunctionCatalog::GetNames()).find("mobius"), std::string::npos);
+}

@@ -1,0 +1,42 @@
+"""pvpython: load the plugin by path, run the filter on a sample, check its output."""
+import os
+import sys
+
+from paraview.simple import LoadPlugin, XMLPolyDataReader, servermanager
+
+plugin, data = sys.argv[1], sys.argv[2]
+LoadPlugin(plugin, remote=False, ns=globals())
+
+reader = XMLPolyDataReader(FileName=[os.path.join(data, "disk-with-holes.vtp")])
+f = TrimmedSurfaceTriangulator(Input=reader)  # noqa: F821 (defined by LoadPlugin)
+f.ParametricFunction = "Torus"
+f.Resolution = [40, 30]
+f.TrimCoordinates = "Normalized [0,1]"
+f.UpdatePipeline()
+mesh = servermanager.Fetch(f)
+
+failures = []
+if mesh.GetNumberOfCells() == 0:
+    failures.append("empty mesh")
+for name in ("Normals", "TCoords", "UV"):
+    if mesh.GetPointData().GetArray(name) is None:
+        failures.append("missing point array " + name)
+if mesh.GetCellData().GetArray("LatticeCell") is None:
+    failures.append("missing cell array LatticeCell")
+cells = mesh.GetCellData().GetArray("LatticeCell")
+if cells is not None and cells.GetRange()[1] >= 40 * 30:
+    failures.append("LatticeCell out of range")
+
+# Changing the surface re-executes; the plane gives the (u,v) mesh itself.
+f.ParametricFunction = "Plane"
+f.Resolution = [10, 10]
+f.UpdatePipeline()
+flat = servermanager.Fetch(f)
+bounds = flat.GetBounds()
+if flat.GetNumberOfCells() == 0 or bounds[4] != 0.0 or bounds[5] != 0.0 or bounds[1] > 1.0:
+    failures.append("plane output not in the unit square: %s" % (bounds,))
+
+print("cells", mesh.GetNumberOfCells(), "plane cells", flat.GetNumberOfCells())
+for msg in failures:
+    print("FAIL:", msg)
+sys.exit(1 if failures else 0)

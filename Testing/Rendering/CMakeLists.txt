@@ -1,0 +1,16 @@
+# VTK regression image test: a trimmed torus rendered under Xvfb, compared with
+# Baseline/TestTrimmedTorus.png by vtkTesting (a missing baseline fails and writes the
+# rendered image into the -T folder, which is how a new baseline is made).
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_executable(TestTrimmedTorusImage TestTrimmedTorusImage.cxx)
+target_link_libraries(TestTrimmedTorusImage PRIVATE
+  LatticeTriangulation::Filters VTK::CommonCore VTK::CommonComputationalGeometry VTK::IOXML
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
+target_compile_options(TestTrimmedTorusImage PRIVATE ${LT_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS TestTrimmedTorusImage MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+add_test(NAME Rendering.TrimmedTorusImage
+  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1024x768x24" $<TARGET_FILE:TestTrimmedTorusImage>
+    "${LT_DATA_DIR}/disk-with-holes.vtp"
+    -V "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/TestTrimmedTorus.png"
+    -T "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(Rendering.TrimmedTorusImage PROPERTIES LABELS rendering TIMEOUT 120)

@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""lattice-triangulate: outputs by extension, statistics, screenshots and error handling."""
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+
+exe, data, work = sys.argv[1], sys.argv[2], sys.argv[3]
+os.makedirs(work, exist_ok=True)
+failures = []
+
+
+def run(*args, env=None):
+    return subprocess.run([exe, *args], capture_output=True, text=True, env=env, timeout=240)
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+trims = os.path.join(data, "disk-with-holes.vtp")
+
+r = run("--help")
+check(r.returncode == 0 and "--surface" in r.stdout and "mobius" in r.stdout, "--help")
+
+# Main job: every output format; the triangle count agrees across them.
+counts = {}
+for ext in ("vtp", "stl", "ply", "obj"):
+    out = os.path.join(work, "mesh." + ext)
+    if os.path.exists(out):
+        os.remove(out)
+    r = run("--surface", "torus", "--trims", trims, "--normalized-trims", "--resolution", "40",
+            "30", "-o", out, "--stats")
+    check(r.returncode == 0, "write ." + ext + ": " + r.stderr)
+    check(os.path.exists(out) and os.path.getsize(out) > 0, "." + ext + " written")
+    m = re.search(r"triangles\s+(\d+)", r.stdout)
+    check(m is not None, "--stats prints triangles")
+    counts[ext] = int(m.group(1)) if m else -1
+    if ext == "stl" and os.path.exists(out):
+        with open(out, "rb") as f:
+            f.seek(80)
+            (n,) = struct.unpack("<I", f.read(4))
+        check(n == counts["stl"], "STL holds the triangles reported")
+        check(os.path.getsize(out) == 84 + 50 * n, "STL size")
+    if ext == "obj" and os.path.exists(out):
+        with open(out) as f:
+            faces = sum(1 for line in f if line.startswith("f "))
+        check(faces == counts["obj"], "OBJ holds the triangles reported")
+check(len(set(counts.values())) == 1 and counts["vtp"] > 0, "same mesh for every format")
+r = run("--surface", "plane", "--resolution", "10", "20", "--stats")
+check(r.returncode == 0 and re.search(r"triangles\s+400\b", r.stdout), "untrimmed plane: 400 triangles")
+
+# Screenshot under Xvfb (skipped where xvfb-run is missing), and a clear error without X.
+if shutil.which("xvfb-run"):
+    png = os.path.join(work, "shot.png")
+    if os.path.exists(png):
+        os.remove(png)
+    r = subprocess.run(["xvfb-run", "-a", exe, "--trims", trims, "--normalized-trims",
+                        "--screenshot", png], capture_output=True, text=True, timeout=240)
+    check(r.returncode == 0 and os.path.exists(png), "screenshot: " + r.stderr)
+    if os.path.exists(png):
+        with open(png, "rb") as f:
+            check(f.read(8) == b"\x89PNG\r\n\x1a\n", "screenshot is a PNG")
+env = dict(os.environ)
+env.pop("DISPLAY", None)
+r = run("--screenshot", os.path.join(work, "no.png"), env=env)
+check(r.returncode != 0 and "xvfb-run" in r.stderr, "screenshot without display: " + r.stderr)
+
+# Bad input: non-zero exit and a message naming the problem.
+bad = [
+    (("--surface", "teapot"), "unknown surface 'teapot'"),
+    (("--trims", os.path.join(work, "missing.vtp")), "cannot open trims file"),
+    (("-o", os.path.join(work, "mesh.xyz")), "extension must be"),
+    (("--resolution", "0", "4"), "resolution must be at least 1 x 1"),
+    (("--resolution", "4"), "--resolution needs 2"),
+    (("--resolution", "a", "4"), "--resolution needs 2 integers"),
+    (("--resolution", "1000000", "1000000"), "MiB"),
+    (("--domain", "1", "0", "0", "1", "--surface", "plane"), "domain must be finite"),
+    (("--bogus",), "unknown option"),
+]
+for args, message in bad:
+    r = run(*args)
+    check(r.returncode != 0 and message in r.stderr,
+          "bad input %s -> %r (rc %d, stderr %r)" % (args, message, r.returncode, r.stderr))
+
+# A trims file with a NaN coordinate names the loop.
+nan_vtp = os.path.join(work, "nan.vtp")
+with open(nan_vtp, "w") as f:
+    f.write('<?xml version="1.0"?><VTKFile type="PolyData" version="1.0"><PolyData>'
+            '<Piece NumberOfPoints="3" NumberOfPolys="1"><Points>'
+            '<DataArray type="Float64" NumberOfComponents="3" format="ascii">'
+            '0.1 0.1 0 nan 0.5 0 0.3 0.1 0</DataArray></Points><Polys>'
+            '<DataArray type="Int64" Name="connectivity" format="ascii">0 1 2</DataArray>'
+            '<DataArray type="Int64" Name="offsets" format="ascii">3</DataArray>'
+            '</Polys></Piece></PolyData></VTKFile>')
+r = run("--surface", "plane", "--trims", nan_vtp)
+check(r.returncode != 0 and "trim loop 0 has a NaN" in r.stderr, "NaN trims: " + r.stderr)
+
+print("%d failure(s)" % len(failures))
+sys.exit(1 if failures else 0)
