@@ -45,13 +45,15 @@ if (LT_WITH_PARAVIEW)
   find_package(VTK REQUIRED COMPONENTS ${LT_VTK_COMPONENTS} ${LT_VTK_APP_COMPONENTS} TestingRendering
     PATHS "${ParaView_DIR}/vtk" NO_DEFAULT_PATH)
 else ()
+  # Standalone VTK (9.1 on Debian): the module and its tests only.
   find_package(VTK 9.1 REQUIRED COMPONENTS ${LT_VTK_COMPONENTS})
-  set(VTK_APPS_AVAILABLE TRUE)
-  foreach (component IN LISTS LT_VTK_APP_COMPONENTS)
-    if (NOT TARGET VTK::${component})
-      set(VTK_APPS_AVAILABLE FALSE)
-    endif ()
-  endforeach ()
+  # A VTK unpacked into a private prefix (see scripts/install-deps.sh) has no RUNPATH of its
+  # own: give our binaries an old-style RPATH to its library folder, which also covers the
+  # VTK libraries' dependencies on each other.
+  get_target_property(_lt_vtk_core_location VTK::CommonCore LOCATION)
+  get_filename_component(_lt_vtk_libdir "${_lt_vtk_core_location}" DIRECTORY)
+  list(APPEND CMAKE_BUILD_RPATH "${_lt_vtk_libdir}")
+  add_link_options(-Wl,--disable-new-dtags)
 endif ()
 message(STATUS "LatticeTriangulation: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
@@ -87,7 +89,7 @@ if (LT_WITH_PARAVIEW)
     "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/LatticeTriangulation/LatticeTriangulation.so")
 endif ()
 
-if (LT_WITH_PARAVIEW OR VTK_APPS_AVAILABLE)
+if (LT_WITH_PARAVIEW)
   add_subdirectory(Tools)
 endif ()
 
@@ -95,6 +97,6 @@ if (LT_BUILD_TESTING)
   enable_testing()
   add_subdirectory(Testing)
 endif ()
-if (LT_BUILD_BENCHMARKS AND (LT_WITH_PARAVIEW OR VTK_APPS_AVAILABLE))
+if (LT_BUILD_BENCHMARKS AND LT_WITH_PARAVIEW)
   add_subdirectory(Benchmarks)
 endif ()

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# All tests, from a fresh Debian 12 machine: install what is needed, then
+#  1. build against ParaView 5.11 (warnings as errors) and run every test (ctest);
+#  2. build the module alone against the standalone VTK 9.1 and run its tests;
+#  3. build the core and filter tests with AddressSanitizer + UndefinedBehaviorSanitizer
+#     and run them.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+jobs=$(nproc)
+"$here/scripts/install-deps.sh"
+
+echo "== ParaView 5.11 / VTK 9.2 build and all tests"
+BUILD_DIR="$here/build" "$here/scripts/build.sh" -DLT_WARNINGS_AS_ERRORS=ON
+(cd "$here/build" && ctest --output-on-failure -j "$jobs")
+
+echo "== standalone VTK 9.1: module, core and filter tests"
+vtk91="$here/.deps/vtk-9.1/usr/lib/x86_64-linux-gnu/cmake/vtk-9.1"
+BUILD_DIR="$here/build-vtk91" "$here/scripts/build.sh" -DLT_WITH_PARAVIEW=OFF \
+  -DVTK_DIR="$vtk91" -DLT_WARNINGS_AS_ERRORS=ON -DLT_BUILD_BENCHMARKS=OFF
+(cd "$here/build-vtk91" && ctest --output-on-failure -j "$jobs")
+
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer: core and filter tests"
+BUILD_DIR="$here/build-asan" BUILD_TYPE=RelWithDebInfo "$here/scripts/build.sh" \
+  -DLT_SANITIZE=address,undefined -DLT_BUILD_BENCHMARKS=OFF
+(cd "$here/build-asan" && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j "$jobs" -L "core|filter")
+echo "== all tests passed"
