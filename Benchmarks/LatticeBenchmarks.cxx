@@ -76,12 +76,17 @@ void PlanarTrimmedCore(benchmark::State& state)
     lattice::TriangulateDomain(options, loops, mesh, d);
     benchmark::DoNotOptimize(mesh.Triangles.data());
   }
-  state.counters["triangles/s"] = benchmark::Counter(
-    static_cast<double>(mesh.NumberOfTriangles()) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["triangles/s"] =
+    benchmark::Counter(static_cast<double>(mesh.NumberOfTriangles()) * state.iterations(),
+      benchmark::Counter::kIsRate);
 }
 }
 
-BENCHMARK(TorusLattice)->Args({ 500, 1 })->Args({ 2000, 1 })->Args({ 2000, 0 })->Unit(benchmark::kMillisecond);
+BENCHMARK(TorusLattice)
+  ->Args({ 500, 1 })
+  ->Args({ 2000, 1 })
+  ->Args({ 2000, 0 })
+  ->Unit(benchmark::kMillisecond);
 BENCHMARK(TorusParametricFunctionSource)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(PlanarTrimmedCore)->Arg(64)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -37,7 +37,7 @@ struct Entry
   vtkParametricFunction* (*Create)();
 };
 
-template <typename T>
+template<typename T>
 vtkParametricFunction* Make()
 {
   return T::New();
@@ -92,7 +92,8 @@ vtkParametricFunction* vtkParametricFunctionCatalog::CreateFunction(const char* 
 
 const char* vtkParametricFunctionCatalog::GetNames()
 {
-  static const std::string names = [] {
+  static const std::string names = []
+  {
     std::string all;
     for (const Entry& e : Catalog)
     {

@@ -11,17 +11,21 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkParametricFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkVersion.h"
 
 #include <algorithm>
 #include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkTrimmedSurfaceTriangulator);
@@ -57,7 +61,9 @@ private:
 };
 
 // Every polyline and polygon of the input is one loop.
-std::vector<lattice::Loop> ExtractLoops(vtkPolyData* input, const lattice::Domain& domain, bool normalized)
+std::vector<lattice::Loop> ExtractLoops(vtkPolyData* input,
+  const lattice::Domain& domain,
+  bool normalized)
 {
   std::vector<lattice::Loop> loops;
   if (!input || !input->GetPoints())
@@ -95,9 +101,30 @@ std::vector<lattice::Loop> ExtractLoops(vtkPolyData* input, const lattice::Domai
   return loops;
 }
 
-template <typename Real, typename ArrayT>
-void FillPoints(const lattice::Surface& surface, const lattice::PlanarMesh& mesh,
-  const lattice::Domain& domain, vtkPolyData* output, bool normals, bool tcoords, int threads)
+// Hands a core buffer to a VTK array without copying; VTK releases it with free().
+template<typename ArrayT, typename T>
+void Adopt(ArrayT* array, lattice::Buffer<T>& buffer, int components)
+{
+  using Value = typename ArrayT::ValueType;
+  static_assert(sizeof(T) % sizeof(Value) == 0, "buffer element must be whole values");
+  const vtkIdType values = static_cast<vtkIdType>(buffer.size() * (sizeof(T) / sizeof(Value)));
+  array->SetNumberOfComponents(components);
+  if (values == 0)
+  {
+    return;
+  }
+  array->SetArray(
+    reinterpret_cast<Value*>(buffer.Release()), values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+}
+
+template<typename Real, typename ArrayT, typename Mesh>
+void FillPoints(const lattice::Surface& surface,
+  Mesh& mesh,
+  const lattice::Domain& domain,
+  vtkPolyData* output,
+  bool normals,
+  bool tcoords,
+  int threads)
 {
   const vtkIdType n = static_cast<vtkIdType>(mesh.Points.size());
   vtkNew<ArrayT> xyz;
@@ -109,14 +136,8 @@ void FillPoints(const lattice::Surface& surface, const lattice::PlanarMesh& mesh
   vtkNew<vtkFloatArray> tcoordArray;
   tcoordArray->SetName("TCoords");
   tcoordArray->SetNumberOfComponents(2);
-  vtkNew<vtkDoubleArray> uv;
-  uv->SetName("UV");
-  uv->SetNumberOfComponents(2);
-  uv->SetNumberOfTuples(n);
-
   lattice::SurfacePointBuffers<Real> buffers;
   buffers.Points = xyz->GetPointer(0);
-  buffers.UV = uv->GetPointer(0);
   if (normals)
   {
     normalArray->SetNumberOfTuples(n);
@@ -127,7 +148,16 @@ void FillPoints(const lattice::Surface& surface, const lattice::PlanarMesh& mesh
     tcoordArray->SetNumberOfTuples(n);
     buffers.TCoords = tcoordArray->GetPointer(0);
   }
-  lattice::AssembleSurfacePoints(surface, mesh, domain, buffers, threads);
+  lattice::AssembleSurfacePoints(surface,
+    lattice::Span<const lattice::Vec2>(mesh.Points.data(), mesh.Points.size()),
+    domain,
+    buffers,
+    threads);
+  // The (u,v) points themselves become the UV array.
+  static_assert(sizeof(lattice::Vec2) == 2 * sizeof(double), "Vec2 must be two doubles");
+  vtkNew<vtkDoubleArray> uv;
+  uv->SetName("UV");
+  Adopt(uv.Get(), mesh.Points, 2);
 
   vtkNew<vtkPoints> points;
   points->SetData(xyz);
@@ -143,15 +173,29 @@ void FillPoints(const lattice::Surface& surface, const lattice::PlanarMesh& mesh
   }
 }
 
-vtkSmartPointer<vtkIdTypeArray> CopyIds(const std::vector<std::int64_t>& ids)
+// Connectivity straight from the core's buffers (offsets 0, 3, 6, ...) and LatticeCell.
+template<typename IdArray, typename CellIndexArray, typename Mesh>
+void FillTriangles(Mesh& mesh, vtkPolyData* output)
 {
-  auto array = vtkSmartPointer<vtkIdTypeArray>::New();
-  array->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));
-  if (!ids.empty())
+  using Id = typename IdArray::ValueType;
+  const vtkIdType numTriangles = static_cast<vtkIdType>(mesh.NumberOfTriangles());
+  vtkNew<IdArray> offsets;
+  offsets->SetNumberOfTuples(numTriangles + 1);
+  Id* o = offsets->GetPointer(0);
+  for (vtkIdType t = 0; t <= numTriangles; ++t)
   {
-    std::memcpy(array->GetPointer(0), ids.data(), ids.size() * sizeof(vtkIdType));
+    o[t] = static_cast<Id>(3 * t);
   }
-  return array;
+  vtkNew<IdArray> connectivity;
+  Adopt(connectivity.Get(), mesh.Triangles, 1);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+  output->SetPolys(polys);
+
+  vtkNew<CellIndexArray> cells;
+  cells->SetName("LatticeCell");
+  Adopt(cells.Get(), mesh.TriangleCells, 1);
+  output->GetCellData()->AddArray(cells);
 }
 }
 
@@ -182,12 +226,14 @@ vtkMTimeType vtkTrimmedSurfaceTriangulator::GetMTime()
   return t;
 }
 
-int vtkTrimmedSurfaceTriangulator::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkTrimmedSurfaceTriangulator::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* input =
-    inputVector[0]->GetNumberOfInformationObjects() > 0 ? vtkPolyData::GetData(inputVector[0], 0) : nullptr;
+  vtkPolyData* input = inputVector[0]->GetNumberOfInformationObjects() > 0
+    ? vtkPolyData::GetData(inputVector[0], 0)
+    : nullptr;
   output->Initialize();
 
   if (!this->ParametricFunction)
@@ -199,7 +245,8 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
   if (this->UseFunctionDomain)
   {
     options.Domain = { this->ParametricFunction->GetMinimumU(),
-      this->ParametricFunction->GetMaximumU(), this->ParametricFunction->GetMinimumV(),
+      this->ParametricFunction->GetMaximumU(),
+      this->ParametricFunction->GetMinimumV(),
       this->ParametricFunction->GetMaximumV() };
   }
   else
@@ -208,7 +255,8 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
   }
   options.NU = this->Resolution[0];
   options.NV = this->Resolution[1];
-  options.Progress = [this](double f) {
+  options.Progress = [this](double f)
+  {
     this->UpdateProgress(0.7 * f);
 #if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 20221220)
     return !this->CheckAbort();
@@ -226,53 +274,71 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
                                         "whole domain.");
   }
 
-  lattice::PlanarMesh mesh;
-  lattice::Diagnostics diagnostics;
-  lattice::TriangulateDomain(options, loops, mesh, diagnostics);
-  for (const std::string& w : diagnostics.Warnings)
+  // 32-bit ids and cell indices where they fit: half the memory, and faster.
+  auto execute = [&](auto& mesh, auto* idArrayTag, auto* cellArrayTag) -> bool
   {
-    vtkWarningMacro(<< w);
-  }
-  if (!diagnostics.Ok())
-  {
-    for (const std::string& e : diagnostics.Errors)
+    using IdArray = std::remove_pointer_t<decltype(idArrayTag)>;
+    using CellIndexArray = std::remove_pointer_t<decltype(cellArrayTag)>;
+    lattice::Diagnostics diagnostics;
+    lattice::TriangulateDomain(options, loops, mesh, diagnostics);
+    for (const std::string& w : diagnostics.Warnings)
     {
-      vtkErrorMacro(<< e);
+      vtkWarningMacro(<< w);
     }
-    output->Initialize();
-    return 0;
-  }
+    if (!diagnostics.Ok())
+    {
+      for (const std::string& e : diagnostics.Errors)
+      {
+        vtkErrorMacro(<< e);
+      }
+      output->Initialize();
+      return false;
+    }
 
-  const ParametricFunctionSurface surface(this->ParametricFunction, this->NumberOfThreads != 1);
-  const int threads = this->NumberOfThreads;
-  if (this->OutputPointsPrecision == SINGLE_PRECISION)
+    const ParametricFunctionSurface surface(this->ParametricFunction, this->NumberOfThreads != 1);
+    const int threads = this->NumberOfThreads;
+    if (this->OutputPointsPrecision == SINGLE_PRECISION)
+    {
+      FillPoints<float, vtkFloatArray>(surface,
+        mesh,
+        options.Domain,
+        output,
+        this->GenerateNormals != 0,
+        this->GenerateTextureCoordinates != 0,
+        threads);
+    }
+    else
+    {
+      FillPoints<double, vtkDoubleArray>(surface,
+        mesh,
+        options.Domain,
+        output,
+        this->GenerateNormals != 0,
+        this->GenerateTextureCoordinates != 0,
+        threads);
+    }
+    this->UpdateProgress(0.9);
+
+    FillTriangles<IdArray, CellIndexArray>(mesh, output);
+    return true;
+  };
+  bool ok;
+  if (lattice::FitsInt32(options.NU, options.NV, loops))
   {
-    FillPoints<float, vtkFloatArray>(surface, mesh, options.Domain, output,
-      this->GenerateNormals != 0, this->GenerateTextureCoordinates != 0, threads);
+    lattice::PlanarMesh32 mesh;
+    ok =
+      execute(mesh, static_cast<vtkTypeInt32Array*>(nullptr), static_cast<vtkIntArray*>(nullptr));
   }
   else
   {
-    FillPoints<double, vtkDoubleArray>(surface, mesh, options.Domain, output,
-      this->GenerateNormals != 0, this->GenerateTextureCoordinates != 0, threads);
+    lattice::PlanarMesh mesh;
+    ok = execute(
+      mesh, static_cast<vtkTypeInt64Array*>(nullptr), static_cast<vtkIdTypeArray*>(nullptr));
   }
-  this->UpdateProgress(0.9);
-
-  // Connectivity straight from the core's buffers: offsets 0, 3, 6, ...
-  const vtkIdType numTriangles = static_cast<vtkIdType>(mesh.NumberOfTriangles());
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfTuples(numTriangles + 1);
-  vtkIdType* o = offsets->GetPointer(0);
-  for (vtkIdType t = 0; t <= numTriangles; ++t)
+  if (!ok)
   {
-    o[t] = 3 * t;
+    return 0;
   }
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, CopyIds(mesh.Triangles));
-  output->SetPolys(polys);
-
-  vtkSmartPointer<vtkIdTypeArray> cells = CopyIds(mesh.TriangleCells);
-  cells->SetName("LatticeCell");
-  output->GetCellData()->AddArray(cells);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -297,8 +363,8 @@ void vtkTrimmedSurfaceTriangulator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TrimCoordinates: "
      << (this->TrimCoordinates == NORMALIZED_TRIMS ? "Normalized" : "Parametric") << "\n";
   os << indent << "GenerateNormals: " << (this->GenerateNormals ? "On" : "Off") << "\n";
-  os << indent << "GenerateTextureCoordinates: " << (this->GenerateTextureCoordinates ? "On" : "Off")
-     << "\n";
+  os << indent
+     << "GenerateTextureCoordinates: " << (this->GenerateTextureCoordinates ? "On" : "Off") << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -33,8 +33,7 @@
 
 class vtkParametricFunction;
 
-class LATTICETRIANGULATIONFILTERS_EXPORT vtkTrimmedSurfaceTriangulator
-  : public vtkPolyDataAlgorithm
+class LATTICETRIANGULATIONFILTERS_EXPORT vtkTrimmedSurfaceTriangulator : public vtkPolyDataAlgorithm
 {
 public:
   static vtkTrimmedSurfaceTriangulator* New();

@@ -12,6 +12,7 @@
 #include "vtkPLYWriter.h"
 #include "vtkPNGWriter.h"
 #include "vtkParametricFunction.h"
+#include "vtkParametricFunctionSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -54,6 +55,8 @@ Triangulates a trimmed parametric surface S(u,v) on a uniform (u,v) lattice.
   -o, --output FILE     write the mesh: .vtp, .stl, .ply or .obj (by extension)
   --screenshot FILE     render the mesh to a PNG (needs an X display: use xvfb-run -a)
   --stats               print triangle and point counts, time and triangles per second
+  --compare-vtk         also time vtkParametricFunctionSource (untrimmed, same surface and
+                        resolution) and print both rates, for side-by-side benchmarks
   -h, --help            this text
 
 Errors go to stderr and give a non-zero exit status.
@@ -73,7 +76,8 @@ std::string Extension(const std::string& path)
     return "";
   }
   std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(
+    ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -121,7 +125,7 @@ bool FileExists(const std::string& path)
   return f.good();
 }
 
-template <typename WriterT>
+template<typename WriterT>
 int WriteWith(WriterT* writer, vtkPolyData* mesh, const std::string& path, ErrorCollector& errors)
 {
   errors.Watch(writer);
@@ -224,12 +228,14 @@ int main(int argc, char* argv[])
   int threads = 0;
   bool single = false;
   bool stats = false;
+  bool compareVtk = false;
 
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
-    auto missing = [&](std::size_t count) {
+    auto missing = [&](std::size_t count)
+    {
       if (i + count >= args.size())
       {
         return Fail(a + " needs " + std::to_string(count) + " value(s); see --help");
@@ -267,7 +273,8 @@ int main(int argc, char* argv[])
       {
         if (!ParseDouble(args[i + 1 + static_cast<std::size_t>(k)].c_str(), domain[k]))
         {
-          return Fail("--domain needs 4 numbers, got '" + args[i + 1 + static_cast<std::size_t>(k)] + "'");
+          return Fail(
+            "--domain needs 4 numbers, got '" + args[i + 1 + static_cast<std::size_t>(k)] + "'");
         }
       }
       i += 4;
@@ -281,7 +288,8 @@ int main(int argc, char* argv[])
       {
         if (!ParseInt(args[i + 1 + static_cast<std::size_t>(k)].c_str(), resolution[k]))
         {
-          return Fail("--resolution needs 2 integers, got '" + args[i + 1 + static_cast<std::size_t>(k)] + "'");
+          return Fail("--resolution needs 2 integers, got '" +
+            args[i + 1 + static_cast<std::size_t>(k)] + "'");
         }
       }
       i += 2;
@@ -315,6 +323,10 @@ int main(int argc, char* argv[])
     {
       stats = true;
     }
+    else if (a == "--compare-vtk")
+    {
+      compareVtk = true;
+    }
     else
     {
       return Fail("unknown option '" + a + "'; see --help");
@@ -325,15 +337,17 @@ int main(int argc, char* argv[])
     const std::string ext = Extension(outputPath);
     if (ext != "vtp" && ext != "stl" && ext != "ply" && ext != "obj")
     {
-      return Fail("cannot write '" + outputPath + "': the extension must be .vtp, .stl, .ply or .obj");
+      return Fail(
+        "cannot write '" + outputPath + "': the extension must be .vtp, .stl, .ply or .obj");
     }
   }
 
-  vtkSmartPointer<vtkParametricFunction> surface =
-    vtkSmartPointer<vtkParametricFunction>::Take(vtkParametricFunctionCatalog::CreateFunction(surfaceName.c_str()));
+  vtkSmartPointer<vtkParametricFunction> surface = vtkSmartPointer<vtkParametricFunction>::Take(
+    vtkParametricFunctionCatalog::CreateFunction(surfaceName.c_str()));
   if (!surface)
   {
-    return Fail("unknown surface '" + surfaceName + "'; known: " + vtkParametricFunctionCatalog::GetNames());
+    return Fail(
+      "unknown surface '" + surfaceName + "'; known: " + vtkParametricFunctionCatalog::GetNames());
   }
 
   ErrorCollector errors;
@@ -342,7 +356,8 @@ int main(int argc, char* argv[])
   triangulator->SetParametricFunction(surface);
   triangulator->SetResolution(resolution);
   triangulator->SetNumberOfThreads(threads);
-  triangulator->SetOutputPointsPrecision(single ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
+  triangulator->SetOutputPointsPrecision(
+    single ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
   if (haveDomain)
   {
     triangulator->UseFunctionDomainOff();
@@ -411,6 +426,28 @@ int main(int argc, char* argv[])
               << "points             " << mesh->GetNumberOfPoints() << "\n"
               << "time (s)           " << seconds << "\n"
               << "triangles/s        " << (seconds > 0 ? triangles / seconds : 0.0) << "\n";
+  }
+  if (compareVtk)
+  {
+    // Same surface, same number of cells; normals on, points in the same precision.
+    vtkNew<vtkParametricFunctionSource> reference;
+    reference->SetParametricFunction(surface);
+    reference->SetUResolution(resolution[0]);
+    reference->SetVResolution(resolution[1]);
+    reference->SetOutputPointsPrecision(
+      single ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
+    const auto refStart = std::chrono::steady_clock::now();
+    reference->Update();
+    const double refSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - refStart).count();
+    const double refTriangles = static_cast<double>(reference->GetOutput()->GetNumberOfCells());
+    const double ours = static_cast<double>(mesh->GetNumberOfCells()) / seconds;
+    const double theirs = refTriangles / refSeconds;
+    std::cout << "vtkParametricFunctionSource triangles   "
+              << reference->GetOutput()->GetNumberOfCells() << "\n"
+              << "vtkParametricFunctionSource time (s)    " << refSeconds << "\n"
+              << "vtkParametricFunctionSource triangles/s " << theirs << "\n"
+              << "speed ratio (ours / VTK)                " << ours / theirs << "\n";
   }
   if (!outputPath.empty())
   {

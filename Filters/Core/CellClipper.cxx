@@ -66,12 +66,14 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
   };
   std::vector<PendingChain> pending;
 
-  auto newPoint = [&traced, base](const Vec2& p) {
+  auto newPoint = [&traced, base](const Vec2& p)
+  {
     traced.ExtraPoints.push_back(p);
     return base + static_cast<std::int64_t>(traced.ExtraPoints.size()) - 1;
   };
   // The id of the lattice node at p, or -1; (c, r) is a cell whose closure holds p.
-  auto nodeAt = [&grid](const Vec2& p, int c, int r) -> std::int64_t {
+  auto nodeAt = [&grid](const Vec2& p, int c, int r) -> std::int64_t
+  {
     for (int ni = c; ni <= c + 1; ++ni)
     {
       for (int nj = r; nj <= r + 1; ++nj)
@@ -122,17 +124,20 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
       // Order along the segment. A vertical and a horizontal crossing at the same place
       // (the segment passes through a node) are ordered as if every line were shifted
       // towards -u/-v, the u-shift dominating: the vertical line comes first iff du > 0.
-      std::sort(crossings.begin(), crossings.end(), [du](const Crossing& x, const Crossing& y) {
-        if (x.T != y.T)
+      std::sort(crossings.begin(),
+        crossings.end(),
+        [du](const Crossing& x, const Crossing& y)
         {
-          return x.T < y.T;
-        }
-        if (x.Vertical != y.Vertical)
-        {
-          return x.Vertical == (du > 0.0);
-        }
-        return false;
-      });
+          if (x.T != y.T)
+          {
+            return x.T < y.T;
+          }
+          if (x.Vertical != y.Vertical)
+          {
+            return x.Vertical == (du > 0.0);
+          }
+          return false;
+        });
       for (const Crossing& x : crossings)
       {
         Vec2 p;
@@ -165,7 +170,8 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
         }
         else
         {
-          const std::int64_t node = nodeAt(p, std::min(c, grid.NU() - 1), std::min(r, grid.NV() - 1));
+          const std::int64_t node =
+            nodeAt(p, std::min(c, grid.NU() - 1), std::min(r, grid.NV() - 1));
           id = node >= 0 ? node : newPoint(p);
         }
         trace.push_back({ id, grid.CellIndex(c, r), line });
@@ -208,7 +214,8 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
   {
     order[k] = k;
   }
-  std::stable_sort(order.begin(), order.end(),
+  std::stable_sort(order.begin(),
+    order.end(),
     [&pending](std::size_t x, std::size_t y) { return pending[x].Cell < pending[y].Cell; });
   traced.Chains.reserve(pending.size());
   for (std::size_t k : order)
@@ -244,8 +251,12 @@ Vec2 CellClipper::Point(std::int64_t id) const
   return this->Grid.Node(static_cast<int>(id % stride), static_cast<int>(id / stride));
 }
 
-CellClipper::BoundaryEvent CellClipper::MakeEvent(
-  int i, int j, std::int64_t id, std::int32_t line, bool entry, std::size_t chain) const
+CellClipper::BoundaryEvent CellClipper::MakeEvent(int i,
+  int j,
+  std::int64_t id,
+  std::int32_t line,
+  bool entry,
+  std::size_t chain) const
 {
   const Vec2 p = this->Point(id);
   const int index = line / 2;
@@ -263,31 +274,44 @@ CellClipper::BoundaryEvent CellClipper::MakeEvent(
   return e;
 }
 
-void CellClipper::Clip(
-  int i, int j, std::size_t first, std::size_t last, bool cellInside, CellPolygons& polygons)
+void CellClipper::Clip(int i,
+  int j,
+  std::size_t first,
+  std::size_t last,
+  bool cellInside,
+  CellPolygons& polygons)
 {
   polygons.Clear();
   const std::vector<Chain>& chains = this->Traced.Chains;
   const std::vector<std::int64_t>& ids = this->Traced.ChainPoints;
-  const std::int64_t corner[4] = { this->Grid.NodeIndex(i, j), this->Grid.NodeIndex(i + 1, j),
-    this->Grid.NodeIndex(i + 1, j + 1), this->Grid.NodeIndex(i, j + 1) };
+  const std::int64_t corner[4] = { this->Grid.NodeIndex(i, j),
+    this->Grid.NodeIndex(i + 1, j),
+    this->Grid.NodeIndex(i + 1, j + 1),
+    this->Grid.NodeIndex(i, j + 1) };
 
   // Boundary events of the open chains, sorted counter-clockwise from the lower-left corner.
   this->Events.clear();
-  std::vector<std::vector<std::int64_t>> closedCcw;
-  std::vector<std::vector<std::int64_t>> closedCw;
+  std::vector<Ring> closedCcw;
+  std::vector<Ring> closedCw;
+  auto ringOf = [this, &ids](std::size_t begin, std::size_t end, Ring& ring)
+  {
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      ring.push_back({ ids[k], this->Point(ids[k]) });
+    }
+  };
   for (std::size_t c = first; c < last; ++c)
   {
     const Chain& chain = chains[c];
     if (chain.Closed)
     {
-      std::vector<std::int64_t> ring(ids.begin() + static_cast<std::ptrdiff_t>(chain.Begin),
-        ids.begin() + static_cast<std::ptrdiff_t>(chain.End));
+      Ring ring;
+      ringOf(chain.Begin, chain.End, ring);
       std::vector<Vec2> coords;
       coords.reserve(ring.size());
-      for (std::int64_t id : ring)
+      for (const RingVertex& v : ring)
       {
-        coords.push_back(this->Point(id));
+        coords.push_back(v.P);
       }
       (SignedArea(coords) > 0.0 ? closedCcw : closedCw).push_back(std::move(ring));
       continue;
@@ -300,15 +324,18 @@ void CellClipper::Clip(
   {
     if (cellInside)
     {
-      polygons.Outers.push_back({ corner[0], corner[1], corner[2], corner[3] });
+      polygons.Outers.push_back({ { corner[0], this->Point(corner[0]) },
+        { corner[1], this->Point(corner[1]) },
+        { corner[2], this->Point(corner[2]) },
+        { corner[3], this->Point(corner[3]) } });
     }
   }
   else
   {
-    std::sort(this->Events.begin(), this->Events.end(),
-      [](const BoundaryEvent& a, const BoundaryEvent& b) {
-        return a.Side != b.Side ? a.Side < b.Side : a.Key < b.Key;
-      });
+    std::sort(this->Events.begin(),
+      this->Events.end(),
+      [](const BoundaryEvent& a, const BoundaryEvent& b)
+      { return a.Side != b.Side ? a.Side < b.Side : a.Key < b.Key; });
     // Walk: after a chain's exit, follow the cell boundary counter-clockwise (the region is
     // on the left, so that stretch is inside) to the next entry, taking the corners passed.
     const std::size_t ne = this->Events.size();
@@ -327,15 +354,14 @@ void CellClipper::Clip(
       {
         continue;
       }
-      std::vector<std::int64_t> ring;
+      Ring ring;
       std::size_t cur = c;
       // Bounded by the number of chains: inconsistent input cannot make this loop forever.
       for (std::size_t guard = 0; guard <= last - first; ++guard)
       {
         this->Used[cur - first] = 1;
         const Chain& chain = chains[cur];
-        ring.insert(ring.end(), ids.begin() + static_cast<std::ptrdiff_t>(chain.Begin),
-          ids.begin() + static_cast<std::ptrdiff_t>(chain.End));
+        ringOf(chain.Begin, chain.End, ring);
         const std::size_t ex = exitPos[cur - first];
         std::size_t en = (ex + 1) % ne;
         while (!this->Events[en].Entry && en != ex)
@@ -352,7 +378,8 @@ void CellClipper::Clip(
         }
         for (int s = 1; s <= passed; ++s)
         {
-          ring.push_back(corner[(out.Side + s) % 4]);
+          const std::int64_t node = corner[(out.Side + s) % 4];
+          ring.push_back({ node, this->Point(node) });
         }
         cur = in.ChainIndex;
         if (this->Used[cur - first])
@@ -378,16 +405,16 @@ void CellClipper::Clip(
   std::vector<double> outerArea(polygons.Outers.size());
   for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
   {
-    for (std::int64_t id : polygons.Outers[o])
+    for (const RingVertex& v : polygons.Outers[o])
     {
-      outerCoords[o].push_back(this->Point(id));
+      outerCoords[o].push_back(v.P);
     }
     outerArea[o] = SignedArea(outerCoords[o]);
   }
   for (auto& hole : closedCw)
   {
     // Any hole vertex is strictly inside its outer boundary for non-touching loops.
-    const Vec2 probe = this->Point(hole.front());
+    const Vec2 probe = hole.front().P;
     std::size_t best = polygons.Outers.size();
     for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
     {

@@ -50,8 +50,8 @@ void TraceLoops(const Lattice& lattice, Span<const Loop> loops, TracedLoops& tra
 /// holes that lie inside it.
 struct CellPolygons
 {
-  std::vector<std::vector<std::int64_t>> Outers;
-  std::vector<std::vector<std::vector<std::int64_t>>> Holes; // Holes[k] belong to Outers[k]
+  std::vector<Ring> Outers;
+  std::vector<std::vector<Ring>> Holes; // Holes[k] belong to Outers[k]
   void Clear()
   {
     this->Outers.clear();
@@ -67,7 +67,11 @@ public:
   /// Builds the polygons of cell (i, j) from its chains [first, last) in traced.Chains.
   /// `cellInside` is the even-odd status of the cell's corners when no chain crosses its
   /// boundary.
-  void Clip(int i, int j, std::size_t first, std::size_t last, bool cellInside,
+  void Clip(int i,
+    int j,
+    std::size_t first,
+    std::size_t last,
+    bool cellInside,
     CellPolygons& polygons);
 
   /// Coordinates of a point id.
@@ -76,13 +80,17 @@ public:
 private:
   struct BoundaryEvent
   {
-    int Side; // 0 bottom, 1 right, 2 top, 3 left: counter-clockwise from the lower left
+    int Side;   // 0 bottom, 1 right, 2 top, 3 left: counter-clockwise from the lower left
     double Key; // increases counter-clockwise along the side
     bool Entry; // chain starts here (else the chain ends here)
     std::size_t ChainIndex;
   };
-  BoundaryEvent MakeEvent(
-    int i, int j, std::int64_t id, std::int32_t line, bool entry, std::size_t chain) const;
+  BoundaryEvent MakeEvent(int i,
+    int j,
+    std::int64_t id,
+    std::int32_t line,
+    bool entry,
+    std::size_t chain) const;
 
   const Lattice& Grid;
   const TracedLoops& Traced;

@@ -26,8 +26,16 @@ inline bool operator!=(const Vec2& a, const Vec2& b)
   return !(a == b);
 }
 
+/// A polygon vertex: the mesh point id and its coordinates.
+struct RingVertex
+{
+  std::int64_t Id;
+  Vec2 P;
+};
+using Ring = std::vector<RingVertex>;
+
 /// Non-owning view of contiguous elements (std::span is C++20).
-template <typename T>
+template<typename T>
 class Span
 {
 public:
@@ -37,13 +45,13 @@ public:
     , Size(size)
   {
   }
-  template <typename U>
+  template<typename U>
   Span(const std::vector<U>& v)
     : Data(v.data())
     , Size(v.size())
   {
   }
-  template <typename U>
+  template<typename U>
   Span(std::vector<U>& v)
     : Data(v.data())
     , Size(v.size())

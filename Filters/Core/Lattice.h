@@ -44,10 +44,7 @@ public:
   int Column(double u) const { return Locate(this->Us, u); }
   int Row(double v) const { return Locate(this->Vs, v); }
 
-  std::int64_t CellIndex(int i, int j) const
-  {
-    return static_cast<std::int64_t>(j) * this->Nu + i;
-  }
+  std::int64_t CellIndex(int i, int j) const { return static_cast<std::int64_t>(j) * this->Nu + i; }
   std::int64_t NodeIndex(int i, int j) const
   {
     return static_cast<std::int64_t>(j) * (this->Nu + 1) + i;
@@ -61,8 +58,7 @@ public:
 
   bool Contains(const Vec2& p) const
   {
-    return p.u >= this->Dom.u0 && p.u <= this->Dom.u1 && p.v >= this->Dom.v0 &&
-      p.v <= this->Dom.v1;
+    return p.u >= this->Dom.u0 && p.u <= this->Dom.u1 && p.v >= this->Dom.v0 && p.v <= this->Dom.v1;
   }
 
 private:

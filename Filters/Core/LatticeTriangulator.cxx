@@ -54,9 +54,8 @@ bool ValidOptions(const TriangulationOptions& options, Diagnostics& diagnostics)
   if (need > limit)
   {
     std::ostringstream msg;
-    msg << "resolution " << options.NU << " x " << options.NV << " needs about "
-        << (need >> 20) << " MiB, more than the " << (limit >> 20)
-        << " MiB available; lower the resolution";
+    msg << "resolution " << options.NU << " x " << options.NV << " needs about " << (need >> 20)
+        << " MiB, more than the " << (limit >> 20) << " MiB available; lower the resolution";
     diagnostics.Errors.push_back(msg.str());
     return false;
   }
@@ -100,8 +99,28 @@ std::uint64_t EstimateMemoryBytes(int nu, int nv)
   return bytes > 1.8e19 ? std::uint64_t(-1) : static_cast<std::uint64_t>(bytes);
 }
 
-void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loops,
-  PlanarMesh& mesh, Diagnostics& diagnostics)
+bool FitsInt32(int nu, int nv, Span<const Loop> loops)
+{
+  const double limit = 2147483647.0;
+  double vertices = 0.0;
+  for (const Loop& loop : loops)
+  {
+    vertices += static_cast<double>(loop.Points.size());
+  }
+  // Each segment crosses at most nu + nv lattice lines.
+  const double points = (nu + 1.0) * (nv + 1.0) + vertices * (1.0 + nu + nv);
+  // Triangles: 2 per cell plus, per cut cell polygon, at most its vertex count.
+  const double triangles = 2.0 * nu * nv + 2.0 * points;
+  return points < limit && 3.0 * triangles < limit;
+}
+
+namespace
+{
+template<typename Index>
+void Triangulate(const TriangulationOptions& options,
+  Span<const Loop> loops,
+  BasicPlanarMesh<Index>& mesh,
+  Diagnostics& diagnostics)
 {
   mesh.Clear();
   if (!ValidOptions(options, diagnostics))
@@ -120,41 +139,75 @@ void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loo
     return;
   }
 
+  if (sizeof(Index) < sizeof(std::int64_t) && !FitsInt32(options.NU, options.NV, loops))
+  {
+    diagnostics.Errors.push_back("the mesh is too large for 32-bit point ids");
+    return;
+  }
   const Lattice grid(options.Domain, options.NU, options.NV);
   const int nu = grid.NU();
   const int nv = grid.NV();
-  const bool trimmed = !prepared.empty();
-  TracedLoops traced;
-  if (trimmed)
+  const std::size_t cells = static_cast<std::size_t>(grid.NumberOfCells());
+  const ProgressReporter progress(options.Progress, nv);
+  mesh.TriangleCells.reserve(2 * cells);
+
+  if (prepared.empty())
   {
-    TraceLoops(grid, prepared, traced);
+    // The whole domain: every node is used, in row-major order, and every cell is 2 triangles.
+    mesh.Points.resize(static_cast<std::size_t>(grid.NumberOfNodes()));
+    for (int j = 0; j <= nv; ++j)
+    {
+      Vec2* row = mesh.Points.data() + grid.NodeIndex(0, j);
+      for (int i = 0; i <= nu; ++i)
+      {
+        row[i] = grid.Node(i, j);
+      }
+    }
+    mesh.Triangles.resize(6 * cells);
+    mesh.TriangleCells.resize(2 * cells);
+    Index* t = mesh.Triangles.data();
+    Index* c = mesh.TriangleCells.data();
+    for (int j = 0; j < nv; ++j)
+    {
+      if (!progress.Row(j))
+      {
+        mesh.Clear();
+        diagnostics.Errors.push_back("aborted");
+        return;
+      }
+      for (int i = 0; i < nu; ++i)
+      {
+        const Index bl = static_cast<Index>(grid.NodeIndex(i, j));
+        const Index tl = static_cast<Index>(bl + nu + 1);
+        t[0] = bl;
+        t[1] = bl + 1;
+        t[2] = tl + 1;
+        t[3] = bl;
+        t[4] = tl + 1;
+        t[5] = tl;
+        t += 6;
+        c[0] = c[1] = static_cast<Index>(grid.CellIndex(i, j));
+        c += 2;
+      }
+    }
+    if (options.Progress)
+    {
+      options.Progress(1.0);
+    }
+    return;
   }
+
+  TracedLoops traced;
+  TraceLoops(grid, prepared, traced);
   CellClipper clipper(grid, traced);
   PolygonTriangulator triangulator;
   CellPolygons polygons;
   const std::int64_t base = grid.NumberOfNodes();
   const std::int64_t totalIds = base + static_cast<std::int64_t>(traced.ExtraPoints.size());
+  // Built with 64-bit ids (nodes and extra points are numbered sparsely), compacted below.
+  Buffer<std::int64_t> triangles;
+  triangles.reserve(6 * cells);
 
-  // Coordinates of every id; nodes are cheap to store and keep the triangulator simple.
-  std::vector<Vec2> coords(static_cast<std::size_t>(totalIds));
-  for (int j = 0; j <= nv; ++j)
-  {
-    for (int i = 0; i <= nu; ++i)
-    {
-      coords[static_cast<std::size_t>(grid.NodeIndex(i, j))] = grid.Node(i, j);
-    }
-  }
-  for (std::size_t k = 0; k < traced.ExtraPoints.size(); ++k)
-  {
-    coords[static_cast<std::size_t>(base) + k] = traced.ExtraPoints[k];
-  }
-
-  if (!trimmed)
-  {
-    mesh.Triangles.reserve(static_cast<std::size_t>(grid.NumberOfCells()) * 6);
-    mesh.TriangleCells.reserve(static_cast<std::size_t>(grid.NumberOfCells()) * 2);
-  }
-  const ProgressReporter progress(options.Progress, nv);
   std::size_t chain = 0;
   std::size_t hcross = 0;
   for (int j = 0; j < nv; ++j)
@@ -166,12 +219,12 @@ void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loo
       return;
     }
     // Even-odd status of node (i, j): parity of the crossings on line j in columns < i.
-    while (hcross < traced.HorizontalCrossings.size() &&
-      traced.HorizontalCrossings[hcross].first < j)
+    while (
+      hcross < traced.HorizontalCrossings.size() && traced.HorizontalCrossings[hcross].first < j)
     {
       ++hcross;
     }
-    bool inside = !trimmed;
+    bool inside = false;
     for (int i = 0; i < nu; ++i)
     {
       while (hcross < traced.HorizontalCrossings.size() &&
@@ -192,12 +245,11 @@ void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loo
         if (inside)
         {
           const std::int64_t bl = grid.NodeIndex(i, j);
-          const std::int64_t br = bl + 1;
           const std::int64_t tl = bl + nu + 1;
-          const std::int64_t tr = tl + 1;
-          mesh.Triangles.insert(mesh.Triangles.end(), { bl, br, tr, bl, tr, tl });
-          mesh.TriangleCells.push_back(cell);
-          mesh.TriangleCells.push_back(cell);
+          const std::int64_t quad[6] = { bl, bl + 1, tl + 1, bl, tl + 1, tl };
+          triangles.Append(quad, 6);
+          mesh.TriangleCells.push_back(static_cast<Index>(cell));
+          mesh.TriangleCells.push_back(static_cast<Index>(cell));
         }
         continue;
       }
@@ -206,8 +258,8 @@ void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loo
       for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
       {
         const std::size_t added =
-          triangulator.Triangulate(coords.data(), polygons.Outers[o], polygons.Holes[o], mesh.Triangles);
-        mesh.TriangleCells.insert(mesh.TriangleCells.end(), added, cell);
+          triangulator.Triangulate(polygons.Outers[o], polygons.Holes[o], triangles);
+        mesh.TriangleCells.Append(added, static_cast<Index>(cell));
       }
     }
   }
@@ -218,7 +270,7 @@ void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loo
 
   // Keep only the points that triangles use; renumber in id order (nodes row-major first).
   std::vector<std::int64_t> remap(static_cast<std::size_t>(totalIds), -1);
-  for (std::int64_t id : mesh.Triangles)
+  for (std::int64_t id : triangles)
   {
     remap[static_cast<std::size_t>(id)] = 0;
   }
@@ -230,24 +282,37 @@ void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loo
       r = next++;
     }
   }
-  if (next == totalIds)
-  {
-    mesh.Points = std::move(coords);
-    return;
-  }
   mesh.Points.resize(static_cast<std::size_t>(next));
   for (std::int64_t id = 0; id < totalIds; ++id)
   {
     const std::int64_t r = remap[static_cast<std::size_t>(id)];
     if (r >= 0)
     {
-      mesh.Points[static_cast<std::size_t>(r)] = coords[static_cast<std::size_t>(id)];
+      mesh.Points[static_cast<std::size_t>(r)] = clipper.Point(id);
     }
   }
-  for (std::int64_t& id : mesh.Triangles)
+  mesh.Triangles.resize(triangles.size());
+  for (std::size_t k = 0; k < triangles.size(); ++k)
   {
-    id = remap[static_cast<std::size_t>(id)];
+    mesh.Triangles[k] = static_cast<Index>(remap[static_cast<std::size_t>(triangles[k])]);
   }
+}
+}
+
+void TriangulateDomain(const TriangulationOptions& options,
+  Span<const Loop> loops,
+  PlanarMesh& mesh,
+  Diagnostics& diagnostics)
+{
+  Triangulate(options, loops, mesh, diagnostics);
+}
+
+void TriangulateDomain(const TriangulationOptions& options,
+  Span<const Loop> loops,
+  PlanarMesh32& mesh,
+  Diagnostics& diagnostics)
+{
+  Triangulate(options, loops, mesh, diagnostics);
 }
 
 } // namespace lattice

@@ -6,6 +6,7 @@
 #ifndef LatticeTriangulation_LatticeTriangulator_h
 #define LatticeTriangulation_LatticeTriangulator_h
 
+#include "Buffer.h"
 #include "Geometry.h"
 #include "Lattice.h"
 #include "TrimLoops.h"
@@ -30,12 +31,15 @@ struct TriangulationOptions
 };
 
 /// The triangulated domain, in (u,v). Points are the lattice nodes used (in row-major order),
-/// then loop vertices and crossings; triangles are counter-clockwise.
-struct PlanarMesh
+/// then loop vertices and crossings; triangles are counter-clockwise. Index is the integer
+/// type of point ids and cell indices: 32-bit halves the memory where it fits (see
+/// FitsInt32).
+template<typename Index>
+struct BasicPlanarMesh
 {
-  std::vector<Vec2> Points;
-  std::vector<std::int64_t> Triangles; // 3 point ids per triangle
-  std::vector<std::int64_t> TriangleCells; // lattice cell index (j * NU + i) per triangle
+  Buffer<Vec2> Points;
+  Buffer<Index> Triangles;     // 3 point ids per triangle
+  Buffer<Index> TriangleCells; // lattice cell index (j * NU + i) per triangle
   std::size_t NumberOfTriangles() const { return this->TriangleCells.size(); }
   void Clear()
   {
@@ -44,14 +48,26 @@ struct PlanarMesh
     this->TriangleCells.clear();
   }
 };
+using PlanarMesh = BasicPlanarMesh<std::int64_t>;
+using PlanarMesh32 = BasicPlanarMesh<std::int32_t>;
 
 /// Rough peak memory of a run, for refusing resolutions the machine cannot hold.
 std::uint64_t EstimateMemoryBytes(int nu, int nv);
 
 /// Triangulates the region of `loops` (even-odd rule; no loops = the whole domain) on an
 /// NU x NV lattice. On error, `mesh` is empty and `diagnostics` says why.
-void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loops,
-  PlanarMesh& mesh, Diagnostics& diagnostics);
+void TriangulateDomain(const TriangulationOptions& options,
+  Span<const Loop> loops,
+  PlanarMesh& mesh,
+  Diagnostics& diagnostics);
+void TriangulateDomain(const TriangulationOptions& options,
+  Span<const Loop> loops,
+  PlanarMesh32& mesh,
+  Diagnostics& diagnostics);
+
+/// Whether every point id, cell index and connectivity offset of the mesh of `loops` on an
+/// NU x NV lattice is sure to fit in 32 bits (a bound on the number of crossings is used).
+bool FitsInt32(int nu, int nv, Span<const Loop> loops);
 
 } // namespace lattice
 

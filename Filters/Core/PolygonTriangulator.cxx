@@ -15,14 +15,15 @@ bool InTriangle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p)
 }
 }
 
-int PolygonTriangulator::AppendRing(const Vec2* points, const std::vector<std::int64_t>& ids)
+int PolygonTriangulator::AppendRing(const Ring& ring)
 {
   // Links the ring as a circular list, skipping repeated consecutive points.
   int first = -1;
   int last = -1;
-  for (std::int64_t id : ids)
+  for (const RingVertex& vertex : ring)
   {
-    const Vec2 p = points[id];
+    const std::int64_t id = vertex.Id;
+    const Vec2 p = vertex.P;
     if (last >= 0 && this->Nodes[static_cast<std::size_t>(last)].P == p)
     {
       continue;
@@ -43,8 +44,8 @@ int PolygonTriangulator::AppendRing(const Vec2* points, const std::vector<std::i
   {
     return -1;
   }
-  if (last != first && this->Nodes[static_cast<std::size_t>(last)].P ==
-      this->Nodes[static_cast<std::size_t>(first)].P)
+  if (last != first &&
+    this->Nodes[static_cast<std::size_t>(last)].P == this->Nodes[static_cast<std::size_t>(first)].P)
   {
     const int beforeLast = this->Nodes[static_cast<std::size_t>(last)].Prev;
     this->Nodes.pop_back();
@@ -138,13 +139,14 @@ int PolygonTriangulator::FindBridge(int hole, int outerStart) const
       const Vec2 t0{ h.v < mp.v ? h.u : qx, h.v };
       const Vec2 t2{ h.v < mp.v ? qx : h.u, h.v };
       // Triangle (t0, mp, t2) in either orientation.
-      const bool inside = Orient(t0, mp, t2) >= 0.0 ? InTriangle(t0, mp, t2, pp)
-                                                    : InTriangle(t0, t2, mp, pp);
+      const bool inside =
+        Orient(t0, mp, t2) >= 0.0 ? InTriangle(t0, mp, t2, pp) : InTriangle(t0, t2, mp, pp);
       if (inside)
       {
         const double tanAngle = std::abs(h.v - pp.v) / (h.u - pp.u);
         const Vec2 cur = this->Nodes[static_cast<std::size_t>(m)].P;
-        if (this->LocallyInside(p, h) && (tanAngle < tanMin || (tanAngle == tanMin && pp.u > cur.u)))
+        if (this->LocallyInside(p, h) &&
+          (tanAngle < tanMin || (tanAngle == tanMin && pp.u > cur.u)))
         {
           m = p;
           tanMin = tanAngle;
@@ -194,12 +196,12 @@ bool PolygonTriangulator::IsEar(int ear) const
   return true;
 }
 
-std::size_t PolygonTriangulator::Triangulate(const Vec2* points,
-  const std::vector<std::int64_t>& outer, const std::vector<std::vector<std::int64_t>>& holes,
-  std::vector<std::int64_t>& triangles)
+std::size_t PolygonTriangulator::Triangulate(const Ring& outer,
+  const std::vector<Ring>& holes,
+  Buffer<std::int64_t>& triangles)
 {
   this->Nodes.clear();
-  int start = this->AppendRing(points, outer);
+  int start = this->AppendRing(outer);
   if (start < 0)
   {
     return 0;
@@ -211,7 +213,7 @@ std::size_t PolygonTriangulator::Triangulate(const Vec2* points,
     std::vector<int> holeStarts;
     for (const auto& hole : holes)
     {
-      int h = this->AppendRing(points, hole);
+      int h = this->AppendRing(hole);
       if (h < 0)
       {
         continue;
@@ -229,11 +231,14 @@ std::size_t PolygonTriangulator::Triangulate(const Vec2* points,
       }
       holeStarts.push_back(leftmost);
     }
-    std::sort(holeStarts.begin(), holeStarts.end(), [this](int a, int b) {
-      const Vec2& pa = this->Nodes[static_cast<std::size_t>(a)].P;
-      const Vec2& pb = this->Nodes[static_cast<std::size_t>(b)].P;
-      return pa.u < pb.u || (pa.u == pb.u && pa.v < pb.v);
-    });
+    std::sort(holeStarts.begin(),
+      holeStarts.end(),
+      [this](int a, int b)
+      {
+        const Vec2& pa = this->Nodes[static_cast<std::size_t>(a)].P;
+        const Vec2& pb = this->Nodes[static_cast<std::size_t>(b)].P;
+        return pa.u < pb.u || (pa.u == pb.u && pa.v < pb.v);
+      });
     for (int h : holeStarts)
     {
       start = this->BridgeHole(start, h);

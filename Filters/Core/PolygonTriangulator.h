@@ -1,9 +1,10 @@
 // Triangulation of the small polygons "cell ∩ region" produced by the cell clipper: a
-// counter-clockwise outer boundary with optional clockwise holes, vertices given as indices
-// into a shared point array so that the triangles reference the mesh's own point ids.
+// counter-clockwise outer boundary with optional clockwise holes; vertices carry the mesh's
+// point ids, which the triangles reference.
 #ifndef LatticeTriangulation_PolygonTriangulator_h
 #define LatticeTriangulation_PolygonTriangulator_h
 
+#include "Buffer.h"
 #include "Geometry.h"
 
 #include <cstdint>
@@ -19,8 +20,9 @@ public:
   /// `triangles`; returns the number appended. Holes are bridged to the outer boundary, then
   /// ears are clipped. Zero-area ears (collinear or repeated vertices) are dropped, so every
   /// triangle written has positive area.
-  std::size_t Triangulate(const Vec2* points, const std::vector<std::int64_t>& outer,
-    const std::vector<std::vector<std::int64_t>>& holes, std::vector<std::int64_t>& triangles);
+  std::size_t Triangulate(const Ring& outer,
+    const std::vector<Ring>& holes,
+    Buffer<std::int64_t>& triangles);
 
 private:
   struct Node
@@ -31,7 +33,7 @@ private:
     int Next;
   };
 
-  int AppendRing(const Vec2* points, const std::vector<std::int64_t>& ids);
+  int AppendRing(const Ring& ring);
   int BridgeHole(int outerStart, int hole);
   int FindBridge(int hole, int outerStart) const;
   int Split(int a, int b);

@@ -24,7 +24,12 @@ void PlaneSurface::Evaluate(double u, double v, double p[3], double du[3], doubl
 namespace
 {
 
-void Derivatives(const Surface& s, const Domain& d, double u, double v, double p[3], double du[3],
+void Derivatives(const Surface& s,
+  const Domain& d,
+  double u,
+  double v,
+  double p[3],
+  double du[3],
   double dv[3])
 {
   s.Evaluate(u, v, p, du, dv);
@@ -71,9 +76,13 @@ bool UnitNormal(const double du[3], const double dv[3], double n[3])
   return true;
 }
 
-template <typename Real>
-void AssembleRange(const Surface& surface, const PlanarMesh& mesh, const Domain& d,
-  const SurfacePointBuffers<Real>& out, std::size_t begin, std::size_t end)
+template<typename Real>
+void AssembleRange(const Surface& surface,
+  Span<const Vec2> points,
+  const Domain& d,
+  const SurfacePointBuffers<Real>& out,
+  std::size_t begin,
+  std::size_t end)
 {
   const double su = 1.0 / (d.u1 - d.u0);
   const double sv = 1.0 / (d.v1 - d.v0);
@@ -81,7 +90,7 @@ void AssembleRange(const Surface& surface, const PlanarMesh& mesh, const Domain&
   const double cv = 0.5 * (d.v0 + d.v1);
   for (std::size_t k = begin; k < end; ++k)
   {
-    const Vec2 uv = mesh.Points[k];
+    const Vec2 uv = points[k];
     double p[3], du[3], dv[3], n[3];
     Derivatives(surface, d, uv.u, uv.v, p, du, dv);
     if (out.Points)
@@ -126,12 +135,16 @@ void AssembleRange(const Surface& surface, const PlanarMesh& mesh, const Domain&
 
 }
 
-template <typename Real>
-void AssembleSurfacePoints(const Surface& surface, const PlanarMesh& mesh, const Domain& domain,
-  const SurfacePointBuffers<Real>& out, int threads)
+template<typename Real>
+void AssembleSurfacePoints(const Surface& surface,
+  Span<const Vec2> points,
+  const Domain& domain,
+  const SurfacePointBuffers<Real>& out,
+  int threads)
 {
-  const std::size_t n = mesh.Points.size();
-  unsigned count = threads > 0 ? static_cast<unsigned>(threads) : std::thread::hardware_concurrency();
+  const std::size_t n = points.size();
+  unsigned count =
+    threads > 0 ? static_cast<unsigned>(threads) : std::thread::hardware_concurrency();
   if (count == 0 || !surface.IsThreadSafe())
   {
     count = 1;
@@ -140,7 +153,7 @@ void AssembleSurfacePoints(const Surface& surface, const PlanarMesh& mesh, const
   count = static_cast<unsigned>(std::min<std::size_t>(count, n / minimumPerThread + 1));
   if (count <= 1)
   {
-    AssembleRange(surface, mesh, domain, out, 0, n);
+    AssembleRange(surface, points, domain, out, 0, n);
     return;
   }
   std::vector<std::thread> pool;
@@ -149,7 +162,7 @@ void AssembleSurfacePoints(const Surface& surface, const PlanarMesh& mesh, const
   {
     const std::size_t begin = std::min(n, t * chunk);
     const std::size_t end = std::min(n, begin + chunk);
-    pool.emplace_back([&, begin, end] { AssembleRange(surface, mesh, domain, out, begin, end); });
+    pool.emplace_back([&, begin, end] { AssembleRange(surface, points, domain, out, begin, end); });
   }
   for (std::thread& th : pool)
   {
@@ -157,9 +170,15 @@ void AssembleSurfacePoints(const Surface& surface, const PlanarMesh& mesh, const
   }
 }
 
-template void AssembleSurfacePoints<float>(
-  const Surface&, const PlanarMesh&, const Domain&, const SurfacePointBuffers<float>&, int);
-template void AssembleSurfacePoints<double>(
-  const Surface&, const PlanarMesh&, const Domain&, const SurfacePointBuffers<double>&, int);
+template void AssembleSurfacePoints<float>(const Surface&,
+  Span<const Vec2>,
+  const Domain&,
+  const SurfacePointBuffers<float>&,
+  int);
+template void AssembleSurfacePoints<double>(const Surface&,
+  Span<const Vec2>,
+  const Domain&,
+  const SurfacePointBuffers<double>&,
+  int);
 
 } // namespace lattice

@@ -29,27 +29,36 @@ public:
 };
 
 /// Where AssembleSurfacePoints writes; a null pointer skips that attribute.
-template <typename Real>
+template<typename Real>
 struct SurfacePointBuffers
 {
-  Real* Points = nullptr; // 3 per point
+  Real* Points = nullptr;   // 3 per point
   float* Normals = nullptr; // 3 per point, unit length
   float* TCoords = nullptr; // 2 per point, (u,v) normalised to [0,1] over the domain
-  double* UV = nullptr; // 2 per point, raw (u,v)
+  double* UV = nullptr;     // 2 per point, raw (u,v)
 };
 
-/// Maps every point of `mesh` through `surface`. Normals are S_u x S_v normalised; where that
+/// Maps every (u,v) point through `surface`. Normals are S_u x S_v normalised; where that
 /// vanishes (poles, cone apexes) the normal of a point nudged towards the domain centre is
 /// used. Runs on `threads` threads (0 = all hardware threads) when the surface allows it;
 /// the result does not depend on the thread count.
-template <typename Real>
-void AssembleSurfacePoints(const Surface& surface, const PlanarMesh& mesh, const Domain& domain,
-  const SurfacePointBuffers<Real>& out, int threads);
+template<typename Real>
+void AssembleSurfacePoints(const Surface& surface,
+  Span<const Vec2> points,
+  const Domain& domain,
+  const SurfacePointBuffers<Real>& out,
+  int threads);
 
-extern template void AssembleSurfacePoints<float>(
-  const Surface&, const PlanarMesh&, const Domain&, const SurfacePointBuffers<float>&, int);
-extern template void AssembleSurfacePoints<double>(
-  const Surface&, const PlanarMesh&, const Domain&, const SurfacePointBuffers<double>&, int);
+extern template void AssembleSurfacePoints<float>(const Surface&,
+  Span<const Vec2>,
+  const Domain&,
+  const SurfacePointBuffers<float>&,
+  int);
+extern template void AssembleSurfacePoints<double>(const Surface&,
+  Span<const Vec2>,
+  const Domain&,
+  const SurfacePointBuffers<double>&,
+  int);
 
 } // namespace lattice
 

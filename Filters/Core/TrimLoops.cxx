@@ -17,8 +17,10 @@ std::string LoopName(std::size_t index)
 
 // Number of loop edges (over all loops, except `skipLoop`'s edge `skipEdge`) crossed by the ray
 // from `p` towards +u, with the half-open rule on the edges' v-range.
-std::size_t RayCrossings(
-  const Vec2& p, Span<const Loop> loops, std::size_t skipLoop, std::size_t skipEdge)
+std::size_t RayCrossings(const Vec2& p,
+  Span<const Loop> loops,
+  std::size_t skipLoop,
+  std::size_t skipEdge)
 {
   std::size_t crossings = 0;
   for (std::size_t l = 0; l < loops.size(); ++l)
@@ -48,7 +50,9 @@ std::size_t RayCrossings(
 
 }
 
-void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop>& prepared,
+void PrepareLoops(Span<const Loop> input,
+  const Domain& domain,
+  std::vector<Loop>& prepared,
   Diagnostics& diagnostics)
 {
   prepared.clear();
@@ -88,8 +92,7 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
     if (cleaned.Points.size() < 3)
     {
       std::ostringstream msg;
-      msg << LoopName(l) << " has fewer than 3 distinct points (" << cleaned.Points.size()
-          << ")";
+      msg << LoopName(l) << " has fewer than 3 distinct points (" << cleaned.Points.size() << ")";
       diagnostics.Errors.push_back(msg.str());
       continue;
     }

@@ -107,8 +107,12 @@ struct Report
 /// their LatticeCell, centroid in the region; the boundary edges lie on the loops and their
 /// total length equals the loops' perimeter; every loop vertex is a mesh vertex; edges are
 /// manifold and consistently oriented; uncut cells give 2 triangles (inside) or 0 (outside).
-inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& d, int nu,
-  int nv, const std::vector<lattice::Loop>& loops, double expectedArea)
+inline Report CheckMesh(const lattice::PlanarMesh& mesh,
+  const lattice::Domain& d,
+  int nu,
+  int nv,
+  const std::vector<lattice::Loop>& loops,
+  double expectedArea)
 {
   Report r;
   const double du = (d.u1 - d.u0) / nu, dv = (d.v1 - d.v0) / nv;
@@ -199,15 +203,17 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
     double best = 1e300;
     if (loops.empty())
     {
-      best = std::min({ std::abs(mid.u - d.u0), std::abs(mid.u - d.u1), std::abs(mid.v - d.v0),
+      best = std::min({ std::abs(mid.u - d.u0),
+        std::abs(mid.u - d.u1),
+        std::abs(mid.v - d.v0),
         std::abs(mid.v - d.v1) });
     }
     for (const auto& loop : loops)
     {
       for (std::size_t i = 0; i < loop.Points.size(); ++i)
       {
-        best = std::min(best,
-          DistanceToSegment(mid, loop.Points[i], loop.Points[(i + 1) % loop.Points.size()]));
+        best = std::min(
+          best, DistanceToSegment(mid, loop.Points[i], loop.Points[(i + 1) % loop.Points.size()]));
       }
     }
     if (best > 1e-9 * scale)
@@ -267,13 +273,18 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
       {
         for (std::size_t k = 0; k < loop.Points.size() && !cut; ++k)
         {
-          cut = SegmentTouchesRect(loop.Points[k], loop.Points[(k + 1) % loop.Points.size()],
-            x0 - tol, x1 + tol, y0 - tol, y1 + tol);
+          cut = SegmentTouchesRect(loop.Points[k],
+            loop.Points[(k + 1) % loop.Points.size()],
+            x0 - tol,
+            x1 + tol,
+            y0 - tol,
+            y1 + tol);
         }
       }
       if (cut)
         continue;
-      const bool inside = loops.empty() || EvenOddInside({ 0.5 * (x0 + x1), 0.5 * (y0 + y1) }, loops);
+      const bool inside =
+        loops.empty() || EvenOddInside({ 0.5 * (x0 + x1), 0.5 * (y0 + y1) }, loops);
       const int expected = inside ? 2 : 0;
       const int got = perCell[static_cast<std::size_t>(j) * nu + i];
       if (got != expected)

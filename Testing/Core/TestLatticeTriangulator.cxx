@@ -70,13 +70,16 @@ TriangulationRun Triangulate(const Domain& d, int nu, int nv, const std::vector<
   return run;
 }
 
-void ExpectValid(const Domain& d, int nu, int nv, const std::vector<Loop>& loops,
-  double expectedArea, const std::string& what)
+void ExpectValid(const Domain& d,
+  int nu,
+  int nv,
+  const std::vector<Loop>& loops,
+  double expectedArea,
+  const std::string& what)
 {
   const TriangulationRun run = Triangulate(d, nu, nv, loops);
   ASSERT_TRUE(run.Diagnostics.Ok()) << what << ": " << run.Diagnostics.Errors.front();
-  const meshchecks::Report report =
-    meshchecks::CheckMesh(run.Mesh, d, nu, nv, loops, expectedArea);
+  const meshchecks::Report report = meshchecks::CheckMesh(run.Mesh, d, nu, nv, loops, expectedArea);
   EXPECT_TRUE(report.Failures.empty()) << what << " at " << nu << "x" << nv << ":\n"
                                        << report.Text();
 }
@@ -114,8 +117,10 @@ TEST(LatticeTriangulator, UntrimmedDomainIsTwoTrianglesPerCell)
 TEST(LatticeTriangulator, DiskWithHolesAtManyResolutions)
 {
   const Domain d{ 0.0, 1.0, 0.0, 1.0 };
-  const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.41, 97, 0.1), Circle(0.35, 0.55, 0.1, 31),
-    Reversed(Circle(0.65, 0.4, 0.12, 40)), Circle(0.6, 0.7, 0.004, 9) };
+  const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.41, 97, 0.1),
+    Circle(0.35, 0.55, 0.1, 31),
+    Reversed(Circle(0.65, 0.4, 0.12, 40)),
+    Circle(0.6, 0.7, 0.004, 9) };
   const double area = NestedArea(loops);
   for (int n : { 1, 2, 3, 5, 8, 17, 64, 301 })
   {
@@ -140,8 +145,9 @@ TEST(LatticeTriangulator, HoleInsideOneCell)
 TEST(LatticeTriangulator, IslandInsideHoleInsideOneCell)
 {
   const Domain d{ 0.0, 1.0, 0.0, 1.0 };
-  const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.45, 64), Circle(0.54, 0.46, 0.03, 12),
-    Circle(0.541, 0.459, 0.01, 7) };
+  const std::vector<Loop> loops = {
+    Circle(0.5, 0.5, 0.45, 64), Circle(0.54, 0.46, 0.03, 12), Circle(0.541, 0.459, 0.01, 7)
+  };
   ExpectValid(d, 10, 10, loops, NestedArea(loops), "island in a hole in one cell");
 }
 
@@ -192,16 +198,20 @@ TEST(LatticeTriangulator, RandomPolygonsWithHoles)
     const Domain d{ -1.0 + unit(rng), 1.0 + unit(rng), -2.0 + unit(rng), 0.5 + unit(rng) };
     const double cu = 0.5 * (d.u0 + d.u1), cv = 0.5 * (d.v0 + d.v1);
     const double size = 0.5 * std::min(d.u1 - d.u0, d.v1 - d.v0);
-    std::vector<Loop> loops = { RandomStar(rng, cu, cv, 0.6 * size, 0.98 * size,
-      12 + static_cast<int>(unit(rng) * 60)) };
+    std::vector<Loop> loops = { RandomStar(
+      rng, cu, cv, 0.6 * size, 0.98 * size, 12 + static_cast<int>(unit(rng) * 60)) };
     // Holes: small stars in disjoint slots around the centre, all inside the outer star
     // (with at least 12 outer vertices its edges stay farther than 0.53 size from the centre).
     const int holes = static_cast<int>(unit(rng) * 4);
     for (int h = 0; h < holes; ++h)
     {
       const double a = 2.0 * Pi * h / 4.0;
-      loops.push_back(RandomStar(rng, cu + 0.3 * size * std::cos(a), cv + 0.3 * size * std::sin(a),
-        0.02 * size, 0.2 * size, 3 + static_cast<int>(unit(rng) * 20)));
+      loops.push_back(RandomStar(rng,
+        cu + 0.3 * size * std::cos(a),
+        cv + 0.3 * size * std::sin(a),
+        0.02 * size,
+        0.2 * size,
+        3 + static_cast<int>(unit(rng) * 20)));
     }
     const int nu = resolution(rng), nv = resolution(rng);
     ExpectValid(d, nu, nv, loops, NestedArea(loops), "random case " + std::to_string(c));
@@ -237,14 +247,29 @@ TEST(LatticeTriangulator, BadInputIsRefusedWithAMessage)
   };
   const Loop good = Circle(0.5, 0.5, 0.3, 8);
   const std::vector<Case> cases = {
-    { { good, Loop{ { { 0.1, 0.1 }, { nan, 0.2 }, { 0.3, 0.1 } } } }, 8, 8, d, "trim loop 1 has a NaN" },
-    { { Loop{ { { 0.1, 0.1 }, { 0.1, 0.1 }, { 0.3, 0.3 }, { 0.1, 0.1 } } } }, 8, 8, d,
+    { { good, Loop{ { { 0.1, 0.1 }, { nan, 0.2 }, { 0.3, 0.1 } } } },
+      8,
+      8,
+      d,
+      "trim loop 1 has a NaN" },
+    { { Loop{ { { 0.1, 0.1 }, { 0.1, 0.1 }, { 0.3, 0.3 }, { 0.1, 0.1 } } } },
+      8,
+      8,
+      d,
       "trim loop 0 has fewer than 3 distinct points" },
-    { { Loop{ { { 0.1, 0.1 }, { 1.5, 0.1 }, { 0.3, 0.3 } } } }, 8, 8, d, "trim loop 0 leaves the domain" },
+    { { Loop{ { { 0.1, 0.1 }, { 1.5, 0.1 }, { 0.3, 0.3 } } } },
+      8,
+      8,
+      d,
+      "trim loop 0 leaves the domain" },
     { { good }, 0, 8, d, "resolution must be at least 1 x 1" },
     { { good }, 8, -3, d, "resolution must be at least 1 x 1" },
     { { good }, 8, 8, Domain{ 1, 0, 0, 1 }, "domain must be finite" },
-    { { good }, 8, 8, Domain{ 0, std::numeric_limits<double>::infinity(), 0, 1 }, "domain must be finite" },
+    { { good },
+      8,
+      8,
+      Domain{ 0, std::numeric_limits<double>::infinity(), 0, 1 },
+      "domain must be finite" },
     { {}, 2000000000, 2000000000, d, "needs about" },
   };
   for (const Case& c : cases)
@@ -275,7 +300,8 @@ TEST(LatticeTriangulator, ProgressIsReportedAndCanAbort)
   int calls = 0;
   double last = -1.0;
   bool monotone = true;
-  options.Progress = [&](double f) {
+  options.Progress = [&](double f)
+  {
     monotone = monotone && f >= last;
     last = f;
     ++calls;
@@ -293,4 +319,29 @@ TEST(LatticeTriangulator, ProgressIsReportedAndCanAbort)
   lattice::TriangulateDomain(options, {}, mesh, diagnostics);
   EXPECT_FALSE(diagnostics.Ok());
   EXPECT_EQ(mesh.NumberOfTriangles(), 0u);
+}
+
+TEST(LatticeTriangulator, ThirtyTwoBitIdsGiveTheSameMesh)
+{
+  const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.41, 97, 0.1), Circle(0.35, 0.55, 0.1, 31) };
+  for (const auto& l : { loops, std::vector<Loop>{} })
+  {
+    lattice::TriangulationOptions options;
+    options.NU = 29;
+    options.NV = 31;
+    lattice::PlanarMesh wide;
+    lattice::PlanarMesh32 narrow;
+    lattice::Diagnostics d64, d32;
+    lattice::TriangulateDomain(options, l, wide, d64);
+    lattice::TriangulateDomain(options, l, narrow, d32);
+    ASSERT_TRUE(d64.Ok() && d32.Ok());
+    EXPECT_TRUE(lattice::FitsInt32(29, 31, l));
+    EXPECT_TRUE(wide.Points == narrow.Points);
+    ASSERT_EQ(wide.Triangles.size(), narrow.Triangles.size());
+    for (std::size_t k = 0; k < wide.Triangles.size(); ++k)
+      ASSERT_EQ(wide.Triangles[k], narrow.Triangles[k]);
+    for (std::size_t k = 0; k < wide.TriangleCells.size(); ++k)
+      ASSERT_EQ(wide.TriangleCells[k], narrow.TriangleCells[k]);
+  }
+  EXPECT_FALSE(lattice::FitsInt32(60000, 60000, {}));
 }

@@ -1,6 +1,6 @@
 // Polygon triangulation of cell polygons: area kept, triangles counter-clockwise.
-#include "PolygonTriangulator.h"
 #include "MeshChecks.h"
+#include "PolygonTriangulator.h"
 
 #include <gtest/gtest.h>
 
@@ -18,13 +18,24 @@ struct Result
   double MinArea = 1e300;
 };
 
-Result TriangulatePolygon(const std::vector<Vec2>& pts, const std::vector<std::int64_t>& outer,
+Result TriangulatePolygon(const std::vector<Vec2>& pts,
+  const std::vector<std::int64_t>& outer,
   const std::vector<std::vector<std::int64_t>>& holes = {})
 {
+  auto ring = [&pts](const std::vector<std::int64_t>& ids)
+  {
+    lattice::Ring r;
+    for (std::int64_t id : ids)
+      r.push_back({ id, pts[static_cast<std::size_t>(id)] });
+    return r;
+  };
+  std::vector<lattice::Ring> holeRings;
+  for (const auto& h : holes)
+    holeRings.push_back(ring(h));
   lattice::PolygonTriangulator tri;
-  std::vector<std::int64_t> out;
+  lattice::Buffer<std::int64_t> out;
   Result r;
-  r.Count = tri.Triangulate(pts.data(), outer, holes, out);
+  r.Count = tri.Triangulate(ring(outer), holeRings, out);
   EXPECT_EQ(out.size(), 3 * r.Count);
   for (std::size_t t = 0; t < r.Count; ++t)
   {
@@ -57,8 +68,20 @@ TEST(PolygonTriangulator, ConvexPolygon)
 
 TEST(PolygonTriangulator, ConcaveCombWithCollinearPoints)
 {
-  const std::vector<Vec2> pts = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 3, 0 }, { 3, 2 }, { 2.5, 2 },
-    { 2.5, 0.5 }, { 2, 0.5 }, { 2, 2 }, { 1, 2 }, { 1, 0.5 }, { 0.5, 0.5 }, { 0.5, 2 }, { 0, 2 },
+  const std::vector<Vec2> pts = { { 0, 0 },
+    { 1, 0 },
+    { 2, 0 },
+    { 3, 0 },
+    { 3, 2 },
+    { 2.5, 2 },
+    { 2.5, 0.5 },
+    { 2, 0.5 },
+    { 2, 2 },
+    { 1, 2 },
+    { 1, 0.5 },
+    { 0.5, 0.5 },
+    { 0.5, 2 },
+    { 0, 2 },
     { 0, 1 } };
   const Result r = TriangulatePolygon(pts, Range(0, static_cast<std::int64_t>(pts.size())));
   EXPECT_NEAR(r.Area, meshchecks::Shoelace(pts), 1e-13);

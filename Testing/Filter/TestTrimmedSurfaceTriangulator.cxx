@@ -71,11 +71,13 @@ struct ErrorCounter
   {
     vtkNew<vtkCallbackCommand> cb;
     cb->SetClientData(this);
-    cb->SetCallback([](vtkObject*, unsigned long, void* self, void* msg) {
-      auto* me = static_cast<ErrorCounter*>(self);
-      ++me->Count;
-      me->All += static_cast<const char*>(msg);
-    });
+    cb->SetCallback(
+      [](vtkObject*, unsigned long, void* self, void* msg)
+      {
+        auto* me = static_cast<ErrorCounter*>(self);
+        ++me->Count;
+        me->All += static_cast<const char*>(msg);
+      });
     vtkObject* o = static_cast<vtkObject*>(base);
     o->AddObserver(vtkCommand::ErrorEvent, cb);
     o->AddObserver(vtkCommand::WarningEvent, cb);
@@ -136,7 +138,9 @@ TEST(TrimmedSurfaceTriangulator, TorusOutputArraysAreSane)
     // vector from the tube centre to the point.
     const double cx = ringRadius * p[0] / std::hypot(p[0], p[1]);
     const double cy = ringRadius * p[1] / std::hypot(p[0], p[1]);
-    const double radial[3] = { (p[0] - cx) / crossRadius, (p[1] - cy) / crossRadius, p[2] / crossRadius };
+    const double radial[3] = {
+      (p[0] - cx) / crossRadius, (p[1] - cy) / crossRadius, p[2] / crossRadius
+    };
     ASSERT_NEAR(std::abs(n[0] * radial[0] + n[1] * radial[1] + n[2] * radial[2]), 1.0, 1e-5);
   }
   // LatticeCell is a valid cell index and the triangle's UV lie in that cell.
@@ -207,8 +211,8 @@ TEST(TrimmedSurfaceTriangulator, UntrimmedAndPolylineInputs)
   EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 66);
 
   // Polylines and polygons give the same mesh; a repeated closing point is allowed.
-  auto square = std::vector<std::array<double, 2>>{ { 0.2, 0.2 }, { 0.8, 0.2 }, { 0.8, 0.8 },
-    { 0.2, 0.8 } };
+  auto square =
+    std::vector<std::array<double, 2>>{ { 0.2, 0.2 }, { 0.8, 0.2 }, { 0.8, 0.8 }, { 0.2, 0.8 } };
   auto closed = square;
   closed.push_back(square.front());
   f->SetInputData(Loops({ square }));
@@ -311,26 +315,32 @@ TEST(TrimmedSurfaceTriangulator, BadInputFailsCleanly)
   };
   vtkNew<vtkParametricPlane> plane;
   const std::vector<Case> cases = {
-    { "no function", [](vtkTrimmedSurfaceTriangulator* f) { f->SetParametricFunction(nullptr); },
+    { "no function",
+      [](vtkTrimmedSurfaceTriangulator* f) { f->SetParametricFunction(nullptr); },
       "No parametric function" },
-    { "zero resolution", [](vtkTrimmedSurfaceTriangulator* f) { f->SetResolution(0, 5); },
+    { "zero resolution",
+      [](vtkTrimmedSurfaceTriangulator* f) { f->SetResolution(0, 5); },
       "resolution must be at least 1 x 1" },
     { "NaN loop",
-      [nan](vtkTrimmedSurfaceTriangulator* f) {
+      [nan](vtkTrimmedSurfaceTriangulator* f)
+      {
         const std::vector<std::array<double, 2>> bad = { { 0.1, 0.1 }, { nan, 0.5 }, { 0.3, 0.1 } };
         f->SetInputData(Loops({ Circle(0.5, 0.5, 0.2, 8), bad }));
       },
       "trim loop 1 has a NaN" },
     { "two-point loop",
-      [](vtkTrimmedSurfaceTriangulator* f) {
+      [](vtkTrimmedSurfaceTriangulator* f)
+      {
         const std::vector<std::array<double, 2>> two = { { 0.1, 0.1 }, { 0.5, 0.5 } };
         f->SetInputData(Loops({ two }));
       },
       "fewer than 3 distinct points" },
     { "huge resolution",
-      [](vtkTrimmedSurfaceTriangulator* f) { f->SetResolution(1000000, 1000000); }, "MiB" },
+      [](vtkTrimmedSurfaceTriangulator* f) { f->SetResolution(1000000, 1000000); },
+      "MiB" },
     { "empty domain",
-      [](vtkTrimmedSurfaceTriangulator* f) {
+      [](vtkTrimmedSurfaceTriangulator* f)
+      {
         f->UseFunctionDomainOff();
         f->SetDomain(1, 1, 0, 1);
       },
@@ -357,11 +367,12 @@ TEST(TrimmedSurfaceTriangulator, CatalogKnowsTheSurfaces)
 {
   for (const char* name : { "plane", "torus", "ellipsoid", "boy", "klein", "mobius", "TORUS" })
   {
-    vtkSmartPointer<vtkParametricFunction> f =
-      vtkSmartPointer<vtkParametricFunction>::Take(vtkParametricFunctionCatalog::CreateFunction(name));
+    vtkSmartPointer<vtkParametricFunction> f = vtkSmartPointer<vtkParametricFunction>::Take(
+      vtkParametricFunctionCatalog::CreateFunction(name));
     ASSERT_NE(f, nullptr) << name;
     EXPECT_EQ(f->GetDimension(), 2) << name;
   }
   EXPECT_EQ(vtkParametricFunctionCatalog::CreateFunction("teapot"), nullptr);
-  EXPECT_NE(std::string(vtkParametricFunctionCatalog::GetNames()).find("mobius"), std::string::npos);
+  EXPECT_NE(
+    std::string(vtkParametricFunctionCatalog::GetNames()).find("mobius"), std::string::npos);
 }

@@ -1,0 +1,129 @@
+// A growable array of trivially copyable values in malloc'd memory, so that the VTK adapter
+// can hand finished buffers to vtkDataArray without copying (VTK frees them with free()).
+#ifndef LatticeTriangulation_Buffer_h
+#define LatticeTriangulation_Buffer_h
+
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <type_traits>
+#include <utility>
+
+namespace lattice
+{
+
+template<typename T>
+class Buffer
+{
+  static_assert(std::is_trivially_copyable<T>::value, "Buffer holds plain values only");
+
+public:
+  Buffer() = default;
+  Buffer(const Buffer& other) { this->Append(other.Data, other.Size); }
+  Buffer(Buffer&& other) noexcept { this->Swap(other); }
+  Buffer& operator=(Buffer other) noexcept
+  {
+    this->Swap(other);
+    return *this;
+  }
+  ~Buffer() { std::free(this->Data); }
+
+  void Swap(Buffer& other) noexcept
+  {
+    std::swap(this->Data, other.Data);
+    std::swap(this->Size, other.Size);
+    std::swap(this->Capacity, other.Capacity);
+  }
+
+  void reserve(std::size_t n)
+  {
+    if (n <= this->Capacity)
+    {
+      return;
+    }
+    void* p = std::realloc(static_cast<void*>(this->Data), n * sizeof(T));
+    if (!p)
+    {
+      throw std::bad_alloc();
+    }
+    this->Data = static_cast<T*>(p);
+    this->Capacity = n;
+  }
+  /// Grows or shrinks; new elements are left uninitialised.
+  void resize(std::size_t n)
+  {
+    this->reserve(n);
+    this->Size = n;
+  }
+  void push_back(const T& value)
+  {
+    if (this->Size == this->Capacity)
+    {
+      this->reserve(this->Capacity ? 2 * this->Capacity : 16);
+    }
+    this->Data[this->Size++] = value;
+  }
+  void Append(const T* values, std::size_t n)
+  {
+    this->Grow(n);
+    if (n)
+    {
+      std::memcpy(static_cast<void*>(this->Data + this->Size), values, n * sizeof(T));
+    }
+    this->Size += n;
+  }
+  void Append(std::size_t n, const T& value)
+  {
+    this->Grow(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      this->Data[this->Size++] = value;
+    }
+  }
+  void clear() { this->Size = 0; }
+  /// Gives up the memory (to be released with std::free) and leaves the buffer empty.
+  T* Release() noexcept
+  {
+    T* p = this->Data;
+    this->Data = nullptr;
+    this->Size = this->Capacity = 0;
+    return p;
+  }
+
+  T* data() { return this->Data; }
+  const T* data() const { return this->Data; }
+  std::size_t size() const { return this->Size; }
+  bool empty() const { return this->Size == 0; }
+  T& operator[](std::size_t i) { return this->Data[i]; }
+  const T& operator[](std::size_t i) const { return this->Data[i]; }
+  T* begin() { return this->Data; }
+  T* end() { return this->Data + this->Size; }
+  const T* begin() const { return this->Data; }
+  const T* end() const { return this->Data + this->Size; }
+
+  friend bool operator==(const Buffer& a, const Buffer& b)
+  {
+    return a.Size == b.Size &&
+      (a.Size == 0 || std::memcmp(a.Data, b.Data, a.Size * sizeof(T)) == 0);
+  }
+
+private:
+  // Room for n more elements, growing geometrically.
+  void Grow(std::size_t n)
+  {
+    if (this->Size + n > this->Capacity)
+    {
+      const std::size_t doubled = 2 * this->Capacity;
+      this->reserve(this->Size + n > doubled ? this->Size + n : doubled);
+    }
+  }
+
+  T* Data = nullptr;
+  std::size_t Size = 0;
+  std::size_t Capacity = 0;
+};
+
+} // namespace lattice
+
+#endif
