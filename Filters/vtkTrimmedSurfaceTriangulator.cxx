@@ -61,9 +61,8 @@ private:
 };
 
 // Every polyline and polygon of the input is one loop.
-std::vector<lattice::Loop> ExtractLoops(vtkPolyData* input,
-  const lattice::Domain& domain,
-  bool normalized)
+std::vector<lattice::Loop> ExtractLoops(
+  vtkPolyData* input, const lattice::Domain& domain, bool normalized)
 {
   std::vector<lattice::Loop> loops;
   if (!input || !input->GetPoints())
@@ -118,13 +117,8 @@ void Adopt(ArrayT* array, lattice::Buffer<T>& buffer, int components)
 }
 
 template<typename Real, typename ArrayT, typename Mesh>
-void FillPoints(const lattice::Surface& surface,
-  Mesh& mesh,
-  const lattice::Domain& domain,
-  vtkPolyData* output,
-  bool normals,
-  bool tcoords,
-  int threads)
+void FillPoints(const lattice::Surface& surface, Mesh& mesh, const lattice::Domain& domain,
+  vtkPolyData* output, bool normals, bool tcoords, int threads)
 {
   const vtkIdType n = static_cast<vtkIdType>(mesh.Points.size());
   vtkNew<ArrayT> xyz;
@@ -149,9 +143,7 @@ void FillPoints(const lattice::Surface& surface,
     buffers.TCoords = tcoordArray->GetPointer(0);
   }
   lattice::AssembleSurfacePoints(surface,
-    lattice::Span<const lattice::Vec2>(mesh.Points.data(), mesh.Points.size()),
-    domain,
-    buffers,
+    lattice::Span<const lattice::Vec2>(mesh.Points.data(), mesh.Points.size()), domain, buffers,
     threads);
   // The (u,v) points themselves become the UV array.
   static_assert(sizeof(lattice::Vec2) == 2 * sizeof(double), "Vec2 must be two doubles");
@@ -226,9 +218,8 @@ vtkMTimeType vtkTrimmedSurfaceTriangulator::GetMTime()
   return t;
 }
 
-int vtkTrimmedSurfaceTriangulator::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkTrimmedSurfaceTriangulator::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* input = inputVector[0]->GetNumberOfInformationObjects() > 0
@@ -245,8 +236,7 @@ int vtkTrimmedSurfaceTriangulator::RequestData(vtkInformation*,
   if (this->UseFunctionDomain)
   {
     options.Domain = { this->ParametricFunction->GetMinimumU(),
-      this->ParametricFunction->GetMaximumU(),
-      this->ParametricFunction->GetMinimumV(),
+      this->ParametricFunction->GetMaximumU(), this->ParametricFunction->GetMinimumV(),
       this->ParametricFunction->GetMaximumV() };
   }
   else
@@ -299,23 +289,13 @@ int vtkTrimmedSurfaceTriangulator::RequestData(vtkInformation*,
     const int threads = this->NumberOfThreads;
     if (this->OutputPointsPrecision == SINGLE_PRECISION)
     {
-      FillPoints<float, vtkFloatArray>(surface,
-        mesh,
-        options.Domain,
-        output,
-        this->GenerateNormals != 0,
-        this->GenerateTextureCoordinates != 0,
-        threads);
+      FillPoints<float, vtkFloatArray>(surface, mesh, options.Domain, output,
+        this->GenerateNormals != 0, this->GenerateTextureCoordinates != 0, threads);
     }
     else
     {
-      FillPoints<double, vtkDoubleArray>(surface,
-        mesh,
-        options.Domain,
-        output,
-        this->GenerateNormals != 0,
-        this->GenerateTextureCoordinates != 0,
-        threads);
+      FillPoints<double, vtkDoubleArray>(surface, mesh, options.Domain, output,
+        this->GenerateNormals != 0, this->GenerateTextureCoordinates != 0, threads);
     }
     this->UpdateProgress(0.9);
 

@@ -124,8 +124,7 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
       // Order along the segment. A vertical and a horizontal crossing at the same place
       // (the segment passes through a node) are ordered as if every line were shifted
       // towards -u/-v, the u-shift dominating: the vertical line comes first iff du > 0.
-      std::sort(crossings.begin(),
-        crossings.end(),
+      std::sort(crossings.begin(), crossings.end(),
         [du](const Crossing& x, const Crossing& y)
         {
           if (x.T != y.T)
@@ -214,8 +213,7 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
   {
     order[k] = k;
   }
-  std::stable_sort(order.begin(),
-    order.end(),
+  std::stable_sort(order.begin(), order.end(),
     [&pending](std::size_t x, std::size_t y) { return pending[x].Cell < pending[y].Cell; });
   traced.Chains.reserve(pending.size());
   for (std::size_t k : order)
@@ -251,12 +249,8 @@ Vec2 CellClipper::Point(std::int64_t id) const
   return this->Grid.Node(static_cast<int>(id % stride), static_cast<int>(id / stride));
 }
 
-CellClipper::BoundaryEvent CellClipper::MakeEvent(int i,
-  int j,
-  std::int64_t id,
-  std::int32_t line,
-  bool entry,
-  std::size_t chain) const
+CellClipper::BoundaryEvent CellClipper::MakeEvent(
+  int i, int j, std::int64_t id, std::int32_t line, bool entry, std::size_t chain) const
 {
   const Vec2 p = this->Point(id);
   const int index = line / 2;
@@ -274,20 +268,14 @@ CellClipper::BoundaryEvent CellClipper::MakeEvent(int i,
   return e;
 }
 
-void CellClipper::Clip(int i,
-  int j,
-  std::size_t first,
-  std::size_t last,
-  bool cellInside,
-  CellPolygons& polygons)
+void CellClipper::Clip(
+  int i, int j, std::size_t first, std::size_t last, bool cellInside, CellPolygons& polygons)
 {
   polygons.Clear();
   const std::vector<Chain>& chains = this->Traced.Chains;
   const std::vector<std::int64_t>& ids = this->Traced.ChainPoints;
-  const std::int64_t corner[4] = { this->Grid.NodeIndex(i, j),
-    this->Grid.NodeIndex(i + 1, j),
-    this->Grid.NodeIndex(i + 1, j + 1),
-    this->Grid.NodeIndex(i, j + 1) };
+  const std::int64_t corner[4] = { this->Grid.NodeIndex(i, j), this->Grid.NodeIndex(i + 1, j),
+    this->Grid.NodeIndex(i + 1, j + 1), this->Grid.NodeIndex(i, j + 1) };
 
   // Boundary events of the open chains, sorted counter-clockwise from the lower-left corner.
   this->Events.clear();
@@ -324,16 +312,14 @@ void CellClipper::Clip(int i,
   {
     if (cellInside)
     {
-      polygons.Outers.push_back({ { corner[0], this->Point(corner[0]) },
-        { corner[1], this->Point(corner[1]) },
-        { corner[2], this->Point(corner[2]) },
-        { corner[3], this->Point(corner[3]) } });
+      polygons.Outers.push_back(
+        { { corner[0], this->Point(corner[0]) }, { corner[1], this->Point(corner[1]) },
+          { corner[2], this->Point(corner[2]) }, { corner[3], this->Point(corner[3]) } });
     }
   }
   else
   {
-    std::sort(this->Events.begin(),
-      this->Events.end(),
+    std::sort(this->Events.begin(), this->Events.end(),
       [](const BoundaryEvent& a, const BoundaryEvent& b)
       { return a.Side != b.Side ? a.Side < b.Side : a.Key < b.Key; });
     // Walk: after a chain's exit, follow the cell boundary counter-clockwise (the region is

@@ -67,12 +67,8 @@ public:
   /// Builds the polygons of cell (i, j) from its chains [first, last) in traced.Chains.
   /// `cellInside` is the even-odd status of the cell's corners when no chain crosses its
   /// boundary.
-  void Clip(int i,
-    int j,
-    std::size_t first,
-    std::size_t last,
-    bool cellInside,
-    CellPolygons& polygons);
+  void Clip(
+    int i, int j, std::size_t first, std::size_t last, bool cellInside, CellPolygons& polygons);
 
   /// Coordinates of a point id.
   Vec2 Point(std::int64_t id) const;
@@ -85,12 +81,8 @@ private:
     bool Entry; // chain starts here (else the chain ends here)
     std::size_t ChainIndex;
   };
-  BoundaryEvent MakeEvent(int i,
-    int j,
-    std::int64_t id,
-    std::int32_t line,
-    bool entry,
-    std::size_t chain) const;
+  BoundaryEvent MakeEvent(
+    int i, int j, std::int64_t id, std::int32_t line, bool entry, std::size_t chain) const;
 
   const Lattice& Grid;
   const TracedLoops& Traced;

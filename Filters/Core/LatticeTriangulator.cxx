@@ -117,10 +117,8 @@ bool FitsInt32(int nu, int nv, Span<const Loop> loops)
 namespace
 {
 template<typename Index>
-void Triangulate(const TriangulationOptions& options,
-  Span<const Loop> loops,
-  BasicPlanarMesh<Index>& mesh,
-  Diagnostics& diagnostics)
+void Triangulate(const TriangulationOptions& options, Span<const Loop> loops,
+  BasicPlanarMesh<Index>& mesh, Diagnostics& diagnostics)
 {
   mesh.Clear();
   if (!ValidOptions(options, diagnostics))
@@ -299,18 +297,14 @@ void Triangulate(const TriangulationOptions& options,
 }
 }
 
-void TriangulateDomain(const TriangulationOptions& options,
-  Span<const Loop> loops,
-  PlanarMesh& mesh,
-  Diagnostics& diagnostics)
+void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loops,
+  PlanarMesh& mesh, Diagnostics& diagnostics)
 {
   Triangulate(options, loops, mesh, diagnostics);
 }
 
-void TriangulateDomain(const TriangulationOptions& options,
-  Span<const Loop> loops,
-  PlanarMesh32& mesh,
-  Diagnostics& diagnostics)
+void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loops,
+  PlanarMesh32& mesh, Diagnostics& diagnostics)
 {
   Triangulate(options, loops, mesh, diagnostics);
 }

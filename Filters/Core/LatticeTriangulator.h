@@ -56,14 +56,10 @@ std::uint64_t EstimateMemoryBytes(int nu, int nv);
 
 /// Triangulates the region of `loops` (even-odd rule; no loops = the whole domain) on an
 /// NU x NV lattice. On error, `mesh` is empty and `diagnostics` says why.
-void TriangulateDomain(const TriangulationOptions& options,
-  Span<const Loop> loops,
-  PlanarMesh& mesh,
-  Diagnostics& diagnostics);
-void TriangulateDomain(const TriangulationOptions& options,
-  Span<const Loop> loops,
-  PlanarMesh32& mesh,
-  Diagnostics& diagnostics);
+void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loops,
+  PlanarMesh& mesh, Diagnostics& diagnostics);
+void TriangulateDomain(const TriangulationOptions& options, Span<const Loop> loops,
+  PlanarMesh32& mesh, Diagnostics& diagnostics);
 
 /// Whether every point id, cell index and connectivity offset of the mesh of `loops` on an
 /// NU x NV lattice is sure to fit in 32 bits (a bound on the number of crossings is used).

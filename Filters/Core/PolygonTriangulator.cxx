@@ -196,9 +196,8 @@ bool PolygonTriangulator::IsEar(int ear) const
   return true;
 }
 
-std::size_t PolygonTriangulator::Triangulate(const Ring& outer,
-  const std::vector<Ring>& holes,
-  Buffer<std::int64_t>& triangles)
+std::size_t PolygonTriangulator::Triangulate(
+  const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
 {
   this->Nodes.clear();
   int start = this->AppendRing(outer);
@@ -231,8 +230,7 @@ std::size_t PolygonTriangulator::Triangulate(const Ring& outer,
       }
       holeStarts.push_back(leftmost);
     }
-    std::sort(holeStarts.begin(),
-      holeStarts.end(),
+    std::sort(holeStarts.begin(), holeStarts.end(),
       [this](int a, int b)
       {
         const Vec2& pa = this->Nodes[static_cast<std::size_t>(a)].P;

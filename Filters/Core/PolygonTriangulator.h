@@ -20,9 +20,8 @@ public:
   /// `triangles`; returns the number appended. Holes are bridged to the outer boundary, then
   /// ears are clipped. Zero-area ears (collinear or repeated vertices) are dropped, so every
   /// triangle written has positive area.
-  std::size_t Triangulate(const Ring& outer,
-    const std::vector<Ring>& holes,
-    Buffer<std::int64_t>& triangles);
+  std::size_t Triangulate(
+    const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles);
 
 private:
   struct Node

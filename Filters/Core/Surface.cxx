@@ -24,13 +24,8 @@ void PlaneSurface::Evaluate(double u, double v, double p[3], double du[3], doubl
 namespace
 {
 
-void Derivatives(const Surface& s,
-  const Domain& d,
-  double u,
-  double v,
-  double p[3],
-  double du[3],
-  double dv[3])
+void Derivatives(
+  const Surface& s, const Domain& d, double u, double v, double p[3], double du[3], double dv[3])
 {
   s.Evaluate(u, v, p, du, dv);
   if (s.HasDerivatives())
@@ -77,12 +72,8 @@ bool UnitNormal(const double du[3], const double dv[3], double n[3])
 }
 
 template<typename Real>
-void AssembleRange(const Surface& surface,
-  Span<const Vec2> points,
-  const Domain& d,
-  const SurfacePointBuffers<Real>& out,
-  std::size_t begin,
-  std::size_t end)
+void AssembleRange(const Surface& surface, Span<const Vec2> points, const Domain& d,
+  const SurfacePointBuffers<Real>& out, std::size_t begin, std::size_t end)
 {
   const double su = 1.0 / (d.u1 - d.u0);
   const double sv = 1.0 / (d.v1 - d.v0);
@@ -136,11 +127,8 @@ void AssembleRange(const Surface& surface,
 }
 
 template<typename Real>
-void AssembleSurfacePoints(const Surface& surface,
-  Span<const Vec2> points,
-  const Domain& domain,
-  const SurfacePointBuffers<Real>& out,
-  int threads)
+void AssembleSurfacePoints(const Surface& surface, Span<const Vec2> points, const Domain& domain,
+  const SurfacePointBuffers<Real>& out, int threads)
 {
   const std::size_t n = points.size();
   unsigned count =
@@ -170,15 +158,9 @@ void AssembleSurfacePoints(const Surface& surface,
   }
 }
 
-template void AssembleSurfacePoints<float>(const Surface&,
-  Span<const Vec2>,
-  const Domain&,
-  const SurfacePointBuffers<float>&,
-  int);
-template void AssembleSurfacePoints<double>(const Surface&,
-  Span<const Vec2>,
-  const Domain&,
-  const SurfacePointBuffers<double>&,
-  int);
+template void AssembleSurfacePoints<float>(
+  const Surface&, Span<const Vec2>, const Domain&, const SurfacePointBuffers<float>&, int);
+template void AssembleSurfacePoints<double>(
+  const Surface&, Span<const Vec2>, const Domain&, const SurfacePointBuffers<double>&, int);
 
 } // namespace lattice

@@ -43,22 +43,13 @@ struct SurfacePointBuffers
 /// used. Runs on `threads` threads (0 = all hardware threads) when the surface allows it;
 /// the result does not depend on the thread count.
 template<typename Real>
-void AssembleSurfacePoints(const Surface& surface,
-  Span<const Vec2> points,
-  const Domain& domain,
-  const SurfacePointBuffers<Real>& out,
-  int threads);
+void AssembleSurfacePoints(const Surface& surface, Span<const Vec2> points, const Domain& domain,
+  const SurfacePointBuffers<Real>& out, int threads);
 
-extern template void AssembleSurfacePoints<float>(const Surface&,
-  Span<const Vec2>,
-  const Domain&,
-  const SurfacePointBuffers<float>&,
-  int);
-extern template void AssembleSurfacePoints<double>(const Surface&,
-  Span<const Vec2>,
-  const Domain&,
-  const SurfacePointBuffers<double>&,
-  int);
+extern template void AssembleSurfacePoints<float>(
+  const Surface&, Span<const Vec2>, const Domain&, const SurfacePointBuffers<float>&, int);
+extern template void AssembleSurfacePoints<double>(
+  const Surface&, Span<const Vec2>, const Domain&, const SurfacePointBuffers<double>&, int);
 
 } // namespace lattice
 

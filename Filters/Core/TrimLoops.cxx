@@ -17,10 +17,8 @@ std::string LoopName(std::size_t index)
 
 // Number of loop edges (over all loops, except `skipLoop`'s edge `skipEdge`) crossed by the ray
 // from `p` towards +u, with the half-open rule on the edges' v-range.
-std::size_t RayCrossings(const Vec2& p,
-  Span<const Loop> loops,
-  std::size_t skipLoop,
-  std::size_t skipEdge)
+std::size_t RayCrossings(
+  const Vec2& p, Span<const Loop> loops, std::size_t skipLoop, std::size_t skipEdge)
 {
   std::size_t crossings = 0;
   for (std::size_t l = 0; l < loops.size(); ++l)
@@ -50,9 +48,7 @@ std::size_t RayCrossings(const Vec2& p,
 
 }
 
-void PrepareLoops(Span<const Loop> input,
-  const Domain& domain,
-  std::vector<Loop>& prepared,
+void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop>& prepared,
   Diagnostics& diagnostics)
 {
   prepared.clear();

@@ -34,9 +34,7 @@ struct Diagnostics
 /// Validates and cleans `input` into `prepared` (region on the left of every loop).
 /// Errors: a non-finite coordinate, a loop with fewer than 3 distinct points, a point outside
 /// the domain. Warnings: a loop with zero area (dropped). Loops are numbered from 0 in messages.
-void PrepareLoops(Span<const Loop> input,
-  const Domain& domain,
-  std::vector<Loop>& prepared,
+void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop>& prepared,
   Diagnostics& diagnostics);
 
 /// Area of the even-odd region of loops prepared by PrepareLoops (sum of their signed areas).

@@ -107,12 +107,8 @@ struct Report
 /// their LatticeCell, centroid in the region; the boundary edges lie on the loops and their
 /// total length equals the loops' perimeter; every loop vertex is a mesh vertex; edges are
 /// manifold and consistently oriented; uncut cells give 2 triangles (inside) or 0 (outside).
-inline Report CheckMesh(const lattice::PlanarMesh& mesh,
-  const lattice::Domain& d,
-  int nu,
-  int nv,
-  const std::vector<lattice::Loop>& loops,
-  double expectedArea)
+inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& d, int nu, int nv,
+  const std::vector<lattice::Loop>& loops, double expectedArea)
 {
   Report r;
   const double du = (d.u1 - d.u0) / nu, dv = (d.v1 - d.v0) / nv;
@@ -126,7 +122,8 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh,
   }
   std::map<std::pair<std::int64_t, std::int64_t>, int> directed;
   std::vector<int> perCell(static_cast<std::size_t>(nu) * nv, 0);
-  double area = 0.0;
+  // Neumaier-compensated sum: a plain sum over 10^5 triangles loses ~1e-12 by itself.
+  double area = 0.0, compensation = 0.0;
   r.MinTriangleArea = 1e300;
   for (std::size_t t = 0; t < nt; ++t)
   {
@@ -141,7 +138,9 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh,
     }
     const Vec2 a = mesh.Points[ids[0]], b = mesh.Points[ids[1]], c = mesh.Points[ids[2]];
     const double ta = 0.5 * ((b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u));
-    area += ta;
+    const double sum = area + ta;
+    compensation += std::abs(area) >= std::abs(ta) ? (area - sum) + ta : (ta - sum) + area;
+    area = sum;
     r.MinTriangleArea = std::min(r.MinTriangleArea, ta);
     if (!(ta > 0.0))
     {
@@ -180,6 +179,7 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh,
           std::to_string(t));
     }
   }
+  area += compensation;
   r.Area = area;
   if (std::abs(area - expectedArea) > 1e-12 * std::max(std::abs(expectedArea), 1e-300))
   {
@@ -203,9 +203,7 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh,
     double best = 1e300;
     if (loops.empty())
     {
-      best = std::min({ std::abs(mid.u - d.u0),
-        std::abs(mid.u - d.u1),
-        std::abs(mid.v - d.v0),
+      best = std::min({ std::abs(mid.u - d.u0), std::abs(mid.u - d.u1), std::abs(mid.v - d.v0),
         std::abs(mid.v - d.v1) });
     }
     for (const auto& loop : loops)
@@ -273,12 +271,8 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh,
       {
         for (std::size_t k = 0; k < loop.Points.size() && !cut; ++k)
         {
-          cut = SegmentTouchesRect(loop.Points[k],
-            loop.Points[(k + 1) % loop.Points.size()],
-            x0 - tol,
-            x1 + tol,
-            y0 - tol,
-            y1 + tol);
+          cut = SegmentTouchesRect(loop.Points[k], loop.Points[(k + 1) % loop.Points.size()],
+            x0 - tol, x1 + tol, y0 - tol, y1 + tol);
         }
       }
       if (cut)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 
 using lattice::Domain;
@@ -70,16 +71,20 @@ TriangulationRun Triangulate(const Domain& d, int nu, int nv, const std::vector<
   return run;
 }
 
-void ExpectValid(const Domain& d,
-  int nu,
-  int nv,
-  const std::vector<Loop>& loops,
-  double expectedArea,
-  const std::string& what)
+// Largest relative area error seen by ExpectValid in this test, printed by the tests that
+// report it (the figure quoted in the README).
+double MaxRelativeAreaError = 0.0;
+int CasesChecked = 0;
+
+void ExpectValid(const Domain& d, int nu, int nv, const std::vector<Loop>& loops,
+  double expectedArea, const std::string& what)
 {
   const TriangulationRun run = Triangulate(d, nu, nv, loops);
   ASSERT_TRUE(run.Diagnostics.Ok()) << what << ": " << run.Diagnostics.Errors.front();
   const meshchecks::Report report = meshchecks::CheckMesh(run.Mesh, d, nu, nv, loops, expectedArea);
+  MaxRelativeAreaError =
+    std::max(MaxRelativeAreaError, std::abs(report.Area - expectedArea) / std::abs(expectedArea));
+  ++CasesChecked;
   EXPECT_TRUE(report.Failures.empty()) << what << " at " << nu << "x" << nv << ":\n"
                                        << report.Text();
 }
@@ -117,16 +122,16 @@ TEST(LatticeTriangulator, UntrimmedDomainIsTwoTrianglesPerCell)
 TEST(LatticeTriangulator, DiskWithHolesAtManyResolutions)
 {
   const Domain d{ 0.0, 1.0, 0.0, 1.0 };
-  const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.41, 97, 0.1),
-    Circle(0.35, 0.55, 0.1, 31),
-    Reversed(Circle(0.65, 0.4, 0.12, 40)),
-    Circle(0.6, 0.7, 0.004, 9) };
+  const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.41, 97, 0.1), Circle(0.35, 0.55, 0.1, 31),
+    Reversed(Circle(0.65, 0.4, 0.12, 40)), Circle(0.6, 0.7, 0.004, 9) };
   const double area = NestedArea(loops);
   for (int n : { 1, 2, 3, 5, 8, 17, 64, 301 })
   {
     ExpectValid(d, n, n, loops, area, "disk with holes");
   }
   ExpectValid(d, 3, 40, loops, area, "disk with holes, anisotropic");
+  std::cout << "disk with holes: " << CasesChecked << " resolutions, max relative area error "
+            << MaxRelativeAreaError << "\n";
 }
 
 TEST(LatticeTriangulator, HoleInsideOneCell)
@@ -145,9 +150,8 @@ TEST(LatticeTriangulator, HoleInsideOneCell)
 TEST(LatticeTriangulator, IslandInsideHoleInsideOneCell)
 {
   const Domain d{ 0.0, 1.0, 0.0, 1.0 };
-  const std::vector<Loop> loops = {
-    Circle(0.5, 0.5, 0.45, 64), Circle(0.54, 0.46, 0.03, 12), Circle(0.541, 0.459, 0.01, 7)
-  };
+  const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.45, 64), Circle(0.54, 0.46, 0.03, 12),
+    Circle(0.541, 0.459, 0.01, 7) };
   ExpectValid(d, 10, 10, loops, NestedArea(loops), "island in a hole in one cell");
 }
 
@@ -206,18 +210,16 @@ TEST(LatticeTriangulator, RandomPolygonsWithHoles)
     for (int h = 0; h < holes; ++h)
     {
       const double a = 2.0 * Pi * h / 4.0;
-      loops.push_back(RandomStar(rng,
-        cu + 0.3 * size * std::cos(a),
-        cv + 0.3 * size * std::sin(a),
-        0.02 * size,
-        0.2 * size,
-        3 + static_cast<int>(unit(rng) * 20)));
+      loops.push_back(RandomStar(rng, cu + 0.3 * size * std::cos(a), cv + 0.3 * size * std::sin(a),
+        0.02 * size, 0.2 * size, 3 + static_cast<int>(unit(rng) * 20)));
     }
     const int nu = resolution(rng), nv = resolution(rng);
     ExpectValid(d, nu, nv, loops, NestedArea(loops), "random case " + std::to_string(c));
     ++cases;
   }
   EXPECT_EQ(cases, 300);
+  std::cout << "random polygons with holes: " << CasesChecked
+            << " cases, max relative area error " << MaxRelativeAreaError << "\n";
 }
 
 TEST(LatticeTriangulator, SameInputSameMesh)
@@ -247,28 +249,16 @@ TEST(LatticeTriangulator, BadInputIsRefusedWithAMessage)
   };
   const Loop good = Circle(0.5, 0.5, 0.3, 8);
   const std::vector<Case> cases = {
-    { { good, Loop{ { { 0.1, 0.1 }, { nan, 0.2 }, { 0.3, 0.1 } } } },
-      8,
-      8,
-      d,
+    { { good, Loop{ { { 0.1, 0.1 }, { nan, 0.2 }, { 0.3, 0.1 } } } }, 8, 8, d,
       "trim loop 1 has a NaN" },
-    { { Loop{ { { 0.1, 0.1 }, { 0.1, 0.1 }, { 0.3, 0.3 }, { 0.1, 0.1 } } } },
-      8,
-      8,
-      d,
+    { { Loop{ { { 0.1, 0.1 }, { 0.1, 0.1 }, { 0.3, 0.3 }, { 0.1, 0.1 } } } }, 8, 8, d,
       "trim loop 0 has fewer than 3 distinct points" },
-    { { Loop{ { { 0.1, 0.1 }, { 1.5, 0.1 }, { 0.3, 0.3 } } } },
-      8,
-      8,
-      d,
+    { { Loop{ { { 0.1, 0.1 }, { 1.5, 0.1 }, { 0.3, 0.3 } } } }, 8, 8, d,
       "trim loop 0 leaves the domain" },
     { { good }, 0, 8, d, "resolution must be at least 1 x 1" },
     { { good }, 8, -3, d, "resolution must be at least 1 x 1" },
     { { good }, 8, 8, Domain{ 1, 0, 0, 1 }, "domain must be finite" },
-    { { good },
-      8,
-      8,
-      Domain{ 0, std::numeric_limits<double>::infinity(), 0, 1 },
+    { { good }, 8, 8, Domain{ 0, std::numeric_limits<double>::infinity(), 0, 1 },
       "domain must be finite" },
     { {}, 2000000000, 2000000000, d, "needs about" },
   };

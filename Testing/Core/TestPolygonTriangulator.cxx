@@ -18,8 +18,7 @@ struct Result
   double MinArea = 1e300;
 };
 
-Result TriangulatePolygon(const std::vector<Vec2>& pts,
-  const std::vector<std::int64_t>& outer,
+Result TriangulatePolygon(const std::vector<Vec2>& pts, const std::vector<std::int64_t>& outer,
   const std::vector<std::vector<std::int64_t>>& holes = {})
 {
   auto ring = [&pts](const std::vector<std::int64_t>& ids)
@@ -68,20 +67,8 @@ TEST(PolygonTriangulator, ConvexPolygon)
 
 TEST(PolygonTriangulator, ConcaveCombWithCollinearPoints)
 {
-  const std::vector<Vec2> pts = { { 0, 0 },
-    { 1, 0 },
-    { 2, 0 },
-    { 3, 0 },
-    { 3, 2 },
-    { 2.5, 2 },
-    { 2.5, 0.5 },
-    { 2, 0.5 },
-    { 2, 2 },
-    { 1, 2 },
-    { 1, 0.5 },
-    { 0.5, 0.5 },
-    { 0.5, 2 },
-    { 0, 2 },
+  const std::vector<Vec2> pts = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 3, 0 }, { 3, 2 }, { 2.5, 2 },
+    { 2.5, 0.5 }, { 2, 0.5 }, { 2, 2 }, { 1, 2 }, { 1, 0.5 }, { 0.5, 0.5 }, { 0.5, 2 }, { 0, 2 },
     { 0, 1 } };
   const Result r = TriangulatePolygon(pts, Range(0, static_cast<std::int64_t>(pts.size())));
   EXPECT_NEAR(r.Area, meshchecks::Shoelace(pts), 1e-13);

@@ -32,8 +32,8 @@ namespace
 {
 const double Pi = 3.14159265358979323846;
 
-vtkSmartPointer<vtkPolyData> Loops(const std::vector<std::vector<std::array<double, 2>>>& loops,
-  bool asLines = false)
+vtkSmartPointer<vtkPolyData> Loops(
+  const std::vector<std::vector<std::array<double, 2>>>& loops, bool asLines = false)
 {
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> pts;
@@ -138,9 +138,8 @@ TEST(TrimmedSurfaceTriangulator, TorusOutputArraysAreSane)
     // vector from the tube centre to the point.
     const double cx = ringRadius * p[0] / std::hypot(p[0], p[1]);
     const double cy = ringRadius * p[1] / std::hypot(p[0], p[1]);
-    const double radial[3] = {
-      (p[0] - cx) / crossRadius, (p[1] - cy) / crossRadius, p[2] / crossRadius
-    };
+    const double radial[3] = { (p[0] - cx) / crossRadius, (p[1] - cy) / crossRadius,
+      p[2] / crossRadius };
     ASSERT_NEAR(std::abs(n[0] * radial[0] + n[1] * radial[1] + n[2] * radial[2]), 1.0, 1e-5);
   }
   // LatticeCell is a valid cell index and the triangle's UV lie in that cell.
@@ -315,11 +314,9 @@ TEST(TrimmedSurfaceTriangulator, BadInputFailsCleanly)
   };
   vtkNew<vtkParametricPlane> plane;
   const std::vector<Case> cases = {
-    { "no function",
-      [](vtkTrimmedSurfaceTriangulator* f) { f->SetParametricFunction(nullptr); },
+    { "no function", [](vtkTrimmedSurfaceTriangulator* f) { f->SetParametricFunction(nullptr); },
       "No parametric function" },
-    { "zero resolution",
-      [](vtkTrimmedSurfaceTriangulator* f) { f->SetResolution(0, 5); },
+    { "zero resolution", [](vtkTrimmedSurfaceTriangulator* f) { f->SetResolution(0, 5); },
       "resolution must be at least 1 x 1" },
     { "NaN loop",
       [nan](vtkTrimmedSurfaceTriangulator* f)
@@ -336,8 +333,7 @@ TEST(TrimmedSurfaceTriangulator, BadInputFailsCleanly)
       },
       "fewer than 3 distinct points" },
     { "huge resolution",
-      [](vtkTrimmedSurfaceTriangulator* f) { f->SetResolution(1000000, 1000000); },
-      "MiB" },
+      [](vtkTrimmedSurfaceTriangulator* f) { f->SetResolution(1000000, 1000000); }, "MiB" },
     { "empty domain",
       [](vtkTrimmedSurfaceTriangulator* f)
       {
