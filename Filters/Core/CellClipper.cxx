@@ -1,6 +1,7 @@
 #include "CellClipper.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lattice
 {
@@ -20,6 +21,15 @@ struct Crossing
 // opposite directions, gives the same point.
 double CrossVertical(const Vec2& a, const Vec2& b, double x)
 {
+  // An end point on the line is the crossing itself, exactly.
+  if (x == a.u)
+  {
+    return a.v;
+  }
+  if (x == b.u)
+  {
+    return b.v;
+  }
   const bool swap = (b.u < a.u) || (b.u == a.u && b.v < a.v);
   const Vec2& p = swap ? b : a;
   const Vec2& q = swap ? a : b;
@@ -27,6 +37,14 @@ double CrossVertical(const Vec2& a, const Vec2& b, double x)
 }
 double CrossHorizontal(const Vec2& a, const Vec2& b, double y)
 {
+  if (y == a.v)
+  {
+    return a.u;
+  }
+  if (y == b.v)
+  {
+    return b.u;
+  }
   const bool swap = (b.u < a.u) || (b.u == a.u && b.v < a.v);
   const Vec2& p = swap ? b : a;
   const Vec2& q = swap ? a : b;
@@ -52,6 +70,7 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
     std::int64_t Id;
     std::int64_t Cell;
     std::int32_t Line;
+    double Shift;
   };
   std::vector<TracePoint> trace;
   std::vector<Crossing> crossings;
@@ -63,6 +82,30 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
     bool Closed;
     std::int32_t EntryLine;
     std::int32_t ExitLine;
+    double EntryShift;
+    double ExitShift;
+  };
+  auto registerEdgePoint = [&traced, &grid](
+                             bool vertical, int line, int index, double t, std::int64_t id)
+  {
+    if (line < 0 || index < 0 ||
+      (vertical ? line > grid.NU() || index >= grid.NV() : line > grid.NV() || index >= grid.NU()))
+    {
+      return;
+    }
+    traced.EdgePoints.push_back({ TracedLoops::EdgeKey(vertical, line, index), t, id });
+    if (vertical)
+    {
+      for (int c = line - 1; c <= line; ++c)
+        if (c >= 0 && c < grid.NU())
+          traced.CellsWithEdgePoints.push_back(grid.CellIndex(c, index));
+    }
+    else
+    {
+      for (int r = line - 1; r <= line; ++r)
+        if (r >= 0 && r < grid.NV())
+          traced.CellsWithEdgePoints.push_back(grid.CellIndex(index, r));
+    }
   };
   std::vector<PendingChain> pending;
 
@@ -96,8 +139,19 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
     vertexIds.resize(n);
     for (std::size_t k = 0; k < n; ++k)
     {
-      const std::int64_t node = nodeAt(pts[k], grid.Column(pts[k].u), grid.Row(pts[k].v));
+      const int c = grid.Column(pts[k].u);
+      const int r = grid.Row(pts[k].v);
+      const std::int64_t node = nodeAt(pts[k], c, r);
       vertexIds[k] = node >= 0 ? node : newPoint(pts[k]);
+      // A vertex on a lattice line (tie rule: it is on the left/bottom edge of its cell).
+      if (node < 0 && c >= 0 && c <= grid.NU() && grid.U(std::min(c, grid.NU())) == pts[k].u)
+      {
+        registerEdgePoint(true, c, r, pts[k].v, vertexIds[k]);
+      }
+      if (node < 0 && r >= 0 && r <= grid.NV() && grid.V(std::min(r, grid.NV())) == pts[k].v)
+      {
+        registerEdgePoint(false, r, c, pts[k].u, vertexIds[k]);
+      }
     }
     for (std::size_t k = 0; k < n; ++k)
     {
@@ -107,7 +161,7 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
       int r = grid.Row(a.v);
       const int cb = grid.Column(b.u);
       const int rb = grid.Row(b.v);
-      trace.push_back({ vertexIds[k], grid.CellIndex(c, r), -1 });
+      trace.push_back({ vertexIds[k], grid.CellIndex(c, r), -1, 0.0 });
 
       crossings.clear();
       const double du = b.u - a.u;
@@ -141,6 +195,9 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
       {
         Vec2 p;
         std::int32_t line;
+        double shift;
+        const int rowBefore = r;
+        const int columnBefore = c;
         // Clamped to the edge the walk is on, so the point lies on the cell boundary the
         // topology says it does.
         if (x.Vertical)
@@ -149,6 +206,7 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
             Clamp(CrossVertical(a, b, grid.U(x.Line)), grid.V(r), grid.V(r + 1)) };
           c = du > 0.0 ? x.Line : x.Line - 1;
           line = 2 * x.Line;
+          shift = -dv / du;
         }
         else
         {
@@ -156,7 +214,26 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
             grid.V(x.Line) };
           r = dv > 0.0 ? x.Line : x.Line - 1;
           line = 2 * x.Line + 1;
+          shift = -du / dv;
           traced.HorizontalCrossings.emplace_back(x.Line, c);
+        }
+        // A crossing within rounding of a lattice node is that node: the segment passes
+        // through it, and the vertical and horizontal crossings there must be one point.
+        if (x.Vertical)
+        {
+          const double tol = 1e-12 * (grid.V(r + 1) - grid.V(r));
+          if (std::abs(p.v - grid.V(r)) <= tol)
+            p.v = grid.V(r);
+          else if (std::abs(p.v - grid.V(r + 1)) <= tol)
+            p.v = grid.V(r + 1);
+        }
+        else
+        {
+          const double tol = 1e-12 * (grid.U(columnBefore + 1) - grid.U(columnBefore));
+          if (std::abs(p.u - grid.U(columnBefore)) <= tol)
+            p.u = grid.U(columnBefore);
+          else if (std::abs(p.u - grid.U(columnBefore + 1)) <= tol)
+            p.u = grid.U(columnBefore + 1);
         }
         std::int64_t id;
         if (p == a)
@@ -173,7 +250,14 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
             nodeAt(p, std::min(c, grid.NU() - 1), std::min(r, grid.NV() - 1));
           id = node >= 0 ? node : newPoint(p);
         }
-        trace.push_back({ id, grid.CellIndex(c, r), line });
+        if (!(id < base)) // not a node
+        {
+          if (x.Vertical)
+            registerEdgePoint(true, x.Line, rowBefore, p.v, id);
+          else
+            registerEdgePoint(false, x.Line, columnBefore, p.u, id);
+        }
+        trace.push_back({ id, grid.CellIndex(c, r), line, shift });
       }
     }
 
@@ -185,7 +269,7 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
     }
     if (first == trace.size())
     {
-      PendingChain chain{ trace.front().Cell, {}, true, -1, -1 };
+      PendingChain chain{ trace.front().Cell, {}, true, -1, -1, 0.0, 0.0 };
       for (const TracePoint& t : trace)
       {
         chain.Ids.push_back(t.Id);
@@ -193,7 +277,8 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
       pending.push_back(std::move(chain));
       continue;
     }
-    PendingChain chain{ trace[first].Cell, { trace[first].Id }, false, trace[first].Line, -1 };
+    PendingChain chain{ trace[first].Cell, { trace[first].Id }, false, trace[first].Line, -1,
+      trace[first].Shift, 0.0 };
     for (std::size_t s = 1; s <= trace.size(); ++s)
     {
       const TracePoint& t = trace[(first + s) % trace.size()];
@@ -201,8 +286,9 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
       if (t.Line >= 0)
       {
         chain.ExitLine = t.Line;
+        chain.ExitShift = t.Shift;
         pending.push_back(std::move(chain));
-        chain = PendingChain{ t.Cell, { t.Id }, false, t.Line, -1 };
+        chain = PendingChain{ t.Cell, { t.Id }, false, t.Line, -1, t.Shift, 0.0 };
       }
     }
   }
@@ -223,6 +309,8 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
     chain.Closed = pending[k].Closed;
     chain.EntryLine = pending[k].EntryLine;
     chain.ExitLine = pending[k].ExitLine;
+    chain.EntryShift = pending[k].EntryShift;
+    chain.ExitShift = pending[k].ExitShift;
     chain.Begin = traced.ChainPoints.size();
     traced.ChainPoints.insert(
       traced.ChainPoints.end(), pending[k].Ids.begin(), pending[k].Ids.end());
@@ -230,6 +318,15 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
     traced.Chains.push_back(chain);
   }
   std::sort(traced.HorizontalCrossings.begin(), traced.HorizontalCrossings.end());
+  std::sort(traced.EdgePoints.begin(), traced.EdgePoints.end());
+  traced.EdgePoints.erase(
+    std::unique(traced.EdgePoints.begin(), traced.EdgePoints.end(),
+      [](const EdgePoint& a, const EdgePoint& b) { return a.Edge == b.Edge && a.Id == b.Id; }),
+    traced.EdgePoints.end());
+  std::sort(traced.CellsWithEdgePoints.begin(), traced.CellsWithEdgePoints.end());
+  traced.CellsWithEdgePoints.erase(
+    std::unique(traced.CellsWithEdgePoints.begin(), traced.CellsWithEdgePoints.end()),
+    traced.CellsWithEdgePoints.end());
 }
 
 CellClipper::CellClipper(const Lattice& lattice, const TracedLoops& traced)
@@ -249,23 +346,85 @@ Vec2 CellClipper::Point(std::int64_t id) const
   return this->Grid.Node(static_cast<int>(id % stride), static_cast<int>(id / stride));
 }
 
-CellClipper::BoundaryEvent CellClipper::MakeEvent(
-  int i, int j, std::int64_t id, std::int32_t line, bool entry, std::size_t chain) const
+CellClipper::BoundaryEvent CellClipper::MakeEvent(int i, int j, std::int64_t id, std::int32_t line,
+  double shift, bool entry, std::size_t chain) const
 {
   const Vec2 p = this->Point(id);
   const int index = line / 2;
-  BoundaryEvent e{ 0, 0.0, entry, chain };
-  if (line % 2 == 0) // vertical line: left or right side
+  BoundaryEvent e{ 0, 0.0, 0.0, entry, chain };
+  if (line % 2 == 0) // vertical line: left (traversed downwards) or right side
   {
-    e.Side = index == i ? 3 : 1;
-    e.Key = index == i ? -p.v : p.v;
+    const bool left = index == i;
+    e.Side = left ? 3 : 1;
+    e.Key = left ? -p.v : p.v;
+    e.Key2 = left ? -shift : shift;
   }
-  else
+  else // horizontal line: bottom or top (traversed leftwards)
   {
-    e.Side = index == j ? 0 : 2;
-    e.Key = index == j ? p.u : -p.u;
+    const bool bottom = index == j;
+    e.Side = bottom ? 0 : 2;
+    e.Key = bottom ? p.u : -p.u;
+    e.Key2 = bottom ? shift : -shift;
   }
   return e;
+}
+
+void CellClipper::InsertEdgePoints(int i, int j, Ring& ring) const
+{
+  const std::vector<EdgePoint>& points = this->Traced.EdgePoints;
+  if (points.empty() || ring.size() < 2)
+  {
+    return;
+  }
+  const double x0 = this->Grid.U(i), x1 = this->Grid.U(i + 1);
+  const double y0 = this->Grid.V(j), y1 = this->Grid.V(j + 1);
+  Ring out;
+  out.reserve(ring.size() + 4);
+  for (std::size_t k = 0; k < ring.size(); ++k)
+  {
+    const RingVertex& a = ring[k];
+    const RingVertex& b = ring[(k + 1) % ring.size()];
+    out.push_back(a);
+    std::int64_t edge = -1;
+    double ta = 0.0, tb = 0.0;
+    if (a.P.u == b.P.u && (a.P.u == x0 || a.P.u == x1))
+    {
+      edge = TracedLoops::EdgeKey(true, a.P.u == x0 ? i : i + 1, j);
+      ta = a.P.v;
+      tb = b.P.v;
+    }
+    else if (a.P.v == b.P.v && (a.P.v == y0 || a.P.v == y1))
+    {
+      edge = TracedLoops::EdgeKey(false, a.P.v == y0 ? j : j + 1, i);
+      ta = a.P.u;
+      tb = b.P.u;
+    }
+    if (edge < 0 || ta == tb)
+    {
+      continue;
+    }
+    // The edge's points strictly between a and b, in the direction of travel.
+    const double lo = std::min(ta, tb), hi = std::max(ta, tb);
+    auto first = std::lower_bound(points.begin(), points.end(), EdgePoint{ edge, lo, -1 });
+    auto last = first;
+    while (last != points.end() && last->Edge == edge && last->T < hi)
+    {
+      ++last;
+    }
+    const std::size_t before = out.size();
+    for (auto it = first; it != last; ++it)
+    {
+      if (it->T > lo)
+      {
+        out.push_back({ it->Id, this->Point(it->Id) });
+      }
+    }
+    if (ta > tb)
+    {
+      std::reverse(out.begin() + static_cast<std::ptrdiff_t>(before), out.end());
+    }
+  }
+  ring.swap(out);
 }
 
 void CellClipper::Clip(
@@ -304,8 +463,10 @@ void CellClipper::Clip(
       (SignedArea(coords) > 0.0 ? closedCcw : closedCw).push_back(std::move(ring));
       continue;
     }
-    this->Events.push_back(this->MakeEvent(i, j, ids[chain.Begin], chain.EntryLine, true, c));
-    this->Events.push_back(this->MakeEvent(i, j, ids[chain.End - 1], chain.ExitLine, false, c));
+    this->Events.push_back(
+      this->MakeEvent(i, j, ids[chain.Begin], chain.EntryLine, chain.EntryShift, true, c));
+    this->Events.push_back(
+      this->MakeEvent(i, j, ids[chain.End - 1], chain.ExitLine, chain.ExitShift, false, c));
   }
 
   if (this->Events.empty())
@@ -321,7 +482,17 @@ void CellClipper::Clip(
   {
     std::sort(this->Events.begin(), this->Events.end(),
       [](const BoundaryEvent& a, const BoundaryEvent& b)
-      { return a.Side != b.Side ? a.Side < b.Side : a.Key < b.Key; });
+      {
+        if (a.Side != b.Side)
+          return a.Side < b.Side;
+        if (a.Key != b.Key)
+          return a.Key < b.Key;
+        if (a.Key2 != b.Key2)
+          return a.Key2 < b.Key2;
+        // Exactly coinciding crossings (overlapping loop pieces): exit first, so that
+        // the walk does not wrap around the cell.
+        return !a.Entry && b.Entry;
+      });
     // Walk: after a chain's exit, follow the cell boundary counter-clockwise (the region is
     // on the left, so that stretch is inside) to the next entry, taking the corners passed.
     const std::size_t ne = this->Events.size();
@@ -358,7 +529,7 @@ void CellClipper::Clip(
         const BoundaryEvent& in = this->Events[en];
         // Corners passed on the way: corner s starts side s.
         int passed = (in.Side - out.Side + 4) % 4;
-        if (passed == 0 && !(in.Key > out.Key))
+        if (passed == 0 && en < ex) // the next entry lies behind: a full turn
         {
           passed = 4;
         }
@@ -380,6 +551,14 @@ void CellClipper::Clip(
   for (auto& ring : closedCcw)
   {
     polygons.Outers.push_back(std::move(ring));
+  }
+  for (Ring& ring : polygons.Outers)
+  {
+    this->InsertEdgePoints(i, j, ring);
+  }
+  for (Ring& ring : closedCw)
+  {
+    this->InsertEdgePoints(i, j, ring);
   }
   polygons.Holes.assign(polygons.Outers.size(), {});
   if (closedCw.empty())

@@ -9,7 +9,9 @@
 #include "Lattice.h"
 #include "TrimLoops.h"
 
+#include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace lattice
@@ -27,6 +29,26 @@ struct Chain
   /// u = U(line), 2 * line + 1 for the horizontal line v = V(line); -1 for closed chains.
   std::int32_t EntryLine = -1;
   std::int32_t ExitLine = -1;
+  /// Where the entry/exit crossing sits on the infinitesimally shifted lattice line, relative
+  /// to its computed point: the crossing of line u = U - e is at v0 + e * Shift (and of
+  /// v = V - e' at u0 + e' * Shift). It orders crossings that coincide on a cell side, e.g.
+  /// the two crossings of a loop that touches a lattice line at a vertex.
+  double EntryShift = 0.0;
+  double ExitShift = 0.0;
+};
+
+/// A point lying exactly on a lattice edge (a crossing, or a loop vertex on a lattice line),
+/// other than a lattice node. Both cells sharing the edge insert it into their polygons, so
+/// the mesh is conforming even where a loop runs along or touches a lattice line.
+struct EdgePoint
+{
+  std::int64_t Edge; // see TracedLoops::EdgeKey
+  double T;          // coordinate along the edge (v on vertical lines, u on horizontal ones)
+  std::int64_t Id;
+  bool operator<(const EdgePoint& o) const
+  {
+    return Edge != o.Edge ? Edge < o.Edge : (T != o.T ? T < o.T : Id < o.Id);
+  }
 };
 
 /// The loops cut at the lattice lines. Point ids below Lattice::NumberOfNodes() are lattice
@@ -41,6 +63,18 @@ struct TracedLoops
   /// Crossings with each horizontal line: (line j, column) pairs, sorted; they classify
   /// the lattice nodes by the even-odd rule along that line.
   std::vector<std::pair<int, int>> HorizontalCrossings;
+  /// Points on lattice edges, sorted and unique; and the cells (index j * NU + i) whose
+  /// boundary holds one of them, sorted and unique.
+  std::vector<EdgePoint> EdgePoints;
+  std::vector<std::int64_t> CellsWithEdgePoints;
+
+  /// Key of the edge of vertical line `line` between rows `row` and `row + 1` (vertical) or
+  /// of horizontal line `line` between columns `row` and `row + 1`.
+  static std::int64_t EdgeKey(bool vertical, int line, int rowOrColumn)
+  {
+    return ((static_cast<std::int64_t>(line) << 32) | static_cast<std::uint32_t>(rowOrColumn)) * 2 +
+      (vertical ? 0 : 1);
+  }
 };
 
 /// Cuts prepared loops (region on the left) at the lattice lines.
@@ -76,13 +110,15 @@ public:
 private:
   struct BoundaryEvent
   {
-    int Side;   // 0 bottom, 1 right, 2 top, 3 left: counter-clockwise from the lower left
-    double Key; // increases counter-clockwise along the side
-    bool Entry; // chain starts here (else the chain ends here)
+    int Side;    // 0 bottom, 1 right, 2 top, 3 left: counter-clockwise from the lower left
+    double Key;  // increases counter-clockwise along the side
+    double Key2; // breaks ties of Key (coinciding crossings), also counter-clockwise
+    bool Entry;  // chain starts here (else the chain ends here)
     std::size_t ChainIndex;
   };
-  BoundaryEvent MakeEvent(
-    int i, int j, std::int64_t id, std::int32_t line, bool entry, std::size_t chain) const;
+  BoundaryEvent MakeEvent(int i, int j, std::int64_t id, std::int32_t line, double shift,
+    bool entry, std::size_t chain) const;
+  void InsertEdgePoints(int i, int j, Ring& ring) const;
 
   const Lattice& Grid;
   const TracedLoops& Traced;

@@ -48,6 +48,7 @@ bool ValidOptions(const TriangulationOptions& options, Diagnostics& diagnostics)
     diagnostics.Errors.push_back(msg.str());
     return false;
   }
+
   const std::uint64_t need = EstimateMemoryBytes(options.NU, options.NV);
   const std::uint64_t limit =
     options.MemoryLimitBytes ? options.MemoryLimitBytes : PhysicalMemoryBytes();
@@ -208,6 +209,7 @@ void Triangulate(const TriangulationOptions& options, Span<const Loop> loops,
 
   std::size_t chain = 0;
   std::size_t hcross = 0;
+  std::size_t edgeCell = 0;
   for (int j = 0; j < nv; ++j)
   {
     if (!progress.Row(j))
@@ -238,7 +240,14 @@ void Triangulate(const TriangulationOptions& options, Span<const Loop> loops,
       {
         ++chainEnd;
       }
-      if (chainEnd == chain)
+      while (
+        edgeCell < traced.CellsWithEdgePoints.size() && traced.CellsWithEdgePoints[edgeCell] < cell)
+      {
+        ++edgeCell;
+      }
+      const bool hasEdgePoints = edgeCell < traced.CellsWithEdgePoints.size() &&
+        traced.CellsWithEdgePoints[edgeCell] == cell;
+      if (chainEnd == chain && (!hasEdgePoints || !inside))
       {
         if (inside)
         {

@@ -13,6 +13,7 @@ bool InTriangle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p)
 {
   return Orient(a, b, p) >= 0.0 && Orient(b, c, p) >= 0.0 && Orient(c, a, p) >= 0.0;
 }
+
 }
 
 int PolygonTriangulator::AppendRing(const Ring& ring)
@@ -101,9 +102,9 @@ int PolygonTriangulator::FindBridge(int hole, int outerStart) const
   // David Eberly's hole bridging (as in earcut): cast a ray from the hole's leftmost vertex
   // towards -u, take the nearest outer edge it hits, then the visible vertex of least angle.
   const Vec2 h = this->Nodes[static_cast<std::size_t>(hole)].P;
+  int p = outerStart;
   double qx = -std::numeric_limits<double>::infinity();
   int m = -1;
-  int p = outerStart;
   do
   {
     const Node& a = this->Nodes[static_cast<std::size_t>(p)];
@@ -196,7 +197,126 @@ bool PolygonTriangulator::IsEar(int ear) const
   return true;
 }
 
+namespace
+{
+// Splits a ring at its repeated points (same coordinates, not adjacent) into rings that do not
+// touch themselves; consecutive repeats are dropped first.
+void SplitPinches(const Ring& ring, std::vector<Ring>& pieces)
+{
+  Ring stack;
+  stack.reserve(ring.size());
+  for (const RingVertex& v : ring)
+  {
+    if (!stack.empty() && stack.back().P == v.P)
+    {
+      continue;
+    }
+    // A repeat of a point already on the stack closes the loop between the two visits.
+    std::size_t k = stack.size();
+    while (k > 0 && !(stack[k - 1].P == v.P))
+    {
+      --k;
+    }
+    if (k > 0)
+    {
+      pieces.emplace_back(stack.begin() + static_cast<std::ptrdiff_t>(k - 1), stack.end());
+      stack.resize(k - 1);
+    }
+    stack.push_back(v);
+  }
+  while (stack.size() > 1 && stack.back().P == stack.front().P)
+  {
+    stack.pop_back();
+  }
+  pieces.push_back(std::move(stack));
+}
+
+double RingArea(const Ring& ring)
+{
+  double twice = 0.0;
+  for (std::size_t i = 1; i + 1 < ring.size(); ++i)
+  {
+    twice += Orient(ring[0].P, ring[i].P, ring[i + 1].P);
+  }
+  return 0.5 * twice;
+}
+
+bool RingContains(const Ring& ring, const Vec2& p)
+{
+  bool inside = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+  {
+    const Vec2& a = ring[j].P;
+    const Vec2& b = ring[i].P;
+    if ((a.v > p.v) != (b.v > p.v) && p.u < a.u + (p.v - a.v) * (b.u - a.u) / (b.v - a.v))
+    {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+// A point of `hole` for deciding which piece holds it: one not shared with `outer`.
+bool HoleInside(const Ring& outer, const Ring& hole)
+{
+  for (const RingVertex& v : hole)
+  {
+    bool shared = false;
+    for (const RingVertex& o : outer)
+    {
+      shared = shared || o.P == v.P;
+    }
+    if (!shared)
+    {
+      return RingContains(outer, v.P);
+    }
+  }
+  return false;
+}
+}
+
 std::size_t PolygonTriangulator::Triangulate(
+  const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
+{
+  std::vector<Ring> pieces;
+  SplitPinches(outer, pieces);
+  if (pieces.size() == 1)
+  {
+    return this->TriangulateSimple(pieces.front(), holes, triangles);
+  }
+  // Counter-clockwise pieces are outer boundaries; clockwise ones are holes touching them.
+  std::vector<Ring> outers;
+  std::vector<Ring> allHoles(holes);
+  for (Ring& piece : pieces)
+  {
+    const double area = RingArea(piece);
+    if (area > 0.0)
+    {
+      outers.push_back(std::move(piece));
+    }
+    else if (area < 0.0)
+    {
+      allHoles.push_back(std::move(piece));
+    }
+  }
+  std::size_t written = 0;
+  std::vector<Ring> mine;
+  for (const Ring& o : outers)
+  {
+    mine.clear();
+    for (const Ring& h : allHoles)
+    {
+      if (HoleInside(o, h))
+      {
+        mine.push_back(h);
+      }
+    }
+    written += this->TriangulateSimple(o, mine, triangles);
+  }
+  return written;
+}
+
+std::size_t PolygonTriangulator::TriangulateSimple(
   const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
 {
   this->Nodes.clear();
@@ -239,7 +359,33 @@ std::size_t PolygonTriangulator::Triangulate(
       });
     for (int h : holeStarts)
     {
-      start = this->BridgeHole(start, h);
+      // A hole touching the boundary built so far is joined where it touches (a bridge of
+      // zero length); bridging it elsewhere would leave the polygon touching itself.
+      int touchOuter = -1, touchHole = -1;
+      int q = h;
+      do
+      {
+        const Vec2& hp = this->Nodes[static_cast<std::size_t>(q)].P;
+        int p = start;
+        do
+        {
+          if (this->Nodes[static_cast<std::size_t>(p)].P == hp)
+          {
+            touchOuter = p;
+            touchHole = q;
+          }
+          p = this->Nodes[static_cast<std::size_t>(p)].Next;
+        } while (p != start && touchOuter < 0);
+        q = this->Nodes[static_cast<std::size_t>(q)].Next;
+      } while (q != h && touchOuter < 0);
+      if (touchOuter >= 0)
+      {
+        this->Split(touchOuter, touchHole);
+      }
+      else
+      {
+        start = this->BridgeHole(start, h);
+      }
     }
   }
 
@@ -260,8 +406,9 @@ std::size_t PolygonTriangulator::Triangulate(
     const Vec2& a = this->Nodes[static_cast<std::size_t>(prev)].P;
     const Vec2& c = this->Nodes[static_cast<std::size_t>(next)].P;
     const double area = Orient(a, n.P, c);
-    // A full lap without an ear only happens with degenerate leftovers: then drop a flat
-    // vertex, later force a convex one, and finally drop anything, so the loop terminates.
+    // A full lap without an ear only happens with degenerate leftovers: then drop an exactly
+    // flat vertex, later force a convex one, and finally drop anything, so the loop
+    // terminates.
     const bool isEar = this->IsEar(ear);
     const bool forceConvex = sinceLastClip > 2 * remaining && area > 0.0;
     const bool clip = isEar || forceConvex || (sinceLastClip > remaining && area == 0.0) ||

@@ -20,6 +20,8 @@ public:
   /// `triangles`; returns the number appended. Holes are bridged to the outer boundary, then
   /// ears are clipped. Zero-area ears (collinear or repeated vertices) are dropped, so every
   /// triangle written has positive area.
+  /// The outer ring may be weakly simple (touch itself at vertices, as where a loop touches a
+  /// lattice line): it is first split at its repeated points into simple pieces.
   std::size_t Triangulate(
     const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles);
 
@@ -32,6 +34,8 @@ private:
     int Next;
   };
 
+  std::size_t TriangulateSimple(
+    const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles);
   int AppendRing(const Ring& ring);
   int BridgeHole(int outerStart, int hole);
   int FindBridge(int hole, int outerStart) const;

@@ -169,8 +169,10 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
     const Vec2 centroid{ (a.u + b.u + c.u) / 3.0, (a.v + b.v + c.v) / 3.0 };
     if (!loops.empty() && !EvenOddInside(centroid, loops))
     {
-      r.Fail("triangle " + std::to_string(t) + " in cell " + std::to_string(cell) +
-        " has its centroid outside the region");
+      std::ostringstream m;
+      m << "triangle " << t << " in cell " << cell << " has its centroid outside the region: ("
+        << a.u << "," << a.v << ") (" << b.u << "," << b.v << ") (" << c.u << "," << c.v << ")";
+      r.Fail(m.str());
     }
     for (int k = 0; k < 3; ++k)
     {

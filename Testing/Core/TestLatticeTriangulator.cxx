@@ -218,8 +218,8 @@ TEST(LatticeTriangulator, RandomPolygonsWithHoles)
     ++cases;
   }
   EXPECT_EQ(cases, 300);
-  std::cout << "random polygons with holes: " << CasesChecked
-            << " cases, max relative area error " << MaxRelativeAreaError << "\n";
+  std::cout << "random polygons with holes: " << CasesChecked << " cases, max relative area error "
+            << MaxRelativeAreaError << "\n";
 }
 
 TEST(LatticeTriangulator, SameInputSameMesh)

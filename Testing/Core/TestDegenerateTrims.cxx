@@ -1,0 +1,220 @@
+// Trims in degenerate positions: vertices on lattice lines and nodes, edges along lattice
+// lines, tangencies, loops on the domain border. Same invariants as the generic tests.
+#include "LatticeTriangulator.h"
+#include "MeshChecks.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <random>
+
+using lattice::Domain;
+using lattice::Loop;
+using lattice::Vec2;
+
+namespace
+{
+double NestedArea(const std::vector<Loop>& loops)
+{
+  double area = 0.0;
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    // Depth from a point just inside loop l: the centroid of its first ear-free triangle is
+    // not needed for convex loops, which is all this file uses.
+    Vec2 c{ 0, 0 };
+    for (const Vec2& p : loops[l].Points)
+    {
+      c.u += p.u / loops[l].Points.size();
+      c.v += p.v / loops[l].Points.size();
+    }
+    int depth = 0;
+    for (std::size_t m = 0; m < loops.size(); ++m)
+      if (m != l && meshchecks::EvenOddInside(c, { loops[m] }))
+        ++depth;
+    const double a = std::abs(meshchecks::Shoelace(loops[l].Points));
+    area += depth % 2 == 0 ? a : -a;
+  }
+  return area;
+}
+
+int Cases = 0;
+int Exact = 0;
+
+void Check(const Domain& d, int nu, int nv, const std::vector<Loop>& loops, double area,
+  const std::string& what)
+{
+  lattice::TriangulationOptions options;
+  options.Domain = d;
+  options.NU = nu;
+  options.NV = nv;
+  lattice::PlanarMesh mesh;
+  lattice::Diagnostics diagnostics;
+  lattice::TriangulateDomain(options, loops, mesh, diagnostics);
+  ASSERT_TRUE(diagnostics.Ok()) << what << ": " << diagnostics.Errors.front();
+  const auto report = meshchecks::CheckMesh(mesh, d, nu, nv, loops, area);
+  ++Cases;
+  Exact += report.Failures.empty() ? 1 : 0;
+  EXPECT_TRUE(report.Failures.empty()) << what << " at " << nu << "x" << nv << ":\n"
+                                       << report.Text();
+}
+
+Loop Poly(std::initializer_list<Vec2> pts)
+{
+  return Loop{ std::vector<Vec2>(pts) };
+}
+
+// Convex hull (counter-clockwise, no collinear points) of points.
+Loop Hull(std::vector<Vec2> p)
+{
+  std::sort(p.begin(), p.end(),
+    [](const Vec2& a, const Vec2& b) { return a.u < b.u || (a.u == b.u && a.v < b.v); });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  std::vector<Vec2> h(2 * p.size());
+  std::size_t k = 0;
+  auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b)
+  { return (a.u - o.u) * (b.v - o.v) - (a.v - o.v) * (b.u - o.u); };
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0)
+      --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;)
+  {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0)
+      --k;
+    h[k++] = p[i];
+  }
+  h.resize(k > 0 ? k - 1 : 0);
+  return Loop{ h };
+}
+}
+
+TEST(DegenerateTrims, SquareAlongLatticeLines)
+{
+  const Domain d{ 0, 1, 0, 1 };
+  const std::vector<Loop> loops = { Poly(
+    { { 0.25, 0.25 }, { 0.75, 0.25 }, { 0.75, 0.75 }, { 0.25, 0.75 } }) };
+  for (int n : { 1, 2, 3, 4, 8, 16 })
+    Check(d, n, n, loops, 0.25, "square on lattice lines");
+}
+
+TEST(DegenerateTrims, LoopIsTheDomainBorder)
+{
+  const Domain d{ -1, 2, 0, 1 };
+  // The outer loop is the domain border; a hole touches it at one vertex.
+  const std::vector<Loop> loops = { Poly({ { -1, 0 }, { 2, 0 }, { 2, 1 }, { -1, 1 } }),
+    Poly({ { -1, 0.5 }, { 0.5, 0.25 }, { 0.5, 0.75 } }) };
+  for (int n : { 1, 2, 6, 8, 9 })
+    Check(d, n, n, loops, 3.0 - 0.375, "domain border with a touching hole");
+}
+
+TEST(DegenerateTrims, DiamondThroughNodes)
+{
+  const Domain d{ 0, 1, 0, 1 };
+  const std::vector<Loop> loops = { Poly({ { 0.5, 0 }, { 1, 0.5 }, { 0.5, 1 }, { 0, 0.5 } }),
+    Poly({ { 0.5, 0.25 }, { 0.75, 0.5 }, { 0.5, 0.75 }, { 0.25, 0.5 } }) };
+  // With n = 12 the rounded nodes k/12 miss the diagonals by 1e-17: the crossings there must
+  // still become the nodes, or needle triangles appear.
+  for (int n : { 1, 2, 4, 8, 12, 16 })
+    Check(d, n, n, loops, 0.5 - 0.125, "diamond through nodes");
+}
+
+TEST(DegenerateTrims, VertexTouchesLatticeLine)
+{
+  // Triangles whose apex touches a lattice line from either side, as outer loop and as hole.
+  const Domain d{ 0, 1, 0, 1 };
+  const Loop apexRight = Poly({ { 0.1, 0.3 }, { 0.5, 0.4 }, { 0.1, 0.45 } }); // touches u=0.5
+  const Loop apexLeft = Poly({ { 0.9, 0.6 }, { 0.5, 0.7 }, { 0.9, 0.8 } });   // touches u=0.5
+  const Loop apexUp = Poly({ { 0.6, 0.1 }, { 0.8, 0.1 }, { 0.7, 0.25 } });    // touches v=0.25
+  const Loop outer = Poly({ { 0.05, 0.05 }, { 0.95, 0.05 }, { 0.95, 0.95 }, { 0.05, 0.95 } });
+  for (int n : { 2, 4 })
+  {
+    Check(d, n, n, { apexRight }, NestedArea({ apexRight }), "apex touching from the left");
+    Check(d, n, n, { apexLeft }, NestedArea({ apexLeft }), "apex touching from the right");
+    Check(d, n, n, { apexUp }, NestedArea({ apexUp }), "apex touching from below");
+    const std::vector<Loop> holes = { outer, apexRight, apexLeft, apexUp };
+    Check(d, n, n, holes, NestedArea(holes), "holes touching lattice lines");
+  }
+}
+
+TEST(DegenerateTrims, HoleTouchingOuterLoopAtAVertex)
+{
+  const Domain d{ 0, 1, 0, 1 };
+  const std::vector<Loop> loops = { Poly(
+                                      { { 0.1, 0.1 }, { 0.9, 0.1 }, { 0.9, 0.9 }, { 0.1, 0.9 } }),
+    Poly({ { 0.1, 0.5 }, { 0.4, 0.3 }, { 0.4, 0.7 } }) };
+  for (int n : { 1, 3, 7 })
+    Check(d, n, n, loops, NestedArea(loops), "hole touching the outer loop");
+}
+
+TEST(DegenerateTrims, RandomConvexLoopsSnappedToTheLattice)
+{
+  // Vertices on a grid twice as fine as the lattice: half of them lie on lattice lines, a
+  // quarter on nodes, and hull edges often run along lattice lines or through nodes.
+  std::mt19937_64 rng(38);
+  const int sizes[] = { 1, 2, 4, 8, 16 };
+  Cases = Exact = 0;
+  for (int c = 0; c < 2000; ++c)
+  {
+    const int n = sizes[c % 5];
+    const int grid = 2 * n;
+    std::uniform_int_distribution<int> coord(0, grid);
+    const Domain d{ 0, 1, 0, 1 };
+    auto snapped = [&](int lo, int hi)
+    {
+      std::uniform_int_distribution<int> k(lo, hi);
+      return static_cast<double>(k(rng)) / grid;
+    };
+    std::vector<Vec2> pts;
+    for (int k = 0; k < 3 + c % 7; ++k)
+      pts.push_back({ snapped(0, grid), snapped(0, grid) });
+    Loop outer = Hull(pts);
+    if (outer.Points.size() < 3)
+      continue;
+    std::vector<Loop> loops = { outer };
+    double area = std::abs(meshchecks::Shoelace(outer.Points));
+    // An optional hole: a hull of points strictly inside the outer hull's bounding box,
+    // kept only when all its vertices are strictly inside the outer loop.
+    if (c % 3 == 0 && grid >= 4)
+    {
+      std::vector<Vec2> hp;
+      for (int k = 0; k < 4; ++k)
+        hp.push_back({ snapped(1, grid - 1), snapped(1, grid - 1) });
+      Loop hole = Hull(hp);
+      bool inside = hole.Points.size() >= 3;
+      for (const Vec2& p : hole.Points)
+      {
+        // Strictly inside a convex CCW loop: positive orientation against every edge.
+        for (std::size_t e = 0; e < outer.Points.size() && inside; ++e)
+        {
+          const Vec2& a = outer.Points[e];
+          const Vec2& b = outer.Points[(e + 1) % outer.Points.size()];
+          inside = (b.u - a.u) * (p.v - a.v) - (b.v - a.v) * (p.u - a.u) > 0;
+        }
+      }
+      if (inside)
+      {
+        std::reverse(hole.Points.begin(), hole.Points.end());
+        loops.push_back(hole);
+        area -= std::abs(meshchecks::Shoelace(hole.Points));
+      }
+    }
+    if (std::getenv("LT_DUMP_CASE") && std::atoi(std::getenv("LT_DUMP_CASE")) == c)
+    {
+      for (const Loop& l : loops)
+      {
+        std::cout << "loop:";
+        for (const Vec2& p : l.Points)
+          std::cout << " (" << p.u << "," << p.v << ")";
+        std::cout << "\n";
+      }
+    }
+    Check(d, n, n, loops, area, "snapped case " + std::to_string(c));
+  }
+  std::cout << "snapped convex loops: " << Exact << " of " << Cases << " exact\n";
+  EXPECT_EQ(Exact, Cases);
+}
