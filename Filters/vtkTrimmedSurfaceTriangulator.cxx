@@ -23,6 +23,7 @@
 #include "vtkVersion.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <type_traits>
@@ -165,6 +166,42 @@ void FillPoints(const lattice::Surface& surface, Mesh& mesh, const lattice::Doma
   }
 }
 
+// Smallest angle (degrees) of each triangle, from the output points.
+template<typename Mesh>
+void FillMinimumAngle(const Mesh& mesh, vtkPolyData* output)
+{
+  const std::size_t n = mesh.NumberOfTriangles();
+  vtkNew<vtkFloatArray> angles;
+  angles->SetName("MinimumAngle");
+  angles->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  vtkPoints* points = output->GetPoints();
+  const double toDegrees = 180.0 / 3.14159265358979323846;
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      points->GetPoint(static_cast<vtkIdType>(mesh.Triangles[3 * t + k]), p[k]);
+    }
+    double smallest = 180.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double* a = p[k];
+      const double* b = p[(k + 1) % 3];
+      const double* c = p[(k + 2) % 3];
+      const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      const double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2],
+                   cz = e1[0] * e2[1] - e1[1] * e2[0];
+      const double dot = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+      smallest =
+        std::min(smallest, std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot) * toDegrees);
+    }
+    angles->SetValue(static_cast<vtkIdType>(t), static_cast<float>(smallest));
+  }
+  output->GetCellData()->AddArray(angles);
+}
+
 // Connectivity straight from the core's buffers (offsets 0, 3, 6, ...) and LatticeCell.
 template<typename IdArray, typename CellIndexArray, typename Mesh>
 void FillTriangles(Mesh& mesh, vtkPolyData* output)
@@ -299,6 +336,10 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
     }
     this->UpdateProgress(0.9);
 
+    if (this->GenerateMinimumAngle)
+    {
+      FillMinimumAngle(mesh, output);
+    }
     FillTriangles<IdArray, CellIndexArray>(mesh, output);
     return true;
   };
@@ -345,6 +386,7 @@ void vtkTrimmedSurfaceTriangulator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GenerateNormals: " << (this->GenerateNormals ? "On" : "Off") << "\n";
   os << indent
      << "GenerateTextureCoordinates: " << (this->GenerateTextureCoordinates ? "On" : "Off") << "\n";
+  os << indent << "GenerateMinimumAngle: " << (this->GenerateMinimumAngle ? "On" : "Off") << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -18,7 +18,8 @@
  * Output: triangles; points S(u,v) (precision: OutputPointsPrecision); point data `Normals`
  * (unit S_u x S_v), `TCoords` ((u,v) normalised to [0,1] over the domain) and `UV` (raw
  * (u,v), double); cell data `LatticeCell` (index j * NU + i of the lattice cell holding each
- * triangle). Points shared by neighbouring triangles are stored once.
+ * triangle), and optionally `MinimumAngle`. Points shared by neighbouring triangles are stored
+ * once.
  *
  * Bad input (no function, resolution < 1, an empty or non-finite domain, a NaN or infinite loop
  * coordinate, a loop with fewer than 3 distinct points or leaving the domain, a resolution
@@ -87,6 +88,14 @@ public:
   ///@}
 
   ///@{
+  /// Add the cell array `MinimumAngle`: each triangle's smallest angle in degrees, measured on
+  /// the output points (default off).
+  vtkSetMacro(GenerateMinimumAngle, vtkTypeBool);
+  vtkGetMacro(GenerateMinimumAngle, vtkTypeBool);
+  vtkBooleanMacro(GenerateMinimumAngle, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// vtkAlgorithm::SINGLE_PRECISION or DOUBLE_PRECISION points; DEFAULT_PRECISION (the
   /// default) means double, since the surface is evaluated in double.
   vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
@@ -118,6 +127,7 @@ protected:
   int TrimCoordinates = PARAMETRIC_TRIMS;
   vtkTypeBool GenerateNormals = 1;
   vtkTypeBool GenerateTextureCoordinates = 1;
+  vtkTypeBool GenerateMinimumAngle = 0;
   int OutputPointsPrecision = DEFAULT_PRECISION;
   int NumberOfThreads = 1;
 

@@ -503,6 +503,11 @@
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
       </IntVectorProperty>
+      <IntVectorProperty name="GenerateMinimumAngle" command="SetGenerateMinimumAngle"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add the cell array MinimumAngle (degrees).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="OutputPointsPrecision" command="SetOutputPointsPrecision"
                          number_of_elements="1" default_values="2" panel_visibility="advanced">
         <EnumerationDomain name="enum">

@@ -7,6 +7,7 @@
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkDataArray.h"
 #include "vtkNew.h"
 #include "vtkOBJWriter.h"
 #include "vtkPLYWriter.h"
@@ -54,7 +55,8 @@ Triangulates a trimmed parametric surface S(u,v) on a uniform (u,v) lattice.
   --single-precision    write float points (default double)
   -o, --output FILE     write the mesh: .vtp, .stl, .ply or .obj (by extension)
   --screenshot FILE     render the mesh to a PNG (needs an X display: use xvfb-run -a)
-  --stats               print triangle and point counts, time and triangles per second
+  --stats               print triangle and point counts, time, triangles per second and the
+                        minimum-angle distribution (degrees, measured on the output)
   --compare-vtk         also time vtkParametricFunctionSource (untrimmed, same surface and
                         resolution) and print both rates, for side-by-side benchmarks
   -h, --help            this text
@@ -367,6 +369,7 @@ int main(int argc, char* argv[])
   {
     triangulator->SetTrimCoordinatesToNormalized();
   }
+  triangulator->SetGenerateMinimumAngle(stats);
 
   if (!trimsPath.empty())
   {
@@ -426,6 +429,23 @@ int main(int argc, char* argv[])
               << "points             " << mesh->GetNumberOfPoints() << "\n"
               << "time (s)           " << seconds << "\n"
               << "triangles/s        " << (seconds > 0 ? triangles / seconds : 0.0) << "\n";
+    if (vtkDataArray* angles = mesh->GetCellData()->GetArray("MinimumAngle"))
+    {
+      std::vector<float> a(static_cast<std::size_t>(angles->GetNumberOfTuples()));
+      for (vtkIdType t = 0; t < angles->GetNumberOfTuples(); ++t)
+      {
+        a[static_cast<std::size_t>(t)] = static_cast<float>(angles->GetTuple1(t));
+      }
+      std::sort(a.begin(), a.end());
+      if (!a.empty())
+      {
+        const std::size_t under10 =
+          static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), 10.0f) - a.begin());
+        std::cout << "min angle (deg)    min " << a.front() << ", 1st percentile "
+                  << a[a.size() / 100] << ", median " << a[a.size() / 2] << ", under 10: "
+                  << 100.0 * static_cast<double>(under10) / static_cast<double>(a.size()) << " %\n";
+      }
+    }
   }
   if (compareVtk)
   {

@@ -256,6 +256,30 @@ TEST(TrimmedSurfaceTriangulator, PrecisionAndOptionalArrays)
   EXPECT_EQ(f->GetTrimCoordinates(), vtkTrimmedSurfaceTriangulator::PARAMETRIC_TRIMS);
 }
 
+TEST(TrimmedSurfaceTriangulator, MinimumAngleArray)
+{
+  vtkNew<vtkParametricPlane> plane;
+  vtkNew<vtkTrimmedSurfaceTriangulator> f;
+  f->SetParametricFunction(plane);
+  f->SetResolution(6, 6);
+  f->Update();
+  EXPECT_EQ(f->GetOutput()->GetCellData()->GetArray("MinimumAngle"), nullptr); // off by default
+  f->GenerateMinimumAngleOn();
+  f->Update();
+  vtkDataArray* angles = f->GetOutput()->GetCellData()->GetArray("MinimumAngle");
+  ASSERT_NE(angles, nullptr);
+  ASSERT_EQ(angles->GetNumberOfTuples(), 72);
+  // Square cells split along a diagonal: right isosceles triangles.
+  for (vtkIdType t = 0; t < angles->GetNumberOfTuples(); ++t)
+    EXPECT_NEAR(angles->GetTuple1(t), 45.0, 1e-4);
+  // A 2 x 1 cell gives atan(1/2).
+  f->SetResolution(3, 6);
+  f->Update();
+  angles = f->GetOutput()->GetCellData()->GetArray("MinimumAngle");
+  for (vtkIdType t = 0; t < angles->GetNumberOfTuples(); ++t)
+    EXPECT_NEAR(angles->GetTuple1(t), std::atan(0.5) * 180.0 / Pi, 1e-4);
+}
+
 TEST(TrimmedSurfaceTriangulator, ThreadCountDoesNotChangeTheMesh)
 {
   vtkNew<vtkParametricTorus> torus;

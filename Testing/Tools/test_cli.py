@@ -53,6 +53,8 @@ for ext in ("vtp", "stl", "ply", "obj"):
 check(len(set(counts.values())) == 1 and counts["vtp"] > 0, "same mesh for every format")
 r = run("--surface", "plane", "--resolution", "10", "20", "--stats")
 check(r.returncode == 0 and re.search(r"triangles\s+400\b", r.stdout), "untrimmed plane: 400 triangles")
+# 10 x 20 cells of the unit square: 0.1 x 0.05, min angle atan(0.5) = 26.565 degrees.
+check(re.search(r"min angle \(deg\)\s+min 26\.56", r.stdout) is not None, "--stats min angle: " + r.stdout)
 
 # Screenshot under Xvfb (skipped where xvfb-run is missing), and a clear error without X.
 if shutil.which("xvfb-run"):

@@ -1,0 +1,138 @@
+// earcut-report: the earcut fixtures (../shared/corpus/earcut, mapbox/earcut's test suite) as
+// trim loops on the plane, every fixture at several lattice resolutions, checked with the same
+// invariants as the generated tests; prints each case that is not exact and the count.
+// A measurement for the robustness work (issue 3), not yet a pass/fail test: touching and
+// self-intersecting rings are not handled yet.   usage: earcut-report ../shared/corpus/earcut
+#include "LatticeTriangulator.h"
+#include "MeshChecks.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace fs = std::filesystem;
+using lattice::Loop;
+using lattice::Vec2;
+
+namespace
+{
+struct Fixture
+{
+  std::string Name;
+  std::vector<Loop> Loops;
+};
+
+std::vector<Fixture> LoadFixtures(const char* dir)
+{
+  std::vector<Fixture> fixtures;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir))
+  {
+    if (entry.path().extension() == ".json" && entry.path().filename() != "expected.json")
+    {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  for (const fs::path& file : files)
+  {
+    std::ifstream in(file);
+    const nlohmann::json rings = nlohmann::json::parse(in);
+    Fixture f{ file.stem().string(), {} };
+    for (const auto& ring : rings)
+    {
+      Loop loop;
+      for (const auto& p : ring)
+      {
+        loop.Points.push_back({ p[0].get<double>(), p[1].get<double>() });
+      }
+      f.Loops.push_back(std::move(loop));
+    }
+    fixtures.push_back(std::move(f));
+  }
+  return fixtures;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc != 2 || !fs::is_directory(argv[1]))
+  {
+    std::cerr << "usage: earcut-report EARCUT_FIXTURE_DIR\n";
+    return 2;
+  }
+  const std::vector<Fixture> fixtures = LoadFixtures(argv[1]);
+  int cases = 0, exact = 0;
+  std::vector<double> angles; // minimum angle of every triangle at 64 x 64, exact cases only
+  for (const Fixture& f : fixtures)
+  {
+    double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+    for (const Loop& l : f.Loops)
+      for (const Vec2& p : l.Points)
+      {
+        u0 = std::min(u0, p.u);
+        u1 = std::max(u1, p.u);
+        v0 = std::min(v0, p.v);
+        v1 = std::max(v1, p.v);
+      }
+    // Ring 0 is the outer boundary, the rest are holes (earcut's convention).
+    double area = std::abs(meshchecks::Shoelace(f.Loops[0].Points));
+    for (std::size_t h = 1; h < f.Loops.size(); ++h)
+      area -= std::abs(meshchecks::Shoelace(f.Loops[h].Points));
+    for (int n : { 1, 7, 64, 300 })
+    {
+      lattice::TriangulationOptions options;
+      options.Domain = { u0, u1 > u0 ? u1 : u0 + 1, v0, v1 > v0 ? v1 : v0 + 1 };
+      options.NU = options.NV = n;
+      lattice::PlanarMesh mesh;
+      lattice::Diagnostics d;
+      lattice::TriangulateDomain(options, f.Loops, mesh, d);
+      ++cases;
+      bool ok = d.Ok();
+      std::string why = ok ? "" : d.Errors.front();
+      if (ok)
+      {
+        const auto r = meshchecks::CheckMesh(mesh, options.Domain, n, n, f.Loops, area);
+        ok = r.Failures.empty() || (area == 0.0 && mesh.NumberOfTriangles() == 0);
+        why = r.Failures.empty() ? "" : r.Failures.front();
+      }
+      exact += ok ? 1 : 0;
+      if (ok && n == 64)
+      {
+        for (std::size_t t = 0; t < mesh.NumberOfTriangles(); ++t)
+        {
+          double smallest = 180.0;
+          for (int k = 0; k < 3; ++k)
+          {
+            const Vec2 a = mesh.Points[mesh.Triangles[3 * t + k]];
+            const Vec2 b = mesh.Points[mesh.Triangles[3 * t + (k + 1) % 3]];
+            const Vec2 c = mesh.Points[mesh.Triangles[3 * t + (k + 2) % 3]];
+            const double cross = (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
+            const double dot = (b.u - a.u) * (c.u - a.u) + (b.v - a.v) * (c.v - a.v);
+            smallest = std::min(smallest, std::atan2(std::abs(cross), dot) * 57.29577951308232);
+          }
+          angles.push_back(smallest);
+        }
+      }
+      if (!ok)
+        std::cout << f.Name << " at " << n << "x" << n << ": " << why << "\n";
+    }
+  }
+  std::cout << "earcut fixtures: " << exact << " of " << cases << " cases exact\n";
+  if (!angles.empty())
+  {
+    std::sort(angles.begin(), angles.end());
+    const auto under10 = std::lower_bound(angles.begin(), angles.end(), 10.0) - angles.begin();
+    std::cout << "minimum angle at 64 x 64 over " << angles.size() << " triangles: min "
+              << angles.front() << ", 1st percentile " << angles[angles.size() / 100] << ", median "
+              << angles[angles.size() / 2] << ", under 10 degrees "
+              << 100.0 * static_cast<double>(under10) / static_cast<double>(angles.size())
+              << " %\n";
+  }
+  return 0;
+}
