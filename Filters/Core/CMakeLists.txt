@@ -5,6 +5,7 @@ add_library(LatticeTriangulationCore STATIC
   Geometry.cxx
   Lattice.cxx
   LatticeTriangulator.cxx
+  LoopIntersections.cxx
   PolygonTriangulator.cxx
   Surface.cxx
   TrimLoops.cxx)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace lattice
 {
@@ -75,6 +76,7 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
   std::vector<TracePoint> trace;
   std::vector<Crossing> crossings;
   std::vector<std::int64_t> vertexIds;
+  std::map<std::pair<double, double>, std::int64_t> vertexAt;
   struct PendingChain
   {
     std::int64_t Cell;
@@ -142,7 +144,15 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
       const int c = grid.Column(pts[k].u);
       const int r = grid.Row(pts[k].v);
       const std::int64_t node = nodeAt(pts[k], c, r);
+      // Loops touching each other or themselves share their coinciding vertices.
+      auto known = vertexAt.find({ pts[k].u, pts[k].v });
+      if (known != vertexAt.end())
+      {
+        vertexIds[k] = known->second;
+        continue;
+      }
       vertexIds[k] = node >= 0 ? node : newPoint(pts[k]);
+      vertexAt.emplace(std::make_pair(pts[k].u, pts[k].v), vertexIds[k]);
       // A vertex on a lattice line (tie rule: it is on the left/bottom edge of its cell).
       if (node < 0 && c >= 0 && c <= grid.NU() && grid.U(std::min(c, grid.NU())) == pts[k].u)
       {
@@ -578,11 +588,22 @@ void CellClipper::Clip(
   }
   for (auto& hole : closedCw)
   {
-    // Any hole vertex is strictly inside its outer boundary for non-touching loops.
-    const Vec2 probe = hole.front().P;
     std::size_t best = polygons.Outers.size();
     for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
     {
+      // Probe with a hole vertex that is not on this outer boundary (a touching hole shares
+      // some); failing that, the midpoint of the hole's first edge.
+      Vec2 probe{ 0.5 * (hole[0].P.u + hole[1 % hole.size()].P.u),
+        0.5 * (hole[0].P.v + hole[1 % hole.size()].P.v) };
+      for (const RingVertex& hv : hole)
+      {
+        if (std::find_if(polygons.Outers[o].begin(), polygons.Outers[o].end(),
+              [&hv](const RingVertex& ov) { return ov.P == hv.P; }) == polygons.Outers[o].end())
+        {
+          probe = hv.P;
+          break;
+        }
+      }
       if (PointInPolygon(probe, outerCoords[o]) &&
         (best == polygons.Outers.size() || outerArea[o] < outerArea[best]))
       {

@@ -1,5 +1,7 @@
 #include "TrimLoops.h"
 
+#include "LoopIntersections.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -100,14 +102,34 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
       diagnostics.Errors.push_back(msg.str());
       continue;
     }
-    if (SignedArea(cleaned.Points) == 0.0)
-    {
-      diagnostics.Warnings.push_back(LoopName(l) + " has zero area and was ignored");
-      continue;
-    }
     prepared.push_back(std::move(cleaned));
     sourceIndex.push_back(l);
   }
+  if (!diagnostics.Ok())
+  {
+    prepared.clear();
+    return;
+  }
+
+  // Loops that cross, overlap or touch are re-formed into the even-odd region's boundary.
+  if (LoopsIntersect(prepared))
+  {
+    diagnostics.Warnings.push_back(
+      "trim loops cross, overlap or touch: meshing the region they bound under the even-odd rule");
+    prepared = EvenOddBoundary(prepared);
+    return;
+  }
+  std::vector<Loop> nonDegenerate;
+  for (std::size_t l = 0; l < prepared.size(); ++l)
+  {
+    if (SignedArea(prepared[l].Points) == 0.0)
+    {
+      diagnostics.Warnings.push_back(LoopName(sourceIndex[l]) + " has zero area and was ignored");
+      continue;
+    }
+    nonDegenerate.push_back(std::move(prepared[l]));
+  }
+  prepared.swap(nonDegenerate);
 
   // Orient every loop so that the even-odd region is on its left. Take the loop's steepest
   // edge e and its midpoint m: the point just left of e is inside iff the number of other

@@ -5,6 +5,7 @@
 
 #include "LatticeTriangulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -83,6 +84,63 @@ inline bool SegmentTouchesRect(Vec2 a, Vec2 b, double x0, double x1, double y0, 
   return t0 <= t1;
 }
 
+/// Area of the even-odd region of `loops`, by vertical slabs between all vertex and crossing
+/// abscissae (brute force, independent of the library's own intersection code).
+inline double EvenOddArea(const std::vector<lattice::Loop>& loops)
+{
+  struct Seg
+  {
+    Vec2 A, B;
+  };
+  std::vector<Seg> segs;
+  std::vector<double> xs;
+  for (const auto& loop : loops)
+  {
+    for (std::size_t i = 0; i < loop.Points.size(); ++i)
+    {
+      const Vec2 a = loop.Points[i], b = loop.Points[(i + 1) % loop.Points.size()];
+      xs.push_back(a.u);
+      if (a.u != b.u)
+        segs.push_back(a.u < b.u ? Seg{ a, b } : Seg{ b, a });
+    }
+  }
+  for (std::size_t i = 0; i < segs.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < segs.size(); ++j)
+    {
+      const Seg &p = segs[i], &q = segs[j];
+      const double r = (p.B.u - p.A.u) * (q.B.v - q.A.v) - (p.B.v - p.A.v) * (q.B.u - q.A.u);
+      if (r == 0.0)
+        continue;
+      const double t = ((q.A.u - p.A.u) * (q.B.v - q.A.v) - (q.A.v - p.A.v) * (q.B.u - q.A.u)) / r;
+      const double s = ((q.A.u - p.A.u) * (p.B.v - p.A.v) - (q.A.v - p.A.v) * (p.B.u - p.A.u)) / r;
+      if (t > 0 && t < 1 && s > 0 && s < 1)
+        xs.push_back(p.A.u + t * (p.B.u - p.A.u));
+    }
+  }
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  auto yAt = [](const Seg& s, double x)
+  { return s.A.v + (x - s.A.u) * (s.B.v - s.A.v) / (s.B.u - s.A.u); };
+  double area = 0.0;
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t k = 0; k + 1 < xs.size(); ++k)
+  {
+    const double x0 = xs[k], x1 = xs[k + 1], xm = 0.5 * (x0 + x1);
+    order.clear();
+    for (std::size_t i = 0; i < segs.size(); ++i)
+      if (segs[i].A.u <= x0 && segs[i].B.u >= x1)
+        order.emplace_back(yAt(segs[i], xm), i);
+    std::sort(order.begin(), order.end());
+    for (std::size_t m = 0; m + 1 < order.size(); m += 2)
+    {
+      const Seg &lo = segs[order[m].second], &hi = segs[order[m + 1].second];
+      area += (x1 - x0) * 0.5 * ((yAt(hi, x0) + yAt(hi, x1)) - (yAt(lo, x0) + yAt(lo, x1)));
+    }
+  }
+  return area;
+}
+
 struct Report
 {
   std::vector<std::string> Failures;
@@ -107,8 +165,10 @@ struct Report
 /// their LatticeCell, centroid in the region; the boundary edges lie on the loops and their
 /// total length equals the loops' perimeter; every loop vertex is a mesh vertex; edges are
 /// manifold and consistently oriented; uncut cells give 2 triangles (inside) or 0 (outside).
+/// With `overlapping`, loops may overlap along segments, which then cancel: the boundary may
+/// be shorter than the loops' total length (but never longer).
 inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& d, int nu, int nv,
-  const std::vector<lattice::Loop>& loops, double expectedArea)
+  const std::vector<lattice::Loop>& loops, double expectedArea, bool overlapping = false)
 {
   Report r;
   const double du = (d.u1 - d.u0) / nu, dv = (d.v1 - d.v0) / nv;
@@ -237,7 +297,8 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
       perimeter += std::hypot(b.u - a.u, b.v - a.v);
     }
   }
-  if (std::abs(boundaryLength - perimeter) > 1e-9 * perimeter)
+  if (overlapping ? boundaryLength > perimeter * (1 + 1e-9)
+                  : std::abs(boundaryLength - perimeter) > 1e-9 * perimeter)
   {
     std::ostringstream s;
     s.precision(17);
@@ -251,8 +312,32 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
     vertexSet[{ p.u, p.v }] = 1;
   for (std::size_t l = 0; l < loops.size(); ++l)
   {
-    for (const Vec2& p : loops[l].Points)
+    const auto& pts = loops[l].Points;
+    for (std::size_t k = 0; k < pts.size(); ++k)
     {
+      const Vec2& p = pts[k];
+      const Vec2& prev = pts[(k + pts.size() - 1) % pts.size()];
+      const Vec2& next = pts[(k + 1) % pts.size()];
+      // With overlapping loops, the tip of a zero-width spike (the loop folds back on itself)
+      // is cancelled with the spike.
+      const bool foldsBack = (prev.u - p.u) * (next.v - p.v) == (prev.v - p.v) * (next.u - p.u) &&
+        (prev.u - p.u) * (next.u - p.u) + (prev.v - p.v) * (next.v - p.v) >= 0.0;
+      if (overlapping && foldsBack)
+        continue;
+      // Likewise a vertex on another, non-adjacent loop segment may lie in a cancelled overlap.
+      bool onOther = false;
+      for (std::size_t m = 0; overlapping && m < loops.size() && !onOther; ++m)
+      {
+        const auto& q = loops[m].Points;
+        for (std::size_t e = 0; e < q.size() && !onOther; ++e)
+        {
+          if (m == l && (e == k || (e + 1) % q.size() == k))
+            continue;
+          onOther = DistanceToSegment(p, q[e], q[(e + 1) % q.size()]) == 0.0;
+        }
+      }
+      if (onOther)
+        continue;
       if (!vertexSet.count({ p.u, p.v }))
       {
         std::ostringstream s;

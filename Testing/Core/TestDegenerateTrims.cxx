@@ -218,3 +218,69 @@ TEST(DegenerateTrims, RandomConvexLoopsSnappedToTheLattice)
   std::cout << "snapped convex loops: " << Exact << " of " << Cases << " exact\n";
   EXPECT_EQ(Exact, Cases);
 }
+
+TEST(DegenerateTrims, CrossingAndOverlappingLoopsUseEvenOdd)
+{
+  const Domain d{ 0, 1, 0, 1 };
+  // A bowtie, two overlapping squares (their intersection is outside), a square with an
+  // edge folded back (zero-width spike) and two holes sharing an edge.
+  const std::vector<std::vector<Loop>> sets = {
+    { Poly({ { 0.1, 0.1 }, { 0.9, 0.9 }, { 0.9, 0.1 }, { 0.1, 0.9 } }) },
+    { Poly({ { 0.1, 0.1 }, { 0.6, 0.1 }, { 0.6, 0.6 }, { 0.1, 0.6 } }),
+      Poly({ { 0.4, 0.4 }, { 0.9, 0.4 }, { 0.9, 0.9 }, { 0.4, 0.9 } }) },
+    { Poly({ { 0.1, 0.1 }, { 0.9, 0.1 }, { 0.9, 0.5 }, { 0.3, 0.5 }, { 0.9, 0.5 }, { 0.9, 0.9 },
+      { 0.1, 0.9 } }) },
+    { Poly({ { 0.05, 0.05 }, { 0.95, 0.05 }, { 0.95, 0.95 }, { 0.05, 0.95 } }),
+      Poly({ { 0.2, 0.2 }, { 0.5, 0.2 }, { 0.5, 0.7 }, { 0.2, 0.7 } }),
+      Poly({ { 0.5, 0.3 }, { 0.8, 0.3 }, { 0.8, 0.6 }, { 0.5, 0.6 } }) },
+  };
+  for (const auto& loops : sets)
+    for (int n : { 1, 2, 3, 5, 8, 13 })
+    {
+      lattice::TriangulationOptions options;
+      options.NU = options.NV = n;
+      lattice::PlanarMesh mesh;
+      lattice::Diagnostics diagnostics;
+      lattice::TriangulateDomain(options, loops, mesh, diagnostics);
+      ASSERT_TRUE(diagnostics.Ok());
+      const auto report =
+        meshchecks::CheckMesh(mesh, d, n, n, loops, meshchecks::EvenOddArea(loops), true);
+      EXPECT_TRUE(report.Failures.empty()) << n << "x" << n << ":\n" << report.Text();
+    }
+}
+
+TEST(DegenerateTrims, RandomSelfIntersectingPolygons)
+{
+  // Polygons through random points in random order cross themselves many times.
+  std::mt19937_64 rng(1134);
+  std::uniform_real_distribution<double> unit(0.02, 0.98);
+  int cases = 0, exact = 0;
+  for (int c = 0; c < 300; ++c)
+  {
+    Loop loop;
+    for (int k = 0; k < 4 + c % 9; ++k)
+      loop.Points.push_back({ unit(rng), unit(rng) });
+    const std::vector<Loop> loops = { loop };
+    const int n = 1 + c % 23;
+    if (std::getenv("LT_DUMP_CASE") && std::atoi(std::getenv("LT_DUMP_CASE")) == c)
+    {
+      std::cout.precision(17);
+      for (const Vec2& p : loop.Points)
+        std::cout << "{" << p.u << "," << p.v << "},";
+      std::cout << "\n";
+    }
+    lattice::TriangulationOptions options;
+    options.NU = options.NV = n;
+    lattice::PlanarMesh mesh;
+    lattice::Diagnostics diagnostics;
+    lattice::TriangulateDomain(options, loops, mesh, diagnostics);
+    ASSERT_TRUE(diagnostics.Ok());
+    const auto report = meshchecks::CheckMesh(
+      mesh, { 0, 1, 0, 1 }, n, n, loops, meshchecks::EvenOddArea(loops), true);
+    ++cases;
+    exact += report.Failures.empty() ? 1 : 0;
+    EXPECT_TRUE(report.Failures.empty()) << "case " << c << " at " << n << "x" << n << ":\n"
+                                         << report.Text();
+  }
+  std::cout << "random self-intersecting polygons: " << exact << " of " << cases << " exact\n";
+}

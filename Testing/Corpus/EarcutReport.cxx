@@ -1,8 +1,12 @@
 // earcut-report: the earcut fixtures (../shared/corpus/earcut, mapbox/earcut's test suite) as
 // trim loops on the plane, every fixture at several lattice resolutions, checked with the same
-// invariants as the generated tests; prints each case that is not exact and the count.
-// A measurement for the robustness work (issue 3), not yet a pass/fail test: touching and
-// self-intersecting rings are not handled yet.   usage: earcut-report ../shared/corpus/earcut
+// invariants as the generated tests (even-odd area computed independently); prints each case
+// that is not exact, the count and the minimum-angle distribution.
+//   usage: earcut-report FIXTURE_DIR [MIN_EXACT]
+// With MIN_EXACT the exit status is 1 when fewer cases are exact (a ratchet for CI) and 77
+// (skipped) when the corpus is missing. Rings with fewer than 3 distinct points (steiner's
+// single-point holes, issue107) are refused with an error naming the ring, as documented; that
+// counts as the expected result.
 #include "LatticeTriangulator.h"
 #include "MeshChecks.h"
 
@@ -61,11 +65,17 @@ std::vector<Fixture> LoadFixtures(const char* dir)
 
 int main(int argc, char* argv[])
 {
-  if (argc != 2 || !fs::is_directory(argv[1]))
+  if (argc < 2 || argc > 3)
   {
-    std::cerr << "usage: earcut-report EARCUT_FIXTURE_DIR\n";
+    std::cerr << "usage: earcut-report EARCUT_FIXTURE_DIR [MIN_EXACT]\n";
     return 2;
   }
+  if (!fs::is_directory(argv[1]))
+  {
+    std::cerr << "earcut-report: no fixtures at " << argv[1] << "\n";
+    return 77;
+  }
+  const int minExact = argc == 3 ? std::atoi(argv[2]) : 0;
   const std::vector<Fixture> fixtures = LoadFixtures(argv[1]);
   int cases = 0, exact = 0;
   std::vector<double> angles; // minimum angle of every triangle at 64 x 64, exact cases only
@@ -80,10 +90,7 @@ int main(int argc, char* argv[])
         v0 = std::min(v0, p.v);
         v1 = std::max(v1, p.v);
       }
-    // Ring 0 is the outer boundary, the rest are holes (earcut's convention).
-    double area = std::abs(meshchecks::Shoelace(f.Loops[0].Points));
-    for (std::size_t h = 1; h < f.Loops.size(); ++h)
-      area -= std::abs(meshchecks::Shoelace(f.Loops[h].Points));
+    const double area = meshchecks::EvenOddArea(f.Loops);
     for (int n : { 1, 7, 64, 300 })
     {
       lattice::TriangulationOptions options;
@@ -95,14 +102,25 @@ int main(int argc, char* argv[])
       ++cases;
       bool ok = d.Ok();
       std::string why = ok ? "" : d.Errors.front();
-      if (ok)
+      if (!ok && why.find("fewer than 3 distinct points") != std::string::npos &&
+        mesh.NumberOfTriangles() == 0)
       {
-        const auto r = meshchecks::CheckMesh(mesh, options.Domain, n, n, f.Loops, area);
+        ok = true; // documented refusal
+      }
+      else if (!ok)
+      {
+        ++cases;
+        std::cout << f.Name << " at " << n << "x" << n << ": unexpected error: " << why << "\n";
+        continue;
+      }
+      if (ok && d.Ok())
+      {
+        const auto r = meshchecks::CheckMesh(mesh, options.Domain, n, n, f.Loops, area, true);
         ok = r.Failures.empty() || (area == 0.0 && mesh.NumberOfTriangles() == 0);
         why = r.Failures.empty() ? "" : r.Failures.front();
       }
       exact += ok ? 1 : 0;
-      if (ok && n == 64)
+      if (ok && d.Ok() && n == 64)
       {
         for (std::size_t t = 0; t < mesh.NumberOfTriangles(); ++t)
         {
@@ -134,5 +152,5 @@ int main(int argc, char* argv[])
               << 100.0 * static_cast<double>(under10) / static_cast<double>(angles.size())
               << " %\n";
   }
-  return 0;
+  return exact >= minExact ? 0 : 1;
 }

@@ -1,0 +1,414 @@
+#include "LoopIntersections.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace lattice
+{
+
+namespace
+{
+
+struct Segment
+{
+  Vec2 A;
+  Vec2 B;
+  std::size_t Loop;
+  std::size_t Index; // position in the loop
+  std::size_t LoopSize;
+};
+
+std::vector<Segment> Segments(Span<const Loop> loops)
+{
+  std::vector<Segment> segments;
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    const std::vector<Vec2>& p = loops[l].Points;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+      segments.push_back({ p[i], p[(i + 1) % p.size()], l, i, p.size() });
+    }
+  }
+  return segments;
+}
+
+bool Less(const Vec2& a, const Vec2& b)
+{
+  return a.u < b.u || (a.u == b.u && a.v < b.v);
+}
+
+// Pairs of segments whose bounding boxes share a cell of a uniform grid over all segments:
+// every intersecting pair is among them.
+std::vector<std::pair<std::size_t, std::size_t>> CandidatePairs(const std::vector<Segment>& s)
+{
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  if (s.size() < 2)
+  {
+    return pairs;
+  }
+  double u0 = s[0].A.u, u1 = u0, v0 = s[0].A.v, v1 = v0;
+  for (const Segment& g : s)
+  {
+    for (const Vec2& p : { g.A, g.B })
+    {
+      u0 = std::min(u0, p.u);
+      u1 = std::max(u1, p.u);
+      v0 = std::min(v0, p.v);
+      v1 = std::max(v1, p.v);
+    }
+  }
+  const int n =
+    std::max(1, std::min(512, static_cast<int>(std::sqrt(static_cast<double>(s.size())))));
+  const double su = u1 > u0 ? n / (u1 - u0) : 0.0;
+  const double sv = v1 > v0 ? n / (v1 - v0) : 0.0;
+  auto cellOf = [n](double x, double origin, double scale)
+  {
+    const int c = static_cast<int>((x - origin) * scale);
+    return c < 0 ? 0 : (c >= n ? n - 1 : c);
+  };
+  std::vector<std::pair<std::int64_t, std::size_t>> entries; // (grid cell, segment)
+  for (std::size_t k = 0; k < s.size(); ++k)
+  {
+    const int ia = cellOf(std::min(s[k].A.u, s[k].B.u), u0, su);
+    const int ib = cellOf(std::max(s[k].A.u, s[k].B.u), u0, su);
+    const int ja = cellOf(std::min(s[k].A.v, s[k].B.v), v0, sv);
+    const int jb = cellOf(std::max(s[k].A.v, s[k].B.v), v0, sv);
+    for (int j = ja; j <= jb; ++j)
+      for (int i = ia; i <= ib; ++i)
+        entries.emplace_back(static_cast<std::int64_t>(j) * n + i, k);
+  }
+  std::sort(entries.begin(), entries.end());
+  for (std::size_t a = 0; a < entries.size();)
+  {
+    std::size_t b = a;
+    while (b < entries.size() && entries[b].first == entries[a].first)
+    {
+      ++b;
+    }
+    for (std::size_t x = a; x < b; ++x)
+      for (std::size_t y = x + 1; y < b; ++y)
+        pairs.emplace_back(entries[x].second, entries[y].second);
+    a = b;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+// Parameter of x on segment (a, b), for x known to lie on its line.
+double Param(const Vec2& a, const Vec2& b, const Vec2& x)
+{
+  const double du = b.u - a.u, dv = b.v - a.v;
+  return std::abs(du) >= std::abs(dv) ? (x.u - a.u) / du : (x.v - a.v) / dv;
+}
+
+struct SplitPoint
+{
+  double T;
+  Vec2 P;
+};
+
+// Records where segments p and q meet (other than at shared end points). Returns whether they
+// meet at all in a way that needs the even-odd treatment.
+bool Meet(const Segment& p, const Segment& q, std::vector<SplitPoint>* splitP,
+  std::vector<SplitPoint>* splitQ)
+{
+  const Vec2 &a = p.A, &b = p.B, &c = q.A, &d = q.B;
+  const double d1 = Orient(c, d, a), d2 = Orient(c, d, b);
+  const double d3 = Orient(a, b, c), d4 = Orient(a, b, d);
+  bool met = false;
+  auto splitAt = [&met](const Vec2& x, const Vec2& s0, const Vec2& s1, std::vector<SplitPoint>* out)
+  {
+    const double t = Param(s0, s1, x);
+    if (t > 0.0 && t < 1.0 && x != s0 && x != s1)
+    {
+      met = true;
+      if (out)
+        out->push_back({ t, x });
+    }
+  };
+  if (d1 == 0.0 && d2 == 0.0 && d3 == 0.0 && d4 == 0.0)
+  {
+    // Collinear: each is split at the other's end points inside it; identical or touching
+    // collinear segments also count as meeting (they overlap or fold back).
+    splitAt(c, a, b, splitP);
+    splitAt(d, a, b, splitP);
+    splitAt(a, c, d, splitQ);
+    splitAt(b, c, d, splitQ);
+    const bool same = (a == c && b == d) || (a == d && b == c);
+    return met || same;
+  }
+  const bool crossP = (d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0);
+  const bool crossQ = (d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0);
+  if (crossP && crossQ)
+  {
+    const double t = d1 / (d1 - d2);
+    const Vec2 x{ a.u + t * (b.u - a.u), a.v + t * (b.v - a.v) };
+    const double s = d3 / (d3 - d4);
+    if (splitP)
+      splitP->push_back({ t, x });
+    if (splitQ)
+      splitQ->push_back({ s, x });
+    return true;
+  }
+  if (d3 == 0.0)
+    splitAt(c, a, b, splitP);
+  if (d4 == 0.0)
+    splitAt(d, a, b, splitP);
+  if (d1 == 0.0)
+    splitAt(a, c, d, splitQ);
+  if (d2 == 0.0)
+    splitAt(b, c, d, splitQ);
+  return met;
+}
+
+bool Consecutive(const Segment& p, const Segment& q)
+{
+  return p.Loop == q.Loop &&
+    ((p.Index + 1) % p.LoopSize == q.Index || (q.Index + 1) % q.LoopSize == p.Index);
+}
+
+bool SharesEndPoint(const Segment& p, const Segment& q)
+{
+  return p.A == q.A || p.A == q.B || p.B == q.A || p.B == q.B;
+}
+
+struct Edge
+{
+  Vec2 From;
+  Vec2 To;
+};
+
+// Edges bucketed by slabs along one axis, for ray casting.
+class Slabs
+{
+public:
+  Slabs(const std::vector<Edge>& edges, bool alongV)
+    : AlongV(alongV)
+  {
+    this->N = std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::sqrt(static_cast<double>(edges.size()))));
+    double lo = 1e300, hi = -1e300;
+    for (const Edge& e : edges)
+    {
+      lo = std::min({ lo, this->Coord(e.From), this->Coord(e.To) });
+      hi = std::max({ hi, this->Coord(e.From), this->Coord(e.To) });
+    }
+    this->Lo = lo;
+    this->Scale = hi > lo ? static_cast<double>(this->N) / (hi - lo) : 0.0;
+    this->Buckets.assign(this->N, {});
+    for (std::size_t k = 0; k < edges.size(); ++k)
+    {
+      const std::size_t a =
+        this->Slab(std::min(this->Coord(edges[k].From), this->Coord(edges[k].To)));
+      const std::size_t b =
+        this->Slab(std::max(this->Coord(edges[k].From), this->Coord(edges[k].To)));
+      for (std::size_t s = a; s <= b; ++s)
+        this->Buckets[s].push_back(k);
+    }
+  }
+  const std::vector<std::size_t>& At(double x) const { return this->Buckets[this->Slab(x)]; }
+
+private:
+  double Coord(const Vec2& p) const { return this->AlongV ? p.v : p.u; }
+  std::size_t Slab(double x) const
+  {
+    const double s = (x - this->Lo) * this->Scale;
+    return s <= 0.0 ? 0 : std::min(this->N - 1, static_cast<std::size_t>(s));
+  }
+  bool AlongV;
+  std::size_t N = 1;
+  double Lo = 0.0;
+  double Scale = 0.0;
+  std::vector<std::vector<std::size_t>> Buckets;
+};
+
+}
+
+bool LoopsIntersect(Span<const Loop> loops)
+{
+  const std::vector<Segment> segments = Segments(loops);
+  for (const auto& pq : CandidatePairs(segments))
+  {
+    const Segment& p = segments[pq.first];
+    const Segment& q = segments[pq.second];
+    if (Meet(p, q, nullptr, nullptr))
+    {
+      return true;
+    }
+    // Loops touching each other or themselves at a vertex also need the even-odd linking.
+    if (!Consecutive(p, q) && SharesEndPoint(p, q))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<Loop> EvenOddBoundary(Span<const Loop> loops)
+{
+  const std::vector<Segment> segments = Segments(loops);
+  std::vector<std::vector<SplitPoint>> splits(segments.size());
+  for (const auto& pq : CandidatePairs(segments))
+  {
+    Meet(segments[pq.first], segments[pq.second], &splits[pq.first], &splits[pq.second]);
+  }
+
+  // Pieces between split points, keyed by their end points in lexicographic order.
+  struct Piece
+  {
+    Vec2 Lo;
+    Vec2 Hi;
+  };
+  std::vector<Piece> pieces;
+  for (std::size_t k = 0; k < segments.size(); ++k)
+  {
+    std::vector<SplitPoint>& sp = splits[k];
+    std::sort(
+      sp.begin(), sp.end(), [](const SplitPoint& x, const SplitPoint& y) { return x.T < y.T; });
+    Vec2 from = segments[k].A;
+    for (const SplitPoint& x : sp)
+    {
+      if (x.P != from)
+      {
+        pieces.push_back(Less(from, x.P) ? Piece{ from, x.P } : Piece{ x.P, from });
+        from = x.P;
+      }
+    }
+    if (segments[k].B != from)
+    {
+      pieces.push_back(
+        Less(from, segments[k].B) ? Piece{ from, segments[k].B } : Piece{ segments[k].B, from });
+    }
+  }
+  auto pieceLess = [](const Piece& x, const Piece& y)
+  { return Less(x.Lo, y.Lo) || (x.Lo == y.Lo && Less(x.Hi, y.Hi)); };
+  std::sort(pieces.begin(), pieces.end(), pieceLess);
+  // Pieces covered an even number of times separate nothing under the even-odd rule.
+  std::vector<Edge> edges;
+  for (std::size_t a = 0; a < pieces.size();)
+  {
+    std::size_t b = a;
+    while (b < pieces.size() && pieces[b].Lo == pieces[a].Lo && pieces[b].Hi == pieces[a].Hi)
+    {
+      ++b;
+    }
+    if ((b - a) % 2 == 1)
+    {
+      edges.push_back({ pieces[a].Lo, pieces[a].Hi });
+    }
+    a = b;
+  }
+
+  // Orient each edge so that the region is on its left: the parity just left of its midpoint,
+  // by a ray along +u (or +v for horizontal edges) with the half-open rule.
+  const Slabs byV(edges, true), byU(edges, false);
+  for (std::size_t k = 0; k < edges.size(); ++k)
+  {
+    Edge& e = edges[k];
+    const Vec2 m{ 0.5 * (e.From.u + e.To.u), 0.5 * (e.From.v + e.To.v) };
+    const bool horizontalRay = std::abs(e.To.v - e.From.v) >= std::abs(e.To.u - e.From.u);
+    std::size_t crossings = 0;
+    for (std::size_t f : (horizontalRay ? byV.At(m.v) : byU.At(m.u)))
+    {
+      if (f == k)
+        continue;
+      const Vec2& a = edges[f].From;
+      const Vec2& b = edges[f].To;
+      if (horizontalRay)
+      {
+        if ((a.v > m.v) != (b.v > m.v) && a.u + (m.v - a.v) * (b.u - a.u) / (b.v - a.v) > m.u)
+          ++crossings;
+      }
+      else if ((a.u > m.u) != (b.u > m.u) && a.v + (m.u - a.u) * (b.v - a.v) / (b.u - a.u) > m.v)
+      {
+        ++crossings;
+      }
+    }
+    // The point just left of e is on the ray's far side of e when e runs up (horizontal ray)
+    // or towards -u (vertical ray): then its ray also crosses e.
+    const bool crossesSelf = horizontalRay ? e.To.v > e.From.v : e.To.u < e.From.u;
+    const bool insideOnLeft = ((crossings + (crossesSelf ? 1 : 0)) % 2) == 1;
+    if (!insideOnLeft)
+    {
+      std::swap(e.From, e.To);
+    }
+  }
+
+  // Link the edges into loops. Around a vertex the incident edges alternate out, in, out, ...
+  // counter-clockwise, each inside sector lying between an outgoing edge and the next incoming
+  // one; an incoming edge continues with the outgoing edge that opens its sector.
+  struct Incidence
+  {
+    Vec2 V;
+    double Angle;
+    bool Out;
+    std::size_t Edge;
+  };
+  std::vector<Incidence> inc;
+  inc.reserve(2 * edges.size());
+  for (std::size_t k = 0; k < edges.size(); ++k)
+  {
+    const Edge& e = edges[k];
+    inc.push_back({ e.From, std::atan2(e.To.v - e.From.v, e.To.u - e.From.u), true, k });
+    inc.push_back({ e.To, std::atan2(e.From.v - e.To.v, e.From.u - e.To.u), false, k });
+  }
+  std::sort(inc.begin(), inc.end(),
+    [](const Incidence& x, const Incidence& y)
+    {
+      if (x.V != y.V)
+        return Less(x.V, y.V);
+      return x.Angle < y.Angle;
+    });
+  std::vector<std::size_t> next(edges.size(), static_cast<std::size_t>(-1));
+  std::vector<char> outTaken(edges.size(), 0);
+  for (std::size_t a = 0; a < inc.size();)
+  {
+    std::size_t b = a;
+    while (b < inc.size() && inc[b].V == inc[a].V)
+    {
+      ++b;
+    }
+    const std::size_t n = b - a;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      if (inc[a + k].Out)
+        continue;
+      // Clockwise from the incoming edge: the first outgoing edge not taken yet.
+      for (std::size_t step = 1; step <= n; ++step)
+      {
+        const Incidence& c = inc[a + (k + n - step) % n];
+        if (c.Out && !outTaken[c.Edge])
+        {
+          outTaken[c.Edge] = 1;
+          next[inc[a + k].Edge] = c.Edge;
+          break;
+        }
+      }
+    }
+    a = b;
+  }
+  std::vector<Loop> out;
+  std::vector<char> used(edges.size(), 0);
+  for (std::size_t start = 0; start < edges.size(); ++start)
+  {
+    if (used[start])
+      continue;
+    Loop loop;
+    std::size_t e = start;
+    while (e < edges.size() && !used[e])
+    {
+      used[e] = 1;
+      loop.Points.push_back(edges[e].From);
+      e = next[e];
+    }
+    if (loop.Points.size() >= 3 && SignedArea(loop.Points) != 0.0)
+    {
+      out.push_back(std::move(loop));
+    }
+  }
+  return out;
+}
+
+} // namespace lattice
