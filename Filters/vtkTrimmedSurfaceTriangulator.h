@@ -21,10 +21,11 @@
  * triangle), and optionally `MinimumAngle`. Points shared by neighbouring triangles are stored
  * once.
  *
- * Bad input (no function, resolution < 1, an empty or non-finite domain, a NaN or infinite loop
- * coordinate, a loop with fewer than 3 distinct points or leaving the domain, a resolution
- * needing more memory than the machine has) is reported with vtkErrorMacro and gives an empty
- * output and a failed RequestData.
+ * Loops that leave the domain are clipped to it; loops that cross, overlap or touch are meshed
+ * under the even-odd rule (both with a warning). Bad input (no function, resolution < 1, an
+ * empty or non-finite domain, a NaN or infinite loop coordinate, a loop with fewer than 3
+ * distinct points, a resolution needing more memory than the machine has) is reported with
+ * vtkErrorMacro and gives an empty output and a failed RequestData.
  */
 #ifndef vtkTrimmedSurfaceTriangulator_h
 #define vtkTrimmedSurfaceTriangulator_h
@@ -78,6 +79,13 @@ public:
   ///@}
 
   ///@{
+  /// Loop points closer than this fraction of the domain diagonal are merged, and a loop that
+  /// ends that close to its start is closed there (default 1e-10; clamped to [0, 0.001]).
+  vtkSetClampMacro(LoopTolerance, double, 0.0, 0.001);
+  vtkGetMacro(LoopTolerance, double);
+  ///@}
+
+  ///@{
   /// Generate the `Normals` and `TCoords` point arrays (default on). `UV` is always written.
   vtkSetMacro(GenerateNormals, vtkTypeBool);
   vtkGetMacro(GenerateNormals, vtkTypeBool);
@@ -125,6 +133,7 @@ protected:
   vtkTypeBool UseFunctionDomain = 1;
   double Domain[4] = { 0.0, 1.0, 0.0, 1.0 };
   int TrimCoordinates = PARAMETRIC_TRIMS;
+  double LoopTolerance = 1e-10;
   vtkTypeBool GenerateNormals = 1;
   vtkTypeBool GenerateTextureCoordinates = 1;
   vtkTypeBool GenerateMinimumAngle = 0;

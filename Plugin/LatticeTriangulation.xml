@@ -482,6 +482,12 @@
         <Documentation>How the loop coordinates are read: as (u, v), or as [0,1] x [0,1]
         mapped onto the domain.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="LoopTolerance" command="SetLoopTolerance" number_of_elements="1"
+                            default_values="1e-10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.001"/>
+        <Documentation>Loop points closer than this fraction of the domain diagonal are merged;
+        nearly closed loops are closed.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="UseFunctionDomain" command="SetUseFunctionDomain"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

@@ -49,7 +49,9 @@ Triangulates a trimmed parametric surface S(u,v) on a uniform (u,v) lattice.
                         (x, y) = (u, v); the region is even-odd over all loops (default:
                         no trims, the whole domain)
   --normalized-trims    trim coordinates are in [0,1] x [0,1], mapped onto the domain
-  --domain U0 U1 V0 V1  (u,v) domain (default: the surface's own)
+  --domain U0 U1 V0 V1  (u,v) domain (default: the surface's own); loops leaving it are clipped
+  --loop-tolerance T    merge loop points closer than T times the domain diagonal and close
+                        nearly closed loops (default 1e-10)
   --resolution NU NV    lattice cells along u and v (default 64 64)
   --threads N           threads evaluating the surface (default 0 = all cores)
   --single-precision    write float points (default double)
@@ -228,6 +230,7 @@ int main(int argc, char* argv[])
   double domain[4] = { 0, 1, 0, 1 };
   int resolution[2] = { 64, 64 };
   int threads = 0;
+  double loopTolerance = 1e-10;
   bool single = false;
   bool stats = false;
   bool compareVtk = false;
@@ -296,6 +299,16 @@ int main(int argc, char* argv[])
       }
       i += 2;
     }
+    else if (a == "--loop-tolerance")
+    {
+      if (int rc = missing(1))
+        return rc;
+      if (!ParseDouble(args[++i].c_str(), loopTolerance) ||
+        !(loopTolerance >= 0.0 && loopTolerance <= 0.001))
+      {
+        return Fail("--loop-tolerance needs a number in [0, 0.001], got '" + args[i] + "'");
+      }
+    }
     else if (a == "--threads")
     {
       if (int rc = missing(1))
@@ -358,6 +371,7 @@ int main(int argc, char* argv[])
   triangulator->SetParametricFunction(surface);
   triangulator->SetResolution(resolution);
   triangulator->SetNumberOfThreads(threads);
+  triangulator->SetLoopTolerance(loopTolerance);
   triangulator->SetOutputPointsPrecision(
     single ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
   if (haveDomain)

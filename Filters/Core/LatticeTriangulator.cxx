@@ -49,6 +49,13 @@ bool ValidOptions(const TriangulationOptions& options, Diagnostics& diagnostics)
     return false;
   }
 
+  if (!(options.LoopTolerance >= 0.0 && options.LoopTolerance < 0.01))
+  {
+    std::ostringstream msg;
+    msg << "loop tolerance must be in [0, 0.01) of the domain size, got " << options.LoopTolerance;
+    diagnostics.Errors.push_back(msg.str());
+    return false;
+  }
   const std::uint64_t need = EstimateMemoryBytes(options.NU, options.NV);
   const std::uint64_t limit =
     options.MemoryLimitBytes ? options.MemoryLimitBytes : PhysicalMemoryBytes();
@@ -127,7 +134,7 @@ void Triangulate(const TriangulationOptions& options, Span<const Loop> loops,
     return;
   }
   std::vector<Loop> prepared;
-  PrepareLoops(loops, options.Domain, prepared, diagnostics);
+  PrepareLoops(loops, options.Domain, prepared, diagnostics, options.LoopTolerance);
   if (!diagnostics.Ok())
   {
     return;

@@ -26,6 +26,9 @@ struct TriangulationOptions
   /// Refuse (with the estimate in the error) when the mesh would need more memory than this;
   /// 0 means "physical memory of this machine".
   std::uint64_t MemoryLimitBytes = 0;
+  /// Loop points closer than this fraction of the domain diagonal are merged (and a loop
+  /// ending that close to its start is closed there).
+  double LoopTolerance = 1e-10;
   /// Called with the fraction done in [0, 1]; returning false aborts the run.
   std::function<bool(double)> Progress;
 };

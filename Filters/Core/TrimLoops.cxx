@@ -50,11 +50,80 @@ std::size_t RayCrossings(
 
 }
 
+namespace
+{
+// Sutherland-Hodgman against the domain rectangle. For a loop crossing the border this leaves
+// zero-width runs along it, which cancel in the even-odd treatment of overlapping loops.
+std::vector<Vec2> ClipToDomain(const std::vector<Vec2>& pts, const Domain& d)
+{
+  std::vector<Vec2> cur = pts, next;
+  for (int side = 0; side < 4; ++side)
+  {
+    auto inside = [&](const Vec2& p)
+    {
+      switch (side)
+      {
+        case 0:
+          return p.u >= d.u0;
+        case 1:
+          return p.u <= d.u1;
+        case 2:
+          return p.v >= d.v0;
+        default:
+          return p.v <= d.v1;
+      }
+    };
+    auto cut = [&](const Vec2& a, const Vec2& b)
+    {
+      if (side < 2)
+      {
+        const double x = side == 0 ? d.u0 : d.u1;
+        return Vec2{ x, a.v + (x - a.u) * (b.v - a.v) / (b.u - a.u) };
+      }
+      const double y = side == 2 ? d.v0 : d.v1;
+      return Vec2{ a.u + (y - a.v) * (b.u - a.u) / (b.v - a.v), y };
+    };
+    next.clear();
+    for (std::size_t i = 0; i < cur.size(); ++i)
+    {
+      const Vec2& a = cur[i];
+      const Vec2& b = cur[(i + 1) % cur.size()];
+      if (inside(a))
+      {
+        next.push_back(a);
+        if (!inside(b))
+          next.push_back(cut(a, b));
+      }
+      else if (inside(b))
+      {
+        next.push_back(cut(a, b));
+      }
+    }
+    cur.swap(next);
+  }
+  // Clamp rounding and drop repeats.
+  std::vector<Vec2> out;
+  for (Vec2 p : cur)
+  {
+    p.u = std::min(std::max(p.u, d.u0), d.u1);
+    p.v = std::min(std::max(p.v, d.v0), d.v1);
+    if (out.empty() || out.back() != p)
+      out.push_back(p);
+  }
+  while (out.size() > 1 && out.back() == out.front())
+    out.pop_back();
+  return out;
+}
+}
+
 void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop>& prepared,
-  Diagnostics& diagnostics)
+  Diagnostics& diagnostics, double mergeTolerance)
 {
   prepared.clear();
   std::vector<std::size_t> sourceIndex;
+  const double merge = mergeTolerance * std::hypot(domain.u1 - domain.u0, domain.v1 - domain.v0);
+  auto close = [merge](const Vec2& a, const Vec2& b)
+  { return a == b || std::hypot(a.u - b.u, a.v - b.v) <= merge; };
   for (std::size_t l = 0; l < input.size(); ++l)
   {
     const std::vector<Vec2>& pts = input[l].Points;
@@ -73,7 +142,7 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
       {
         inDomain = false;
       }
-      if (cleaned.Points.empty() || cleaned.Points.back() != p)
+      if (cleaned.Points.empty() || !close(cleaned.Points.back(), p))
       {
         cleaned.Points.push_back(p);
       }
@@ -83,7 +152,8 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
       diagnostics.Errors.push_back(LoopName(l) + " has a NaN or infinite coordinate");
       continue;
     }
-    while (cleaned.Points.size() > 1 && cleaned.Points.back() == cleaned.Points.front())
+    // A loop whose end comes back within the tolerance of its start is closed there.
+    while (cleaned.Points.size() > 1 && close(cleaned.Points.back(), cleaned.Points.front()))
     {
       cleaned.Points.pop_back();
     }
@@ -99,8 +169,13 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
       std::ostringstream msg;
       msg << LoopName(l) << " leaves the domain [" << domain.u0 << ", " << domain.u1 << "] x ["
           << domain.v0 << ", " << domain.v1 << "]";
-      diagnostics.Errors.push_back(msg.str());
-      continue;
+      cleaned.Points = ClipToDomain(cleaned.Points, domain);
+      if (cleaned.Points.size() < 3 || SignedArea(cleaned.Points) == 0.0)
+      {
+        diagnostics.Warnings.push_back(msg.str() + " and lies outside it: ignored");
+        continue;
+      }
+      diagnostics.Warnings.push_back(msg.str() + ": clipped to it");
     }
     prepared.push_back(std::move(cleaned));
     sourceIndex.push_back(l);

@@ -32,10 +32,13 @@ struct Diagnostics
 };
 
 /// Validates and cleans `input` into `prepared` (region on the left of every loop).
-/// Errors: a non-finite coordinate, a loop with fewer than 3 distinct points, a point outside
-/// the domain. Warnings: a loop with zero area (dropped). Loops are numbered from 0 in messages.
+/// Consecutive points closer than `mergeTolerance` times the domain diagonal are merged, and
+/// a loop ending that close to its start is closed there. Loops leaving the domain are clipped
+/// to it (warning). Loops that cross, overlap or touch are replaced by the even-odd boundary
+/// (warning). Errors: a non-finite coordinate, a loop with fewer than 3 distinct points.
+/// Warnings also for loops with zero area (dropped). Loops are numbered from 0 in messages.
 void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop>& prepared,
-  Diagnostics& diagnostics);
+  Diagnostics& diagnostics, double mergeTolerance = 0.0);
 
 /// Area of the even-odd region of loops prepared by PrepareLoops (sum of their signed areas).
 double RegionArea(Span<const Loop> prepared);

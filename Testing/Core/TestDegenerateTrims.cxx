@@ -284,3 +284,78 @@ TEST(DegenerateTrims, RandomSelfIntersectingPolygons)
   }
   std::cout << "random self-intersecting polygons: " << exact << " of " << cases << " exact\n";
 }
+
+TEST(DegenerateTrims, LoopsLeavingTheDomainAreClipped)
+{
+  struct Case
+  {
+    std::vector<Loop> Loops;
+    double Area;
+  };
+  const std::vector<Case> cases = {
+    { { Poly({ { -0.5, -0.5 }, { 0.5, -0.5 }, { 0.5, 0.5 }, { -0.5, 0.5 } }) }, 0.25 },
+    { { Poly({ { -1, 0.25 }, { 2, 0.25 }, { 2, 0.5 }, { -1, 0.5 } }) }, 0.25 }, // a band
+    { { Poly({ { -1, -1 }, { 2, -1 }, { 2, 2 }, { -1, 2 } }),                   // all of it
+        Poly({ { 0.2, 0.2 }, { 0.4, 0.2 }, { 0.4, 0.4 }, { 0.2, 0.4 } }) },
+      1.0 - 0.04 },
+    { { Poly({ { 0.5, -0.3 }, { 1.3, 0.5 }, { 0.5, 1.3 }, { -0.3, 0.5 } }) }, 1.0 - 4 * 0.02 },
+  };
+  for (const Case& c : cases)
+  {
+    for (int n : { 1, 3, 8 })
+    {
+      lattice::TriangulationOptions options;
+      options.NU = options.NV = n;
+      lattice::PlanarMesh mesh;
+      lattice::Diagnostics diagnostics;
+      lattice::TriangulateDomain(options, c.Loops, mesh, diagnostics);
+      ASSERT_TRUE(diagnostics.Ok());
+      ASSERT_FALSE(diagnostics.Warnings.empty());
+      EXPECT_NE(diagnostics.Warnings.front().find("clipped"), std::string::npos);
+      double area = 0.0;
+      for (std::size_t t = 0; t < mesh.NumberOfTriangles(); ++t)
+        area += 0.5 *
+          lattice::Orient(mesh.Points[mesh.Triangles[3 * t]],
+            mesh.Points[mesh.Triangles[3 * t + 1]], mesh.Points[mesh.Triangles[3 * t + 2]]);
+      EXPECT_NEAR(area, c.Area, 1e-12) << n;
+      for (const Vec2& p : mesh.Points)
+        EXPECT_TRUE(p.u >= 0 && p.u <= 1 && p.v >= 0 && p.v <= 1);
+    }
+  }
+  // Entirely outside: ignored with a warning, empty mesh.
+  lattice::TriangulationOptions options;
+  lattice::PlanarMesh mesh;
+  lattice::Diagnostics diagnostics;
+  const std::vector<Loop> outside = { Poly({ { 2, 2 }, { 3, 2 }, { 3, 3 } }) };
+  lattice::TriangulateDomain(options, outside, mesh, diagnostics);
+  EXPECT_TRUE(diagnostics.Ok());
+  EXPECT_EQ(mesh.NumberOfTriangles(), 0u);
+  EXPECT_NE(diagnostics.Warnings.front().find("outside"), std::string::npos);
+}
+
+TEST(DegenerateTrims, NearlyClosedLoopsAreClosed)
+{
+  // The last point misses the first by 1e-13: with the default tolerance it is the same loop
+  // as the closed one; with none, that point stays a vertex of the mesh.
+  const Loop closed = Poly({ { 0.2, 0.2 }, { 0.8, 0.2 }, { 0.8, 0.8 }, { 0.2, 0.8 } });
+  Loop open = closed;
+  open.Points.push_back({ 0.2 + 1e-13, 0.2 });
+  lattice::TriangulationOptions options;
+  options.NU = options.NV = 5;
+  lattice::PlanarMesh a, b, c;
+  lattice::Diagnostics da, db, dc;
+  const std::vector<Loop> closedSet = { closed }, openSet = { open };
+  lattice::TriangulateDomain(options, closedSet, a, da);
+  lattice::TriangulateDomain(options, openSet, b, db);
+  EXPECT_TRUE(a.Points == b.Points);
+  EXPECT_TRUE(a.Triangles == b.Triangles);
+  options.LoopTolerance = 0.0;
+  lattice::TriangulateDomain(options, openSet, c, dc);
+  const Vec2 stray{ 0.2 + 1e-13, 0.2 };
+  EXPECT_EQ(std::count(a.Points.begin(), a.Points.end(), stray), 0);
+  EXPECT_EQ(std::count(c.Points.begin(), c.Points.end(), stray), 1);
+  options.LoopTolerance = 0.5;
+  lattice::TriangulateDomain(options, openSet, c, dc);
+  EXPECT_FALSE(dc.Ok());
+  EXPECT_NE(dc.Errors.front().find("loop tolerance"), std::string::npos);
+}

@@ -253,8 +253,6 @@ TEST(LatticeTriangulator, BadInputIsRefusedWithAMessage)
       "trim loop 1 has a NaN" },
     { { Loop{ { { 0.1, 0.1 }, { 0.1, 0.1 }, { 0.3, 0.3 }, { 0.1, 0.1 } } } }, 8, 8, d,
       "trim loop 0 has fewer than 3 distinct points" },
-    { { Loop{ { { 0.1, 0.1 }, { 1.5, 0.1 }, { 0.3, 0.3 } } } }, 8, 8, d,
-      "trim loop 0 leaves the domain" },
     { { good }, 0, 8, d, "resolution must be at least 1 x 1" },
     { { good }, 8, -3, d, "resolution must be at least 1 x 1" },
     { { good }, 8, 8, Domain{ 1, 0, 0, 1 }, "domain must be finite" },

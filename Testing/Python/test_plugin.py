@@ -36,6 +36,18 @@ bounds = flat.GetBounds()
 if flat.GetNumberOfCells() == 0 or bounds[4] != 0.0 or bounds[5] != 0.0 or bounds[1] > 1.0:
     failures.append("plane output not in the unit square: %s" % (bounds,))
 
+# Bad input through the plugin: an error (printed by VTK), an empty output, no crash.
+for bad in ([0, 10], [1000000, 1000000]):
+    f.Resolution = bad
+    f.UpdatePipeline()
+    empty = servermanager.Fetch(f)
+    if empty.GetNumberOfCells() != 0 or empty.GetNumberOfPoints() != 0:
+        failures.append("resolution %s should give an empty output" % (bad,))
+f.Resolution = [10, 10]
+f.UpdatePipeline()
+if servermanager.Fetch(f).GetNumberOfCells() != flat.GetNumberOfCells():
+    failures.append("the filter does not recover after bad input")
+
 print("cells", mesh.GetNumberOfCells(), "plane cells", flat.GetNumberOfCells())
 for msg in failures:
     print("FAIL:", msg)

@@ -83,6 +83,7 @@ bad = [
     (("--resolution", "1000000", "1000000"), "MiB"),
     (("--domain", "1", "0", "0", "1", "--surface", "plane"), "domain must be finite"),
     (("--bogus",), "unknown option"),
+    (("--loop-tolerance", "1"), "--loop-tolerance needs a number in [0, 0.001]"),
 ]
 for args, message in bad:
     r = run(*args)
