@@ -1,7 +1,9 @@
 #include "PolygonTriangulator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <map>
 
 namespace lattice
 {
@@ -316,9 +318,116 @@ std::size_t PolygonTriangulator::Triangulate(
   return written;
 }
 
+namespace
+{
+// Smallest angle of triangle (a, b, c), in radians.
+double MinAngle(const Vec2& a, const Vec2& b, const Vec2& c)
+{
+  auto angle = [](const Vec2& o, const Vec2& p, const Vec2& q)
+  {
+    const double ux = p.u - o.u, uy = p.v - o.v, vx = q.u - o.u, vy = q.v - o.v;
+    return std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+  };
+  return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
+}
+}
+
+void PolygonTriangulator::ImproveByFlips(const Ring& outer, const std::vector<Ring>& holes,
+  Buffer<std::int64_t>& triangles, std::size_t first) const
+{
+  const std::size_t count = (triangles.size() - first) / 3;
+  if (count < 2)
+  {
+    return;
+  }
+  // Coordinates by id, and the polygon's own edges, which must stay.
+  std::vector<std::pair<std::int64_t, Vec2>> where;
+  for (const Node& n : this->Nodes)
+  {
+    where.emplace_back(n.Id, n.P);
+  }
+  std::sort(where.begin(), where.end(),
+    [](const std::pair<std::int64_t, Vec2>& x, const std::pair<std::int64_t, Vec2>& y)
+    { return x.first < y.first; });
+  auto at = [&where](std::int64_t id)
+  {
+    return std::lower_bound(where.begin(), where.end(), std::make_pair(id, Vec2{}),
+      [](const std::pair<std::int64_t, Vec2>& x, const std::pair<std::int64_t, Vec2>& y)
+      { return x.first < y.first; })
+      ->second;
+  };
+  auto key = [](std::int64_t a, std::int64_t b)
+  { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); };
+  std::vector<std::pair<std::int64_t, std::int64_t>> fixed;
+  for (const Ring* ring : { &outer })
+    for (std::size_t k = 0; k < ring->size(); ++k)
+      fixed.push_back(key((*ring)[k].Id, (*ring)[(k + 1) % ring->size()].Id));
+  for (const Ring& ring : holes)
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      fixed.push_back(key(ring[k].Id, ring[(k + 1) % ring.size()].Id));
+  std::sort(fixed.begin(), fixed.end());
+  std::int64_t* t = triangles.data() + first;
+  // Lawson flips towards the largest smallest angle: a shared edge (a, b) of triangles
+  // (a, b, c) and (b, a, d) becomes (c, d) when the quad is convex and that is better.
+  // Every flip raises the pair's smallest angle by a margin, so the work list empties; the
+  // cap is a safeguard against rounding.
+  std::map<std::pair<std::int64_t, std::int64_t>, std::size_t> owner; // directed edge -> tri
+  for (std::size_t x = 0; x < count; ++x)
+    for (int e = 0; e < 3; ++e)
+      owner[{ t[3 * x + e], t[3 * x + (e + 1) % 3] }] = x;
+  std::vector<std::pair<std::int64_t, std::int64_t>> work;
+  for (const auto& entry : owner)
+    if (entry.first.first < entry.first.second)
+      work.push_back(entry.first);
+  std::size_t budget = 50 * count + 100;
+  while (!work.empty() && budget-- > 0)
+  {
+    const auto edge = work.back();
+    work.pop_back();
+    const std::int64_t a = edge.first, b = edge.second;
+    if (a == b || std::binary_search(fixed.begin(), fixed.end(), key(a, b)))
+      continue;
+    const auto ix = owner.find({ a, b });
+    const auto iy = owner.find({ b, a });
+    if (ix == owner.end() || iy == owner.end())
+      continue;
+    const std::size_t x = ix->second, y = iy->second;
+    auto third = [t](std::size_t tri, std::int64_t p, std::int64_t q)
+    {
+      for (int k = 0; k < 3; ++k)
+        if (t[3 * tri + k] != p && t[3 * tri + k] != q)
+          return t[3 * tri + k];
+      return p;
+    };
+    const std::int64_t c = third(x, a, b), d = third(y, a, b);
+    const Vec2 pa = at(a), pb = at(b), pc = at(c), pd = at(d);
+    if (!(Orient(pa, pd, pc) > 0.0 && Orient(pd, pb, pc) > 0.0))
+      continue; // not convex: the edge must stay
+    const double before = std::min(MinAngle(pa, pb, pc), MinAngle(pb, pa, pd));
+    const double after = std::min(MinAngle(pa, pd, pc), MinAngle(pd, pb, pc));
+    if (!(after > before + 1e-9))
+      continue;
+    for (const auto& gone : { std::make_pair(a, b), std::make_pair(b, c), std::make_pair(c, a),
+           std::make_pair(b, a), std::make_pair(a, d), std::make_pair(d, b) })
+      owner.erase(gone);
+    t[3 * x] = a;
+    t[3 * x + 1] = d;
+    t[3 * x + 2] = c;
+    t[3 * y] = d;
+    t[3 * y + 1] = b;
+    t[3 * y + 2] = c;
+    for (std::size_t tri : { x, y })
+      for (int e = 0; e < 3; ++e)
+        owner[{ t[3 * tri + e], t[3 * tri + (e + 1) % 3] }] = tri;
+    for (const auto& around : { key(a, d), key(d, b), key(b, c), key(c, a) })
+      work.push_back(around);
+  }
+}
+
 std::size_t PolygonTriangulator::TriangulateSimple(
   const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
 {
+  const std::size_t first = triangles.size();
   this->Nodes.clear();
   int start = this->AppendRing(outer);
   if (start < 0)
@@ -431,6 +540,7 @@ std::size_t PolygonTriangulator::TriangulateSimple(
     ear = next;
     ++sinceLastClip;
   }
+  this->ImproveByFlips(outer, holes, triangles, first);
   return written;
 }
 

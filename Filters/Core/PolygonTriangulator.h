@@ -18,8 +18,9 @@ class PolygonTriangulator
 public:
   /// Appends counter-clockwise triangles (3 ids each) covering `outer` minus `holes` to
   /// `triangles`; returns the number appended. Holes are bridged to the outer boundary, then
-  /// ears are clipped. Zero-area ears (collinear or repeated vertices) are dropped, so every
-  /// triangle written has positive area.
+  /// ears are clipped, then interior edges are flipped where that raises the smaller of the
+  /// two triangles' smallest angles (Lawson). Zero-area ears (collinear or repeated vertices)
+  /// are dropped, so every triangle written has positive area.
   /// The outer ring may be weakly simple (touch itself at vertices, as where a loop touches a
   /// lattice line): it is first split at its repeated points into simple pieces.
   std::size_t Triangulate(
@@ -36,6 +37,8 @@ private:
 
   std::size_t TriangulateSimple(
     const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles);
+  void ImproveByFlips(const Ring& outer, const std::vector<Ring>& holes,
+    Buffer<std::int64_t>& triangles, std::size_t first) const;
   int AppendRing(const Ring& ring);
   int BridgeHole(int outerStart, int hole);
   int FindBridge(int hole, int outerStart) const;
