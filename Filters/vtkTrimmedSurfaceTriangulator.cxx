@@ -281,6 +281,7 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
     options.Domain = { this->Domain[0], this->Domain[1], this->Domain[2], this->Domain[3] };
   }
   options.LoopTolerance = this->LoopTolerance;
+  options.NodeSnapFraction = this->NodeSnapFraction;
   options.NU = this->Resolution[0];
   options.NV = this->Resolution[1];
   options.Progress = [this](double f)
@@ -385,6 +386,7 @@ void vtkTrimmedSurfaceTriangulator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TrimCoordinates: "
      << (this->TrimCoordinates == NORMALIZED_TRIMS ? "Normalized" : "Parametric") << "\n";
   os << indent << "LoopTolerance: " << this->LoopTolerance << "\n";
+  os << indent << "NodeSnapFraction: " << this->NodeSnapFraction << "\n";
   os << indent << "GenerateNormals: " << (this->GenerateNormals ? "On" : "Off") << "\n";
   os << indent
      << "GenerateTextureCoordinates: " << (this->GenerateTextureCoordinates ? "On" : "Off") << "\n";

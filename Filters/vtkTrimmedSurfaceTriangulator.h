@@ -86,6 +86,15 @@ public:
   ///@}
 
   ///@{
+  /// Against slivers: a lattice node closer than this fraction of a cell edge to a trim point
+  /// on that edge is moved onto it, where the cells around it stay valid (default 0.1; 0 turns
+  /// it off; clamped to [0, 0.45]). Triangles next to a moved node may then reach past their
+  /// lattice cell, along the lattice line, by up to that fraction of a cell.
+  vtkSetClampMacro(NodeSnapFraction, double, 0.0, 0.45);
+  vtkGetMacro(NodeSnapFraction, double);
+  ///@}
+
+  ///@{
   /// Generate the `Normals` and `TCoords` point arrays (default on). `UV` is always written.
   vtkSetMacro(GenerateNormals, vtkTypeBool);
   vtkGetMacro(GenerateNormals, vtkTypeBool);
@@ -134,6 +143,7 @@ protected:
   double Domain[4] = { 0.0, 1.0, 0.0, 1.0 };
   int TrimCoordinates = PARAMETRIC_TRIMS;
   double LoopTolerance = 1e-10;
+  double NodeSnapFraction = 0.1;
   vtkTypeBool GenerateNormals = 1;
   vtkTypeBool GenerateTextureCoordinates = 1;
   vtkTypeBool GenerateMinimumAngle = 0;

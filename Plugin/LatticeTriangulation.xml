@@ -488,6 +488,12 @@
         <Documentation>Loop points closer than this fraction of the domain diagonal are merged;
         nearly closed loops are closed.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="NodeSnapFraction" command="SetNodeSnapFraction"
+                            number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.45"/>
+        <Documentation>Lattice nodes closer than this fraction of a cell edge to a trim point on
+        that edge are moved onto it, against slivers (0 turns it off).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="UseFunctionDomain" command="SetUseFunctionDomain"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

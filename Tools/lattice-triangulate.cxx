@@ -53,6 +53,8 @@ Triangulates a trimmed parametric surface S(u,v) on a uniform (u,v) lattice.
   --loop-tolerance T    merge loop points closer than T times the domain diagonal and close
                         nearly closed loops (default 1e-10)
   --resolution NU NV    lattice cells along u and v (default 64 64)
+  --node-snap F         move lattice nodes closer than F cells to a trim point on their edges
+                        onto it, against slivers (default 0.1, 0 = off, at most 0.45)
   --threads N           threads evaluating the surface (default 0 = all cores)
   --single-precision    write float points (default double)
   -o, --output FILE     write the mesh: .vtp, .stl, .ply or .obj (by extension)
@@ -231,6 +233,7 @@ int main(int argc, char* argv[])
   int resolution[2] = { 64, 64 };
   int threads = 0;
   double loopTolerance = 1e-10;
+  double nodeSnap = 0.1;
   bool single = false;
   bool stats = false;
   bool compareVtk = false;
@@ -309,6 +312,15 @@ int main(int argc, char* argv[])
         return Fail("--loop-tolerance needs a number in [0, 0.001], got '" + args[i] + "'");
       }
     }
+    else if (a == "--node-snap")
+    {
+      if (int rc = missing(1))
+        return rc;
+      if (!ParseDouble(args[++i].c_str(), nodeSnap) || !(nodeSnap >= 0.0 && nodeSnap <= 0.45))
+      {
+        return Fail("--node-snap needs a number in [0, 0.45], got '" + args[i] + "'");
+      }
+    }
     else if (a == "--threads")
     {
       if (int rc = missing(1))
@@ -372,6 +384,7 @@ int main(int argc, char* argv[])
   triangulator->SetResolution(resolution);
   triangulator->SetNumberOfThreads(threads);
   triangulator->SetLoopTolerance(loopTolerance);
+  triangulator->SetNodeSnapFraction(nodeSnap);
   triangulator->SetOutputPointsPrecision(
     single ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
   if (haveDomain)

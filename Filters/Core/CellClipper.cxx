@@ -379,7 +379,7 @@ CellClipper::BoundaryEvent CellClipper::MakeEvent(int i, int j, std::int64_t id,
   return e;
 }
 
-void CellClipper::InsertEdgePoints(int i, int j, Ring& ring) const
+void CellClipper::InsertEdgePoints(int i, int j, const std::int64_t (&corner)[4], Ring& ring) const
 {
   const std::vector<EdgePoint>& points = this->Traced.EdgePoints;
   if (points.empty() || ring.size() < 2)
@@ -388,13 +388,27 @@ void CellClipper::InsertEdgePoints(int i, int j, Ring& ring) const
   }
   const double x0 = this->Grid.U(i), x1 = this->Grid.U(i + 1);
   const double y0 = this->Grid.V(j), y1 = this->Grid.V(j + 1);
+  // Snapped corners count at their lattice position when deciding which side an edge is on.
+  const Vec2 nominal[4] = { { x0, y0 }, { x1, y0 }, { x1, y1 }, { x0, y1 } };
+  auto position = [&](const RingVertex& v)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      if (v.Id == corner[c])
+      {
+        return nominal[c];
+      }
+    }
+    return v.P;
+  };
   Ring out;
   out.reserve(ring.size() + 4);
   for (std::size_t k = 0; k < ring.size(); ++k)
   {
-    const RingVertex& a = ring[k];
-    const RingVertex& b = ring[(k + 1) % ring.size()];
-    out.push_back(a);
+    out.push_back(ring[k]);
+    const RingVertex& next = ring[(k + 1) % ring.size()];
+    const RingVertex a{ ring[k].Id, position(ring[k]) };
+    const RingVertex b{ next.Id, position(next) };
     std::int64_t edge = -1;
     double ta = 0.0, tb = 0.0;
     if (a.P.u == b.P.u && (a.P.u == x0 || a.P.u == x1))
@@ -443,8 +457,10 @@ void CellClipper::Clip(
   polygons.Clear();
   const std::vector<Chain>& chains = this->Traced.Chains;
   const std::vector<std::int64_t>& ids = this->Traced.ChainPoints;
-  const std::int64_t corner[4] = { this->Grid.NodeIndex(i, j), this->Grid.NodeIndex(i + 1, j),
-    this->Grid.NodeIndex(i + 1, j + 1), this->Grid.NodeIndex(i, j + 1) };
+  const std::int64_t corner[4] = { this->Traced.Alias(this->Grid.NodeIndex(i, j)),
+    this->Traced.Alias(this->Grid.NodeIndex(i + 1, j)),
+    this->Traced.Alias(this->Grid.NodeIndex(i + 1, j + 1)),
+    this->Traced.Alias(this->Grid.NodeIndex(i, j + 1)) };
 
   // Boundary events of the open chains, sorted counter-clockwise from the lower-left corner.
   this->Events.clear();
@@ -564,11 +580,11 @@ void CellClipper::Clip(
   }
   for (Ring& ring : polygons.Outers)
   {
-    this->InsertEdgePoints(i, j, ring);
+    this->InsertEdgePoints(i, j, corner, ring);
   }
   for (Ring& ring : closedCw)
   {
-    this->InsertEdgePoints(i, j, ring);
+    this->InsertEdgePoints(i, j, corner, ring);
   }
   polygons.Holes.assign(polygons.Outers.size(), {});
   if (closedCw.empty())
@@ -615,6 +631,188 @@ void CellClipper::Clip(
       polygons.Holes[best].push_back(std::move(hole));
     }
   }
+}
+
+} // namespace lattice
+
+namespace lattice
+{
+
+namespace
+{
+// Whether two segments cross or touch other than at a shared end point.
+bool SegmentsMeet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)
+{
+  if (a == c || a == d || b == c || b == d)
+  {
+    return false;
+  }
+  const double d1 = Orient(c, d, a), d2 = Orient(c, d, b);
+  const double d3 = Orient(a, b, c), d4 = Orient(a, b, d);
+  return ((d1 >= 0.0) != (d2 >= 0.0) || d1 == 0.0 || d2 == 0.0) &&
+    ((d3 >= 0.0) != (d4 >= 0.0) || d3 == 0.0 || d4 == 0.0) &&
+    !(d1 == 0.0 && d2 == 0.0 && d3 == 0.0 && d4 == 0.0 &&
+      (std::max(a.u, b.u) < std::min(c.u, d.u) || std::max(c.u, d.u) < std::min(a.u, b.u) ||
+        std::max(a.v, b.v) < std::min(c.v, d.v) || std::max(c.v, d.v) < std::min(a.v, b.v)));
+}
+}
+
+bool CellClipper::CellStaysSimple(int i, int j, double& area)
+{
+  area = 0.0;
+  const std::int64_t cell = this->Grid.CellIndex(i, j);
+  const auto byCell = [](const Chain& c, std::int64_t v) { return c.Cell < v; };
+  const std::vector<Chain>& chains = this->Traced.Chains;
+  const std::size_t first = static_cast<std::size_t>(
+    std::lower_bound(chains.begin(), chains.end(), cell, byCell) - chains.begin());
+  std::size_t last = first;
+  while (last < chains.size() && chains[last].Cell == cell)
+  {
+    ++last;
+  }
+  CellPolygons polygons;
+  this->Clip(i, j, first, last, true, polygons);
+  // All rings of the cell, after dropping repeated points: no two edges may meet except at
+  // shared end points, and outer rings keep a positive area.
+  std::vector<std::pair<Vec2, Vec2>> edges;
+  for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
+  {
+    std::vector<const Ring*> rings = { &polygons.Outers[o] };
+    for (const Ring& h : polygons.Holes[o])
+      rings.push_back(&h);
+    double twice = 0.0;
+    for (std::size_t k = 0; k < polygons.Outers[o].size(); ++k)
+    {
+      const Vec2& p = polygons.Outers[o][k].P;
+      const Vec2& q = polygons.Outers[o][(k + 1) % polygons.Outers[o].size()].P;
+      twice += p.u * q.v - q.u * p.v;
+    }
+    if (twice < 0.0)
+    {
+      return false;
+    }
+    area += 0.5 * twice;
+    for (const Ring& h : polygons.Holes[o])
+    {
+      for (std::size_t k = 0; k < h.size(); ++k)
+      {
+        const Vec2& p = h[k].P;
+        const Vec2& q = h[(k + 1) % h.size()].P;
+        area += 0.5 * (p.u * q.v - q.u * p.v);
+      }
+    }
+    for (const Ring* ring : rings)
+      for (std::size_t k = 0; k < ring->size(); ++k)
+      {
+        const Vec2& p = (*ring)[k].P;
+        const Vec2& q = (*ring)[(k + 1) % ring->size()].P;
+        if (p != q)
+          edges.emplace_back(p, q);
+      }
+  }
+  for (std::size_t x = 0; x < edges.size(); ++x)
+    for (std::size_t y = x + 1; y < edges.size(); ++y)
+      if (SegmentsMeet(edges[x].first, edges[x].second, edges[y].first, edges[y].second))
+        return false;
+  return true;
+}
+
+void CellClipper::SnapNodes(double fraction, TracedLoops& traced)
+{
+  traced.NodeAlias.clear();
+  if (!(fraction > 0.0) || traced.EdgePoints.empty())
+  {
+    return;
+  }
+  const Lattice& grid = this->Grid;
+  std::vector<std::int64_t> onLoop;
+  for (std::int64_t id : traced.ChainPoints)
+  {
+    if (id < grid.NumberOfNodes())
+    {
+      onLoop.push_back(id);
+    }
+  }
+  std::sort(onLoop.begin(), onLoop.end());
+  struct Candidate
+  {
+    std::int64_t Node;
+    double Distance;
+    std::int64_t Id;
+    bool operator<(const Candidate& o) const
+    {
+      return Node != o.Node ? Node < o.Node
+                            : (Distance != o.Distance ? Distance < o.Distance : Id < o.Id);
+    }
+  };
+  std::vector<Candidate> candidates;
+  for (const EdgePoint& e : traced.EdgePoints)
+  {
+    const bool vertical = (e.Edge & 1) == 0;
+    const std::int64_t packed = e.Edge >> 1;
+    const int line = static_cast<int>(packed >> 32);
+    const int index = static_cast<int>(static_cast<std::uint32_t>(packed & 0xffffffff));
+    const double lo = vertical ? grid.V(index) : grid.U(index);
+    const double hi = vertical ? grid.V(index + 1) : grid.U(index + 1);
+    const double toLo = e.T - lo, toHi = hi - e.T;
+    if (!(std::min(toLo, toHi) < fraction * (hi - lo)))
+    {
+      continue;
+    }
+    const int end = toLo <= toHi ? index : index + 1;
+    candidates.push_back({ vertical ? grid.NodeIndex(line, end) : grid.NodeIndex(end, line),
+      std::min(toLo, toHi), e.Id });
+  }
+  std::sort(candidates.begin(), candidates.end());
+  const int stride = grid.NU() + 1;
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+  {
+    const Candidate& c = candidates[k];
+    if ((k > 0 && candidates[k - 1].Node == c.Node) ||
+      std::binary_search(onLoop.begin(), onLoop.end(), c.Node))
+    {
+      continue;
+    }
+    // Try the move; keep it only if the four cells around the node stay simple and cover the
+    // same area together (a corner moved across a trim would cover some of it twice).
+    const int ni = static_cast<int>(c.Node % stride);
+    const int nj = static_cast<int>(c.Node / stride);
+    auto fourCells = [&](double& total)
+    {
+      total = 0.0;
+      for (int cj = nj - 1; cj <= nj; ++cj)
+        for (int ci = ni - 1; ci <= ni; ++ci)
+          if (ci >= 0 && cj >= 0 && ci < grid.NU() && cj < grid.NV())
+          {
+            double a = 0.0;
+            if (!this->CellStaysSimple(ci, cj, a))
+              return false;
+            total += a;
+          }
+      return true;
+    };
+    double before = 0.0, after = 0.0;
+    const bool wasSimple = fourCells(before);
+    auto at = std::lower_bound(traced.NodeAlias.begin(), traced.NodeAlias.end(),
+      std::pair<std::int64_t, std::int64_t>(c.Node, -1));
+    at = traced.NodeAlias.insert(at, { c.Node, c.Id });
+    const double cellArea = (grid.CellWidth() * grid.CellHeight());
+    const bool simple =
+      wasSimple && fourCells(after) && std::abs(after - before) <= 1e-9 * cellArea;
+    if (!simple)
+    {
+      traced.NodeAlias.erase(at);
+      continue;
+    }
+    for (int cj = nj - 1; cj <= nj; ++cj)
+      for (int ci = ni - 1; ci <= ni; ++ci)
+        if (ci >= 0 && cj >= 0 && ci < grid.NU() && cj < grid.NV())
+          traced.CellsWithEdgePoints.push_back(grid.CellIndex(ci, cj));
+  }
+  std::sort(traced.CellsWithEdgePoints.begin(), traced.CellsWithEdgePoints.end());
+  traced.CellsWithEdgePoints.erase(
+    std::unique(traced.CellsWithEdgePoints.begin(), traced.CellsWithEdgePoints.end()),
+    traced.CellsWithEdgePoints.end());
 }
 
 } // namespace lattice

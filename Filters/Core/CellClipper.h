@@ -67,6 +67,20 @@ struct TracedLoops
   /// boundary holds one of them, sorted and unique.
   std::vector<EdgePoint> EdgePoints;
   std::vector<std::int64_t> CellsWithEdgePoints;
+  /// Lattice nodes moved onto a nearby trim point on one of their edges (see
+  /// CellClipper::SnapNodes): (node, point id) pairs sorted by node.
+  std::vector<std::pair<std::int64_t, std::int64_t>> NodeAlias;
+  /// The id a lattice node is meshed as: itself, or the point it was snapped to.
+  std::int64_t Alias(std::int64_t node) const
+  {
+    if (this->NodeAlias.empty())
+    {
+      return node;
+    }
+    auto it = std::lower_bound(this->NodeAlias.begin(), this->NodeAlias.end(),
+      std::pair<std::int64_t, std::int64_t>(node, -1));
+    return it != this->NodeAlias.end() && it->first == node ? it->second : node;
+  }
 
   /// Key of the edge of vertical line `line` between rows `row` and `row + 1` (vertical) or
   /// of horizontal line `line` between columns `row` and `row + 1`.
@@ -107,6 +121,14 @@ public:
   /// Coordinates of a point id.
   Vec2 Point(std::int64_t id) const;
 
+  /// Against slivers: a lattice node closer than `fraction` of the edge length to a trim point
+  /// on one of its four edges is moved onto the nearest such point, when the polygons of the
+  /// four cells around it stay simple. The trims do not change, area is conserved and the mesh
+  /// stays conforming; triangles of those cells may reach past their cell, along the lattice
+  /// line, by at most that distance. Nodes that are trim points stay. Updates
+  /// traced.NodeAlias and traced.CellsWithEdgePoints.
+  void SnapNodes(double fraction, TracedLoops& traced);
+
 private:
   struct BoundaryEvent
   {
@@ -118,7 +140,8 @@ private:
   };
   BoundaryEvent MakeEvent(int i, int j, std::int64_t id, std::int32_t line, double shift,
     bool entry, std::size_t chain) const;
-  void InsertEdgePoints(int i, int j, Ring& ring) const;
+  void InsertEdgePoints(int i, int j, const std::int64_t (&corner)[4], Ring& ring) const;
+  bool CellStaysSimple(int i, int j, double& area);
 
   const Lattice& Grid;
   const TracedLoops& Traced;

@@ -56,6 +56,13 @@ bool ValidOptions(const TriangulationOptions& options, Diagnostics& diagnostics)
     diagnostics.Errors.push_back(msg.str());
     return false;
   }
+  if (!(options.NodeSnapFraction >= 0.0 && options.NodeSnapFraction < 0.5))
+  {
+    std::ostringstream msg;
+    msg << "node snap fraction must be in [0, 0.5), got " << options.NodeSnapFraction;
+    diagnostics.Errors.push_back(msg.str());
+    return false;
+  }
   const std::uint64_t need = EstimateMemoryBytes(options.NU, options.NV);
   const std::uint64_t limit =
     options.MemoryLimitBytes ? options.MemoryLimitBytes : PhysicalMemoryBytes();
@@ -206,6 +213,7 @@ void Triangulate(const TriangulationOptions& options, Span<const Loop> loops,
   TracedLoops traced;
   TraceLoops(grid, prepared, traced);
   CellClipper clipper(grid, traced);
+  clipper.SnapNodes(options.NodeSnapFraction, traced);
   PolygonTriangulator triangulator;
   CellPolygons polygons;
   const std::int64_t base = grid.NumberOfNodes();

@@ -29,6 +29,10 @@ struct TriangulationOptions
   /// Loop points closer than this fraction of the domain diagonal are merged (and a loop
   /// ending that close to its start is closed there).
   double LoopTolerance = 1e-10;
+  /// Lattice nodes closer than this fraction of a cell edge to a trim point on that edge are
+  /// moved onto it where that keeps the cell polygons simple, so that no sliver is made
+  /// between them (0 turns it off).
+  double NodeSnapFraction = 0.1;
   /// Called with the fraction done in [0, 1]; returning false aborts the run.
   std::function<bool(double)> Progress;
 };

@@ -166,9 +166,12 @@ struct Report
 /// total length equals the loops' perimeter; every loop vertex is a mesh vertex; edges are
 /// manifold and consistently oriented; uncut cells give 2 triangles (inside) or 0 (outside).
 /// With `overlapping`, loops may overlap along segments, which then cancel: the boundary may
-/// be shorter than the loops' total length (but never longer).
+/// be shorter than the loops' total length (but never longer). `snapFraction` is the node
+/// snapping the mesh was made with: a triangle may reach that fraction of a cell past its cell,
+/// along a lattice line, where a node was moved onto a trim point.
 inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& d, int nu, int nv,
-  const std::vector<lattice::Loop>& loops, double expectedArea, bool overlapping = false)
+  const std::vector<lattice::Loop>& loops, double expectedArea, bool overlapping = false,
+  double snapFraction = 0.1)
 {
   Report r;
   const double du = (d.u1 - d.u0) / nu, dv = (d.v1 - d.v0) / nv;
@@ -218,9 +221,17 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
     const int ci = static_cast<int>(cell % nu), cj = static_cast<int>(cell / nu);
     const double x0 = d.u0 + ci * du, x1 = d.u0 + (ci + 1) * du;
     const double y0 = d.v0 + cj * dv, y1 = d.v0 + (cj + 1) * dv;
+    const double su = snapFraction * du + tol, sv = snapFraction * dv + tol;
     for (const Vec2& p : { a, b, c })
     {
-      if (p.u < x0 - tol || p.u > x1 + tol || p.v < y0 - tol || p.v > y1 + tol)
+      const bool inCell = p.u >= x0 - tol && p.u <= x1 + tol && p.v >= y0 - tol && p.v <= y1 + tol;
+      // A snapped corner: on a vertical cell line just above or below the cell, or on a
+      // horizontal one just left or right of it.
+      const bool onVertical = (std::abs(p.u - x0) <= tol || std::abs(p.u - x1) <= tol) &&
+        p.v >= y0 - sv && p.v <= y1 + sv;
+      const bool onHorizontal = (std::abs(p.v - y0) <= tol || std::abs(p.v - y1) <= tol) &&
+        p.u >= x0 - su && p.u <= x1 + su;
+      if (!inCell && !onVertical && !onHorizontal)
       {
         r.Fail("triangle " + std::to_string(t) + " leaves its lattice cell");
         break;

@@ -359,3 +359,54 @@ TEST(DegenerateTrims, NearlyClosedLoopsAreClosed)
   EXPECT_FALSE(dc.Ok());
   EXPECT_NE(dc.Errors.front().find("loop tolerance"), std::string::npos);
 }
+
+TEST(DegenerateTrims, NodeSnappingRemovesNearNodePairsAndKeepsTheMeshExact)
+{
+  // Random convex loops: with snapping, the mesh stays exact, and pairs of a lattice node and
+  // a mesh point on the same lattice line closer than the snap distance (the source of
+  // slivers) all but disappear.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double snap = 0.2;
+  int closeWithout = 0, closeWith = 0;
+  for (int c = 0; c < 200; ++c)
+  {
+    const int n = 3 + c % 29;
+    std::vector<Vec2> pts;
+    for (int k = 0; k < 12; ++k)
+      pts.push_back({ 0.05 + 0.9 * unit(rng), 0.05 + 0.9 * unit(rng) });
+    const std::vector<Loop> loops = { Hull(pts) };
+    for (double fraction : { 0.0, snap })
+    {
+      lattice::TriangulationOptions options;
+      options.NU = options.NV = n;
+      options.NodeSnapFraction = fraction;
+      lattice::PlanarMesh mesh;
+      lattice::Diagnostics diagnostics;
+      lattice::TriangulateDomain(options, loops, mesh, diagnostics);
+      ASSERT_TRUE(diagnostics.Ok());
+      const auto report = meshchecks::CheckMesh(mesh, { 0, 1, 0, 1 }, n, n, loops,
+        std::abs(meshchecks::Shoelace(loops[0].Points)), false, fraction);
+      EXPECT_TRUE(report.Failures.empty()) << "case " << c << " snap " << fraction << ":\n"
+                                           << report.Text();
+      const double h = 1.0 / n;
+      int close = 0;
+      for (const Vec2& p : mesh.Points)
+      {
+        const double i = std::round(p.u * n), j = std::round(p.v * n);
+        if (std::abs(p.u - i * h) > 1e-15 || std::abs(p.v - j * h) > 1e-15)
+          continue; // not a lattice node
+        for (const Vec2& q : mesh.Points)
+        {
+          const double d = std::hypot(q.u - p.u, q.v - p.v);
+          close += (q.u == p.u || q.v == p.v) && d > 0 && d < snap * h * 0.999 ? 1 : 0;
+        }
+      }
+      (fraction == 0.0 ? closeWithout : closeWith) += close;
+    }
+  }
+  std::cout << "node/trim pairs closer than " << snap << " cell: " << closeWithout
+            << " without snapping, " << closeWith << " with\n";
+  EXPECT_GT(closeWithout, 50);
+  EXPECT_LT(closeWith * 10, closeWithout);
+}

@@ -142,7 +142,8 @@ TEST(TrimmedSurfaceTriangulator, TorusOutputArraysAreSane)
       p[2] / crossRadius };
     ASSERT_NEAR(std::abs(n[0] * radial[0] + n[1] * radial[1] + n[2] * radial[2]), 1.0, 1e-5);
   }
-  // LatticeCell is a valid cell index and the triangle's UV lie in that cell.
+  // LatticeCell is a valid cell index and the triangle's UV lie in that cell, up to the node
+  // snapping (a tenth of a cell by default).
   const double du = 2 * Pi / 40, dv = 2 * Pi / 30;
   vtkIdType npts;
   const vtkIdType* ids;
@@ -158,10 +159,10 @@ TEST(TrimmedSurfaceTriangulator, TorusOutputArraysAreSane)
     for (int k = 0; k < 3; ++k)
     {
       const double u = uv->GetComponent(ids[k], 0), v = uv->GetComponent(ids[k], 1);
-      ASSERT_GE(u, (c % 40) * du - 1e-12);
-      ASSERT_LE(u, (c % 40 + 1) * du + 1e-12);
-      ASSERT_GE(v, (c / 40) * dv - 1e-12);
-      ASSERT_LE(v, (c / 40 + 1) * dv + 1e-12);
+      ASSERT_GE(u, (c % 40 - 0.1) * du - 1e-12);
+      ASSERT_LE(u, (c % 40 + 1.1) * du + 1e-12);
+      ASSERT_GE(v, (c / 40 - 0.1) * dv - 1e-12);
+      ASSERT_LE(v, (c / 40 + 1.1) * dv + 1e-12);
     }
   }
 }

@@ -84,6 +84,7 @@ bad = [
     (("--domain", "1", "0", "0", "1", "--surface", "plane"), "domain must be finite"),
     (("--bogus",), "unknown option"),
     (("--loop-tolerance", "1"), "--loop-tolerance needs a number in [0, 0.001]"),
+    (("--node-snap", "0.6"), "--node-snap needs a number in [0, 0.45]"),
 ]
 for args, message in bad:
     r = run(*args)
