@@ -79,6 +79,8 @@ int main(int argc, char* argv[])
   const std::vector<Fixture> fixtures = LoadFixtures(argv[1]);
   int cases = 0, exact = 0;
   std::vector<double> angles; // minimum angle of every triangle at 64 x 64, exact cases only
+  double worst = 180.0;
+  std::string worstName;
   for (const Fixture& f : fixtures)
   {
     double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
@@ -135,6 +137,11 @@ int main(int argc, char* argv[])
             smallest = std::min(smallest, std::atan2(std::abs(cross), dot) * 57.29577951308232);
           }
           angles.push_back(smallest);
+          if (smallest < worst)
+          {
+            worst = smallest;
+            worstName = f.Name;
+          }
         }
       }
       if (!ok)
@@ -150,7 +157,7 @@ int main(int argc, char* argv[])
               << angles.front() << ", 1st percentile " << angles[angles.size() / 100] << ", median "
               << angles[angles.size() / 2] << ", under 10 degrees "
               << 100.0 * static_cast<double>(under10) / static_cast<double>(angles.size())
-              << " %\n";
+              << " % (smallest in " << worstName << ")\n";
   }
   return exact >= minExact ? 0 : 1;
 }
