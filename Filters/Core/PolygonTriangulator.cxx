@@ -277,18 +277,27 @@ bool HoleInside(const Ring& outer, const Ring& hole)
 }
 }
 
-std::size_t PolygonTriangulator::Triangulate(
-  const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
+std::size_t PolygonTriangulator::TriangulatePieces(const Ring& outer,
+  const std::vector<Ring>& holes, bool splitHoles, Buffer<std::int64_t>& triangles)
 {
   std::vector<Ring> pieces;
   SplitPinches(outer, pieces);
-  if (pieces.size() == 1)
+  std::vector<Ring> holePieces;
+  for (const Ring& h : holes)
+  {
+    if (splitHoles)
+      SplitPinches(h, holePieces);
+    else
+      holePieces.push_back(h);
+  }
+  if (pieces.size() == 1 && holePieces.size() == holes.size())
   {
     return this->TriangulateSimple(pieces.front(), holes, triangles);
   }
+  pieces.insert(pieces.end(), holePieces.begin(), holePieces.end());
   // Counter-clockwise pieces are outer boundaries; clockwise ones are holes touching them.
   std::vector<Ring> outers;
-  std::vector<Ring> allHoles(holes);
+  std::vector<Ring> allHoles;
   for (Ring& piece : pieces)
   {
     const double area = RingArea(piece);
@@ -316,6 +325,95 @@ std::size_t PolygonTriangulator::Triangulate(
     written += this->TriangulateSimple(o, mine, triangles);
   }
   return written;
+}
+
+std::size_t PolygonTriangulator::Triangulate(
+  const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
+{
+  // Ear clipping can go wrong on polygons whose holes touch each other or themselves: check
+  // the area covered against the polygon's and, if it differs, try again with the holes
+  // split at the points where they touch themselves.
+  double expected = RingArea(outer);
+  double scale = std::abs(expected);
+  for (const Ring& h : holes)
+  {
+    expected += RingArea(h);
+    scale += std::abs(RingArea(h));
+  }
+  const std::size_t first = triangles.size();
+  auto covered = [&triangles, first, this]()
+  {
+    double area = 0.0;
+    for (std::size_t k = first; k + 2 < triangles.size(); k += 3)
+    {
+      area += 0.5 *
+        Orient(this->Coordinates(triangles[k]), this->Coordinates(triangles[k + 1]),
+          this->Coordinates(triangles[k + 2]));
+    }
+    return area;
+  };
+  this->Known.clear();
+  for (const Ring* ring : { &outer })
+    for (const RingVertex& v : *ring)
+      this->Known.emplace_back(v.Id, v.P);
+  for (const Ring& h : holes)
+    for (const RingVertex& v : h)
+      this->Known.emplace_back(v.Id, v.P);
+  std::sort(this->Known.begin(), this->Known.end(),
+    [](const std::pair<std::int64_t, Vec2>& x, const std::pair<std::int64_t, Vec2>& y)
+    { return x.first < y.first; });
+  // Overlaps show up as a directed edge used twice, gaps as a boundary edge that is not one
+  // of the polygon's own.
+  std::vector<std::pair<std::int64_t, std::int64_t>> ringEdges;
+  auto addRing = [&ringEdges, this](const Ring& ring)
+  {
+    std::vector<std::int64_t> ids;
+    for (const RingVertex& v : ring)
+      if (ids.empty() || this->Coordinates(ids.back()) != v.P)
+        ids.push_back(v.Id);
+    while (ids.size() > 1 && this->Coordinates(ids.back()) == this->Coordinates(ids.front()))
+      ids.pop_back();
+    for (std::size_t k = 0; ids.size() > 2 && k < ids.size(); ++k)
+      ringEdges.emplace_back(ids[k], ids[(k + 1) % ids.size()]);
+  };
+  addRing(outer);
+  for (const Ring& h : holes)
+    addRing(h);
+  std::sort(ringEdges.begin(), ringEdges.end());
+  auto overlaps = [&triangles, first, &ringEdges]()
+  {
+    std::vector<std::pair<std::int64_t, std::int64_t>> edges;
+    for (std::size_t k = first; k + 2 < triangles.size(); k += 3)
+      for (int e = 0; e < 3; ++e)
+        edges.emplace_back(triangles[k + e], triangles[k + (e + 1) % 3]);
+    std::sort(edges.begin(), edges.end());
+    if (std::adjacent_find(edges.begin(), edges.end()) != edges.end())
+      return true;
+    for (const auto& e : edges)
+    {
+      const bool boundary =
+        !std::binary_search(edges.begin(), edges.end(), std::make_pair(e.second, e.first));
+      if (boundary && !std::binary_search(ringEdges.begin(), ringEdges.end(), e))
+        return true;
+    }
+    return false;
+  };
+  std::size_t written = this->TriangulatePieces(outer, holes, false, triangles);
+  if (holes.empty() || (std::abs(covered() - expected) <= 1e-9 * scale && !overlaps()))
+  {
+    return written;
+  }
+  triangles.resize(first);
+  written = this->TriangulatePieces(outer, holes, true, triangles);
+  return written;
+}
+
+Vec2 PolygonTriangulator::Coordinates(std::int64_t id) const
+{
+  auto it = std::lower_bound(this->Known.begin(), this->Known.end(), std::make_pair(id, Vec2{}),
+    [](const std::pair<std::int64_t, Vec2>& x, const std::pair<std::int64_t, Vec2>& y)
+    { return x.first < y.first; });
+  return it->second;
 }
 
 namespace

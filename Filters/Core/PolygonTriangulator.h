@@ -8,6 +8,7 @@
 #include "Geometry.h"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace lattice
@@ -35,6 +36,9 @@ private:
     int Next;
   };
 
+  std::size_t TriangulatePieces(const Ring& outer, const std::vector<Ring>& holes, bool splitHoles,
+    Buffer<std::int64_t>& triangles);
+  Vec2 Coordinates(std::int64_t id) const;
   std::size_t TriangulateSimple(
     const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles);
   void ImproveByFlips(const Ring& outer, const std::vector<Ring>& holes,
@@ -48,6 +52,7 @@ private:
   void Remove(int n);
 
   std::vector<Node> Nodes;
+  std::vector<std::pair<std::int64_t, Vec2>> Known; // (id, coordinates) of the polygon, by id
 };
 
 } // namespace lattice
