@@ -117,14 +117,21 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
     return base + static_cast<std::int64_t>(traced.ExtraPoints.size()) - 1;
   };
   // The id of the lattice node at p, or -1; (c, r) is a cell whose closure holds p.
-  auto nodeAt = [&grid](const Vec2& p, int c, int r) -> std::int64_t
+  // Rounding level of computed points: relative to the cell size and to the coordinates'
+  // magnitude (interpolated crossings are off by a few ulps of the latter).
+  const Domain& dom = grid.GetDomain();
+  const double roundU = 1e-12 * grid.CellWidth() + 1e-14 * (std::abs(dom.u0) + std::abs(dom.u1));
+  const double roundV = 1e-12 * grid.CellHeight() + 1e-14 * (std::abs(dom.v0) + std::abs(dom.v1));
+  // The id of the lattice node at p (to rounding), or -1; (c, r) is a cell whose closure
+  // holds p.
+  auto nodeAt = [&grid, roundU, roundV](const Vec2& p, int c, int r) -> std::int64_t
   {
     for (int ni = c; ni <= c + 1; ++ni)
     {
       for (int nj = r; nj <= r + 1; ++nj)
       {
-        if (ni >= 0 && nj >= 0 && ni <= grid.NU() && nj <= grid.NV() && grid.U(ni) == p.u &&
-          grid.V(nj) == p.v)
+        if (ni >= 0 && nj >= 0 && ni <= grid.NU() && nj <= grid.NV() &&
+          std::abs(grid.U(ni) - p.u) <= roundU && std::abs(grid.V(nj) - p.v) <= roundV)
         {
           return grid.NodeIndex(ni, nj);
         }
@@ -231,7 +238,7 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
         // through it, and the vertical and horizontal crossings there must be one point.
         if (x.Vertical)
         {
-          const double tol = 1e-12 * (grid.V(r + 1) - grid.V(r));
+          const double tol = roundV;
           if (std::abs(p.v - grid.V(r)) <= tol)
             p.v = grid.V(r);
           else if (std::abs(p.v - grid.V(r + 1)) <= tol)
@@ -239,18 +246,23 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
         }
         else
         {
-          const double tol = 1e-12 * (grid.U(columnBefore + 1) - grid.U(columnBefore));
+          const double tol = roundU;
           if (std::abs(p.u - grid.U(columnBefore)) <= tol)
             p.u = grid.U(columnBefore);
           else if (std::abs(p.u - grid.U(columnBefore + 1)) <= tol)
             p.u = grid.U(columnBefore + 1);
         }
+        // A crossing within rounding of a segment end is that end (a loop vertex lying 1e-17
+        // off a lattice line would otherwise leave a needle triangle next to it). The end is a
+        // point of the trim, so the trim does not change.
+        auto near = [roundU, roundV](const Vec2& q, const Vec2& w)
+        { return std::abs(q.u - w.u) <= roundU && std::abs(q.v - w.v) <= roundV; };
         std::int64_t id;
-        if (p == a)
+        if (p == a || near(p, a))
         {
           id = vertexIds[k];
         }
-        else if (p == b)
+        else if (p == b || near(p, b))
         {
           id = vertexIds[(k + 1) % n];
         }

@@ -564,11 +564,11 @@ std::size_t PolygonTriangulator::TriangulateSimple(
         const Vec2& pb = this->Nodes[static_cast<std::size_t>(b)].P;
         return pa.u < pb.u || (pa.u == pb.u && pa.v < pb.v);
       });
-    for (int h : holeStarts)
+    // A hole touching the boundary built so far is joined where it touches (a bridge of
+    // zero length), and such holes go first: bridging one elsewhere would leave the polygon
+    // touching itself. The others are bridged in order, from the left.
+    auto touching = [this, &start](int h, int& atOuter, int& atHole)
     {
-      // A hole touching the boundary built so far is joined where it touches (a bridge of
-      // zero length); bridging it elsewhere would leave the polygon touching itself.
-      int touchOuter = -1, touchHole = -1;
       int q = h;
       do
       {
@@ -578,21 +578,37 @@ std::size_t PolygonTriangulator::TriangulateSimple(
         {
           if (this->Nodes[static_cast<std::size_t>(p)].P == hp)
           {
-            touchOuter = p;
-            touchHole = q;
+            atOuter = p;
+            atHole = q;
+            return true;
           }
           p = this->Nodes[static_cast<std::size_t>(p)].Next;
-        } while (p != start && touchOuter < 0);
+        } while (p != start);
         q = this->Nodes[static_cast<std::size_t>(q)].Next;
-      } while (q != h && touchOuter < 0);
-      if (touchOuter >= 0)
+      } while (q != h);
+      return false;
+    };
+    while (!holeStarts.empty())
+    {
+      std::size_t pick = 0;
+      int atOuter = -1, atHole = -1;
+      for (std::size_t k = 0; k < holeStarts.size(); ++k)
       {
-        this->Split(touchOuter, touchHole);
+        if (touching(holeStarts[k], atOuter, atHole))
+        {
+          pick = k;
+          break;
+        }
+      }
+      if (atOuter >= 0)
+      {
+        this->Split(atOuter, atHole);
       }
       else
       {
-        start = this->BridgeHole(start, h);
+        start = this->BridgeHole(start, holeStarts[pick]);
       }
+      holeStarts.erase(holeStarts.begin() + static_cast<std::ptrdiff_t>(pick));
     }
   }
 

@@ -349,7 +349,12 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
       }
       if (onOther)
         continue;
-      if (!vertexSet.count({ p.u, p.v }))
+      // Up to rounding: a vertex within a few ulps of a lattice node is meshed as the node.
+      auto nearest = vertexSet.lower_bound({ p.u - 1e-13 * scale, -1e300 });
+      bool found = false;
+      for (; nearest != vertexSet.end() && nearest->first.first <= p.u + 1e-13 * scale; ++nearest)
+        found = found || std::abs(nearest->first.second - p.v) <= 1e-13 * scale;
+      if (!found)
       {
         std::ostringstream s;
         s << "loop " << l << " vertex (" << p.u << "," << p.v << ") is not a mesh vertex";

@@ -335,11 +335,11 @@ TEST(DegenerateTrims, LoopsLeavingTheDomainAreClipped)
 
 TEST(DegenerateTrims, NearlyClosedLoopsAreClosed)
 {
-  // The last point misses the first by 1e-13: with the default tolerance it is the same loop
+  // The last point misses the first by 1e-11: with the default tolerance it is the same loop
   // as the closed one; with none, that point stays a vertex of the mesh.
   const Loop closed = Poly({ { 0.2, 0.2 }, { 0.8, 0.2 }, { 0.8, 0.8 }, { 0.2, 0.8 } });
   Loop open = closed;
-  open.Points.push_back({ 0.2 + 1e-13, 0.2 });
+  open.Points.push_back({ 0.2 + 1e-11, 0.2 });
   lattice::TriangulationOptions options;
   options.NU = options.NV = 5;
   lattice::PlanarMesh a, b, c;
@@ -351,7 +351,7 @@ TEST(DegenerateTrims, NearlyClosedLoopsAreClosed)
   EXPECT_TRUE(a.Triangles == b.Triangles);
   options.LoopTolerance = 0.0;
   lattice::TriangulateDomain(options, openSet, c, dc);
-  const Vec2 stray{ 0.2 + 1e-13, 0.2 };
+  const Vec2 stray{ 0.2 + 1e-11, 0.2 };
   EXPECT_EQ(std::count(a.Points.begin(), a.Points.end(), stray), 0);
   EXPECT_EQ(std::count(c.Points.begin(), c.Points.end(), stray), 1);
   options.LoopTolerance = 0.5;

@@ -3,8 +3,8 @@
 // invariants as the generated tests (even-odd area computed independently); prints each case
 // that is not exact, the count and the minimum-angle distribution.
 //   usage: earcut-report FIXTURE_DIR [MIN_EXACT]
-// With MIN_EXACT the exit status is 1 when fewer cases are exact (a ratchet for CI) and 77
-// (skipped) when the corpus is missing. Rings with fewer than 3 distinct points (steiner's
+// With MIN_EXACT the exit status is 1 when fewer cases are exact and 77 (skipped) when the
+// corpus is missing. Rings with fewer than 3 distinct points (steiner's
 // single-point holes, issue107) are refused with an error naming the ring, as documented; that
 // counts as the expected result.
 #include "LatticeTriangulator.h"
