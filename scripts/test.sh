@@ -2,8 +2,9 @@
 # All tests, from a fresh Debian 12 machine: install what is needed, then
 #  1. build against ParaView 5.11 (warnings as errors) and run every test (ctest);
 #  2. build the module alone against the standalone VTK 9.1 and run its tests;
-#  3. build with AddressSanitizer + UndefinedBehaviorSanitizer and run every test but the
-#     plugin ones (pvpython and paraview are not instrumented hosts);
+#  3. build with AddressSanitizer + UndefinedBehaviorSanitizer and run every test (the plugin
+#     tests with the sanitizer runtimes preloaded into pvpython and paraview, which are not
+#     instrumented themselves);
 #  4. fuzz the trim-loop input for 60 s (libFuzzer, ASan + UBSan).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,10 +21,13 @@ BUILD_DIR="$here/build-vtk91" "$here/scripts/build.sh" -DLT_WITH_PARAVIEW=OFF \
   -DVTK_DIR="$vtk91" -DLT_WARNINGS_AS_ERRORS=ON -DLT_BUILD_BENCHMARKS=OFF
 (cd "$here/build-vtk91" && ctest --output-on-failure -j "$jobs")
 
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer: all tests but the plugin's"
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer: all tests"
 BUILD_DIR="$here/build-asan" BUILD_TYPE=RelWithDebInfo "$here/scripts/build.sh" \
   -DLT_SANITIZE=address,undefined -DLT_BUILD_BENCHMARKS=OFF
 (cd "$here/build-asan" && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j "$jobs" -L "core|filter|tools|rendering")
+sanitizers="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)"
+(cd "$here/build-asan" && LD_PRELOAD="$sanitizers" ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0 \
+  ctest --output-on-failure -L plugin)
 echo "== libFuzzer over the trim loops, ${FUZZ_SECONDS:-60} s"
 "$here/scripts/fuzz.sh"
 echo "== all tests passed"
