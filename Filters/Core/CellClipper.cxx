@@ -140,6 +140,23 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
     return -1;
   };
 
+  // Column and row by the tie rule, a coordinate within rounding of a lattice line counting as
+  // on it (so a vertex 1e-17 below a line is above it, like a vertex exactly on it).
+  auto columnOf = [&grid, roundU](double u)
+  {
+    int c = grid.Column(u);
+    if (c + 1 < grid.NU() && c + 1 >= 0 && u < grid.U(c + 1) && grid.U(c + 1) - u <= roundU)
+      ++c;
+    return c;
+  };
+  auto rowOf = [&grid, roundV](double v)
+  {
+    int r = grid.Row(v);
+    if (r + 1 < grid.NV() && r + 1 >= 0 && v < grid.V(r + 1) && grid.V(r + 1) - v <= roundV)
+      ++r;
+    return r;
+  };
+
   for (const Loop& loop : loops)
   {
     trace.clear();
@@ -148,8 +165,8 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
     vertexIds.resize(n);
     for (std::size_t k = 0; k < n; ++k)
     {
-      const int c = grid.Column(pts[k].u);
-      const int r = grid.Row(pts[k].v);
+      const int c = columnOf(pts[k].u);
+      const int r = rowOf(pts[k].v);
       const std::int64_t node = nodeAt(pts[k], c, r);
       // Loops touching each other or themselves share their coinciding vertices.
       auto known = vertexAt.find({ pts[k].u, pts[k].v });
@@ -161,11 +178,13 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
       vertexIds[k] = node >= 0 ? node : newPoint(pts[k]);
       vertexAt.emplace(std::make_pair(pts[k].u, pts[k].v), vertexIds[k]);
       // A vertex on a lattice line (tie rule: it is on the left/bottom edge of its cell).
-      if (node < 0 && c >= 0 && c <= grid.NU() && grid.U(std::min(c, grid.NU())) == pts[k].u)
+      if (node < 0 && c >= 0 && c <= grid.NU() &&
+        std::abs(grid.U(std::min(c, grid.NU())) - pts[k].u) <= roundU)
       {
         registerEdgePoint(true, c, r, pts[k].v, vertexIds[k]);
       }
-      if (node < 0 && r >= 0 && r <= grid.NV() && grid.V(std::min(r, grid.NV())) == pts[k].v)
+      if (node < 0 && r >= 0 && r <= grid.NV() &&
+        std::abs(grid.V(std::min(r, grid.NV())) - pts[k].v) <= roundV)
       {
         registerEdgePoint(false, r, c, pts[k].u, vertexIds[k]);
       }
@@ -174,10 +193,10 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
     {
       const Vec2& a = pts[k];
       const Vec2& b = pts[(k + 1) % n];
-      int c = grid.Column(a.u);
-      int r = grid.Row(a.v);
-      const int cb = grid.Column(b.u);
-      const int rb = grid.Row(b.v);
+      int c = columnOf(a.u);
+      int r = rowOf(a.v);
+      const int cb = columnOf(b.u);
+      const int rb = rowOf(b.v);
       trace.push_back({ vertexIds[k], grid.CellIndex(c, r), -1, 0.0 });
 
       crossings.clear();
@@ -423,15 +442,17 @@ void CellClipper::InsertEdgePoints(int i, int j, const std::int64_t (&corner)[4]
     const RingVertex b{ next.Id, position(next) };
     std::int64_t edge = -1;
     double ta = 0.0, tb = 0.0;
-    if (a.P.u == b.P.u && (a.P.u == x0 || a.P.u == x1))
+    const double ru = this->Traced.RoundU, rv = this->Traced.RoundV;
+    auto on = [](double x, double line, double tol) { return std::abs(x - line) <= tol; };
+    if ((on(a.P.u, x0, ru) && on(b.P.u, x0, ru)) || (on(a.P.u, x1, ru) && on(b.P.u, x1, ru)))
     {
-      edge = TracedLoops::EdgeKey(true, a.P.u == x0 ? i : i + 1, j);
+      edge = TracedLoops::EdgeKey(true, on(a.P.u, x0, ru) ? i : i + 1, j);
       ta = a.P.v;
       tb = b.P.v;
     }
-    else if (a.P.v == b.P.v && (a.P.v == y0 || a.P.v == y1))
+    else if ((on(a.P.v, y0, rv) && on(b.P.v, y0, rv)) || (on(a.P.v, y1, rv) && on(b.P.v, y1, rv)))
     {
-      edge = TracedLoops::EdgeKey(false, a.P.v == y0 ? j : j + 1, i);
+      edge = TracedLoops::EdgeKey(false, on(a.P.v, y0, rv) ? j : j + 1, i);
       ta = a.P.u;
       tb = b.P.u;
     }

@@ -67,6 +67,10 @@ struct TracedLoops
   /// boundary holds one of them, sorted and unique.
   std::vector<EdgePoint> EdgePoints;
   std::vector<std::int64_t> CellsWithEdgePoints;
+  /// Rounding level of computed coordinates along u and v: points this close to a lattice
+  /// line count as on it.
+  double RoundU = 0.0;
+  double RoundV = 0.0;
   /// Lattice nodes moved onto a nearby trim point on one of their edges (see
   /// CellClipper::SnapNodes): (node, point id) pairs sorted by node.
   std::vector<std::pair<std::int64_t, std::int64_t>> NodeAlias;
