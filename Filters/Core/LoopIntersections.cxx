@@ -143,8 +143,23 @@ bool Meet(const Segment& p, const Segment& q, std::vector<SplitPoint>* splitP,
   const bool crossQ = (d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0);
   if (crossP && crossQ)
   {
+    // The crossing point from a canonical form of the pair (each segment from its smaller end,
+    // the smaller segment first), so that the same two segments, in either direction or
+    // repeated in another loop, give the very same point and their pieces can cancel.
+    Vec2 p0 = a, p1 = b, q0 = c, q1 = d;
+    if (Less(p1, p0))
+      std::swap(p0, p1);
+    if (Less(q1, q0))
+      std::swap(q0, q1);
+    if (Less(q0, p0) || (q0 == p0 && Less(q1, p1)))
+    {
+      std::swap(p0, q0);
+      std::swap(p1, q1);
+    }
+    const double e1 = Orient(q0, q1, p0), e2 = Orient(q0, q1, p1);
+    const double r = e1 / (e1 - e2);
+    const Vec2 x{ p0.u + r * (p1.u - p0.u), p0.v + r * (p1.v - p0.v) };
     const double t = d1 / (d1 - d2);
-    const Vec2 x{ a.u + t * (b.u - a.u), a.v + t * (b.v - a.v) };
     const double s = d3 / (d3 - d4);
     if (splitP)
       splitP->push_back({ t, x });

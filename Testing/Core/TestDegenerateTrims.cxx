@@ -233,19 +233,28 @@ TEST(DegenerateTrims, CrossingAndOverlappingLoopsUseEvenOdd)
     { Poly({ { 0.05, 0.05 }, { 0.95, 0.05 }, { 0.95, 0.95 }, { 0.05, 0.95 } }),
       Poly({ { 0.2, 0.2 }, { 0.5, 0.2 }, { 0.5, 0.7 }, { 0.2, 0.7 } }),
       Poly({ { 0.5, 0.3 }, { 0.8, 0.3 }, { 0.8, 0.6 }, { 0.5, 0.6 } }) },
+    // Found by the fuzzer: folds along v = 1/3 and crossings computed 6e-17 off the lines.
+    { Poly({ { 1, 2 / 3.0 }, { 1, 1 }, { 0, 0 }, { 1, 1 / 3.0 }, { 0, 1 / 3.0 },
+      { 1 / 3.0, 2 / 3.0 }, { 0, 1 / 3.0 } }) },
+    { Poly({ { 1, 2 / 3.0 }, { 1, 1 }, { 0, 1 / 3.0 }, { 1, 1 / 3.0 }, { 0, 1 / 3.0 },
+      { 1 / 3.0, 2 / 3.0 }, { 2 / 3.0, 0 } }) },
   };
+  const std::pair<int, int> resolutions[] = { { 1, 1 }, { 1, 2 }, { 2, 2 }, { 3, 3 }, { 5, 5 },
+    { 8, 8 }, { 13, 13 } }; // 1 x 2 is where the fuzzer found its cases
   for (const auto& loops : sets)
-    for (int n : { 1, 2, 3, 5, 8, 13 })
+    for (const auto& res : resolutions)
     {
       lattice::TriangulationOptions options;
-      options.NU = options.NV = n;
+      options.NU = res.first;
+      options.NV = res.second;
       lattice::PlanarMesh mesh;
       lattice::Diagnostics diagnostics;
       lattice::TriangulateDomain(options, loops, mesh, diagnostics);
       ASSERT_TRUE(diagnostics.Ok());
-      const auto report =
-        meshchecks::CheckMesh(mesh, d, n, n, loops, meshchecks::EvenOddArea(loops), true);
-      EXPECT_TRUE(report.Failures.empty()) << n << "x" << n << ":\n" << report.Text();
+      const auto report = meshchecks::CheckMesh(
+        mesh, d, res.first, res.second, loops, meshchecks::EvenOddArea(loops), true);
+      EXPECT_TRUE(report.Failures.empty()) << res.first << "x" << res.second << ":\n"
+                                           << report.Text();
     }
 }
 
