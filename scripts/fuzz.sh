@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer target over the trim-loop input (clang, ASan + UBSan) and runs it for
-# ${FUZZ_SECONDS:-60} seconds from the seeds in Testing/Fuzz/corpus. A crash leaves its input
-# in build-fuzz/ (crash-*): copy it into Testing/Fuzz/corpus to keep it as a regression test.
+# Builds the libFuzzer target over the trim-loop input (clang, ASan + UBSan) and runs it from the
+# seeds in Testing/Fuzz/corpus: ${FUZZ_RUNS:-30000} inputs (about a minute here) from random
+# seed ${FUZZ_SEED:-1}, so that a run is reproducible, and at most ${FUZZ_SECONDS:-120} s.
+# FUZZ_SEED=0 picks a new seed each time, for exploring. A crash leaves its input in
+# build-fuzz/ (crash-*): copy it into Testing/Fuzz/corpus to keep it as a regression test.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out="$here/build-fuzz"
+rm -rf "$out/corpus"
 mkdir -p "$out/corpus"
 clang++ -O1 -g -std=c++17 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
   -I"$here/Filters/Core" "$here/Testing/Fuzz/FuzzTrimLoops.cxx" "$here"/Filters/Core/*.cxx \
   -o "$out/fuzz-trim-loops"
 cp -n "$here"/Testing/Fuzz/corpus/* "$out/corpus/" 2>/dev/null || true
 cd "$out"
-./fuzz-trim-loops -max_total_time="${FUZZ_SECONDS:-60}" -timeout=10 -rss_limit_mb=4096 \
+./fuzz-trim-loops -seed="${FUZZ_SEED:-1}" -runs="${FUZZ_RUNS:-30000}" \
+  -max_total_time="${FUZZ_SECONDS:-120}" -timeout=10 -rss_limit_mb=4096 \
   -print_final_stats=1 corpus 2>&1 | tail -n 12

@@ -5,7 +5,7 @@
 #  3. build with AddressSanitizer + UndefinedBehaviorSanitizer and run every test (the plugin
 #     tests with the sanitizer runtimes preloaded into pvpython and paraview, which are not
 #     instrumented themselves);
-#  4. fuzz the trim-loop input for 60 s (libFuzzer, ASan + UBSan).
+#  4. fuzz the trim-loop input (libFuzzer, ASan + UBSan; 30000 inputs from a fixed seed).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
@@ -28,6 +28,6 @@ BUILD_DIR="$here/build-asan" BUILD_TYPE=RelWithDebInfo "$here/scripts/build.sh" 
 sanitizers="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)"
 (cd "$here/build-asan" && LD_PRELOAD="$sanitizers" ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0 \
   ctest --output-on-failure -L plugin)
-echo "== libFuzzer over the trim loops, ${FUZZ_SECONDS:-60} s"
+echo "== libFuzzer over the trim loops, ${FUZZ_RUNS:-30000} inputs"
 "$here/scripts/fuzz.sh"
 echo "== all tests passed"
