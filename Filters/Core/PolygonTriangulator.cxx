@@ -438,22 +438,9 @@ void PolygonTriangulator::ImproveByFlips(const Ring& outer, const std::vector<Ri
   {
     return;
   }
-  // Coordinates by id, and the polygon's own edges, which must stay.
-  std::vector<std::pair<std::int64_t, Vec2>> where;
-  for (const Node& n : this->Nodes)
-  {
-    where.emplace_back(n.Id, n.P);
-  }
-  std::sort(where.begin(), where.end(),
-    [](const std::pair<std::int64_t, Vec2>& x, const std::pair<std::int64_t, Vec2>& y)
-    { return x.first < y.first; });
-  auto at = [&where](std::int64_t id)
-  {
-    return std::lower_bound(where.begin(), where.end(), std::make_pair(id, Vec2{}),
-      [](const std::pair<std::int64_t, Vec2>& x, const std::pair<std::int64_t, Vec2>& y)
-      { return x.first < y.first; })
-      ->second;
-  };
+  // The polygon's own edges, which must stay; coordinates come from Coordinates(), filled by
+  // Triangulate.
+  auto at = [this](std::int64_t id) { return this->Coordinates(id); };
   auto key = [](std::int64_t a, std::int64_t b)
   { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); };
   std::vector<std::pair<std::int64_t, std::int64_t>> fixed;

@@ -241,27 +241,4 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
   }
 }
 
-double RegionArea(Span<const Loop> prepared)
-{
-  double area = 0.0;
-  for (const Loop& loop : prepared)
-  {
-    area += SignedArea(loop.Points);
-  }
-  return area;
-}
-
-bool InRegion(const Vec2& p, Span<const Loop> loops)
-{
-  bool inside = false;
-  for (const Loop& loop : loops)
-  {
-    if (PointInPolygon(p, loop.Points))
-    {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
 } // namespace lattice

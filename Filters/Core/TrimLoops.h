@@ -40,12 +40,6 @@ struct Diagnostics
 void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop>& prepared,
   Diagnostics& diagnostics, double mergeTolerance = 0.0);
 
-/// Area of the even-odd region of loops prepared by PrepareLoops (sum of their signed areas).
-double RegionArea(Span<const Loop> prepared);
-
-/// Even-odd membership of `p` in the region bounded by `loops`.
-bool InRegion(const Vec2& p, Span<const Loop> loops);
-
 } // namespace lattice
 
 #endif
