@@ -40,7 +40,8 @@ bool Less(const Vec2& a, const Vec2& b)
 
 // Pairs of segments whose bounding boxes share a cell of a uniform grid over all segments:
 // every intersecting pair is among them.
-std::vector<std::pair<std::size_t, std::size_t>> CandidatePairs(const std::vector<Segment>& s)
+std::vector<std::pair<std::size_t, std::size_t>> CandidatePairs(
+  const std::vector<Segment>& s, double tolerance)
 {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   if (s.size() < 2)
@@ -70,10 +71,11 @@ std::vector<std::pair<std::size_t, std::size_t>> CandidatePairs(const std::vecto
   std::vector<std::pair<std::int64_t, std::size_t>> entries; // (grid cell, segment)
   for (std::size_t k = 0; k < s.size(); ++k)
   {
-    const int ia = cellOf(std::min(s[k].A.u, s[k].B.u), u0, su);
-    const int ib = cellOf(std::max(s[k].A.u, s[k].B.u), u0, su);
-    const int ja = cellOf(std::min(s[k].A.v, s[k].B.v), v0, sv);
-    const int jb = cellOf(std::max(s[k].A.v, s[k].B.v), v0, sv);
+    // Boxes grown by the tolerance: segments that only come within it of each other meet too.
+    const int ia = cellOf(std::min(s[k].A.u, s[k].B.u) - tolerance, u0, su);
+    const int ib = cellOf(std::max(s[k].A.u, s[k].B.u) + tolerance, u0, su);
+    const int ja = cellOf(std::min(s[k].A.v, s[k].B.v) - tolerance, v0, sv);
+    const int jb = cellOf(std::max(s[k].A.v, s[k].B.v) + tolerance, v0, sv);
     for (int j = ja; j <= jb; ++j)
       for (int i = ia; i <= ib; ++i)
         entries.emplace_back(static_cast<std::int64_t>(j) * n + i, k);
@@ -109,14 +111,23 @@ struct SplitPoint
   Vec2 P;
 };
 
+// Orient(a, b, x), or 0 when x is within `tolerance` of the line through a and b: points that
+// are on a line only up to rounding (1/3 in doubles) count as on it, so that a loop folding
+// back along itself is seen as overlapping rather than as two segments a rounding error apart.
+double OrientWithin(const Vec2& a, const Vec2& b, const Vec2& x, double tolerance)
+{
+  const double o = Orient(a, b, x);
+  return std::abs(o) <= tolerance * std::hypot(b.u - a.u, b.v - a.v) ? 0.0 : o;
+}
+
 // Records where segments p and q meet (other than at shared end points). Returns whether they
 // meet at all in a way that needs the even-odd treatment.
-bool Meet(const Segment& p, const Segment& q, std::vector<SplitPoint>* splitP,
+bool Meet(const Segment& p, const Segment& q, double tolerance, std::vector<SplitPoint>* splitP,
   std::vector<SplitPoint>* splitQ)
 {
   const Vec2 &a = p.A, &b = p.B, &c = q.A, &d = q.B;
-  const double d1 = Orient(c, d, a), d2 = Orient(c, d, b);
-  const double d3 = Orient(a, b, c), d4 = Orient(a, b, d);
+  const double d1 = OrientWithin(c, d, a, tolerance), d2 = OrientWithin(c, d, b, tolerance);
+  const double d3 = OrientWithin(a, b, c, tolerance), d4 = OrientWithin(a, b, d, tolerance);
   bool met = false;
   auto splitAt = [&met](const Vec2& x, const Vec2& s0, const Vec2& s1, std::vector<SplitPoint>* out)
   {
@@ -184,9 +195,67 @@ bool Consecutive(const Segment& p, const Segment& q)
     ((p.Index + 1) % p.LoopSize == q.Index || (q.Index + 1) % q.LoopSize == p.Index);
 }
 
-bool SharesEndPoint(const Segment& p, const Segment& q)
+bool SharesEndPoint(const Segment& p, const Segment& q, double tolerance)
 {
-  return p.A == q.A || p.A == q.B || p.B == q.A || p.B == q.B;
+  auto near = [tolerance](const Vec2& x, const Vec2& y)
+  { return x == y || std::hypot(x.u - y.u, x.v - y.v) <= tolerance; };
+  return near(p.A, q.A) || near(p.A, q.B) || near(p.B, q.A) || near(p.B, q.B);
+}
+
+// One point for every cluster of points within `tolerance` of each other (transitively):
+// crossings of one line with two segments that are collinear only to rounding, or a vertex
+// and a crossing a rounding error apart, must become the same point for pieces to cancel and
+// loops to link. Loop vertices are preferred as representatives over computed points, then
+// the lexicographically smallest, so the result does not depend on the input order.
+std::vector<Vec2> ClusterPoints(
+  const std::vector<Vec2>& points, std::size_t firstComputed, double tolerance)
+{
+  const std::size_t n = points.size();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i)
+    parent[i] = i;
+  auto find = [&parent](std::size_t i)
+  {
+    while (parent[i] != i)
+    {
+      parent[i] = parent[parent[i]];
+      i = parent[i];
+    }
+    return i;
+  };
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i)
+    order[i] = i;
+  std::sort(order.begin(), order.end(),
+    [&points](std::size_t x, std::size_t y) { return Less(points[x], points[y]); });
+  for (std::size_t a = 0; a < n; ++a)
+  {
+    const Vec2& p = points[order[a]];
+    for (std::size_t b = a + 1; b < n && points[order[b]].u - p.u <= tolerance; ++b)
+    {
+      const Vec2& q = points[order[b]];
+      if (p == q || std::hypot(q.u - p.u, q.v - p.v) <= tolerance)
+        parent[find(order[b])] = find(order[a]);
+    }
+  }
+  auto better = [&](std::size_t x, std::size_t y)
+  {
+    const bool vx = x < firstComputed, vy = y < firstComputed;
+    if (vx != vy)
+      return vx;
+    return Less(points[x], points[y]);
+  };
+  std::vector<std::size_t> best(n, static_cast<std::size_t>(-1));
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::size_t& r = best[find(i)];
+    if (r == static_cast<std::size_t>(-1) || better(i, r))
+      r = i;
+  }
+  std::vector<Vec2> out(n);
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = points[best[find(i)]];
+  return out;
 }
 
 struct Edge
@@ -241,19 +310,19 @@ private:
 
 }
 
-bool LoopsIntersect(Span<const Loop> loops)
+bool LoopsIntersect(Span<const Loop> loops, double tolerance)
 {
   const std::vector<Segment> segments = Segments(loops);
-  for (const auto& pq : CandidatePairs(segments))
+  for (const auto& pq : CandidatePairs(segments, tolerance))
   {
     const Segment& p = segments[pq.first];
     const Segment& q = segments[pq.second];
-    if (Meet(p, q, nullptr, nullptr))
+    if (Meet(p, q, tolerance, nullptr, nullptr))
     {
       return true;
     }
     // Loops touching each other or themselves at a vertex also need the even-odd linking.
-    if (!Consecutive(p, q) && SharesEndPoint(p, q))
+    if (!Consecutive(p, q) && SharesEndPoint(p, q, tolerance))
     {
       return true;
     }
@@ -261,14 +330,33 @@ bool LoopsIntersect(Span<const Loop> loops)
   return false;
 }
 
-std::vector<Loop> EvenOddBoundary(Span<const Loop> loops)
+std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
 {
   const std::vector<Segment> segments = Segments(loops);
   std::vector<std::vector<SplitPoint>> splits(segments.size());
-  for (const auto& pq : CandidatePairs(segments))
+  for (const auto& pq : CandidatePairs(segments, tolerance))
   {
-    Meet(segments[pq.first], segments[pq.second], &splits[pq.first], &splits[pq.second]);
+    Meet(segments[pq.first], segments[pq.second], tolerance, &splits[pq.first], &splits[pq.second]);
   }
+
+  // Every point involved (loop vertices first, then split points in segment order), made one
+  // where they are within the tolerance.
+  std::vector<Vec2> points;
+  std::vector<std::size_t> splitBegin(segments.size() + 1);
+  for (const Segment& g : segments)
+    points.push_back(g.A);
+  const std::size_t firstComputed = points.size();
+  for (std::size_t k = 0; k < segments.size(); ++k)
+  {
+    std::vector<SplitPoint>& sp = splits[k];
+    std::sort(
+      sp.begin(), sp.end(), [](const SplitPoint& x, const SplitPoint& y) { return x.T < y.T; });
+    splitBegin[k] = points.size();
+    for (const SplitPoint& x : sp)
+      points.push_back(x.P);
+  }
+  splitBegin[segments.size()] = points.size();
+  const std::vector<Vec2> snapped = ClusterPoints(points, firstComputed, tolerance);
 
   // Pieces between split points, keyed by their end points in lexicographic order.
   struct Piece
@@ -279,23 +367,21 @@ std::vector<Loop> EvenOddBoundary(Span<const Loop> loops)
   std::vector<Piece> pieces;
   for (std::size_t k = 0; k < segments.size(); ++k)
   {
-    std::vector<SplitPoint>& sp = splits[k];
-    std::sort(
-      sp.begin(), sp.end(), [](const SplitPoint& x, const SplitPoint& y) { return x.T < y.T; });
-    Vec2 from = segments[k].A;
-    for (const SplitPoint& x : sp)
+    const Segment& g = segments[k];
+    // The segment's end is the next segment's start in its loop.
+    const std::size_t endIndex = g.Index + 1 == g.LoopSize ? k + 1 - g.LoopSize : k + 1;
+    Vec2 from = snapped[k];
+    auto add = [&pieces, &from](const Vec2& to)
     {
-      if (x.P != from)
+      if (to != from)
       {
-        pieces.push_back(Less(from, x.P) ? Piece{ from, x.P } : Piece{ x.P, from });
-        from = x.P;
+        pieces.push_back(Less(from, to) ? Piece{ from, to } : Piece{ to, from });
+        from = to;
       }
-    }
-    if (segments[k].B != from)
-    {
-      pieces.push_back(
-        Less(from, segments[k].B) ? Piece{ from, segments[k].B } : Piece{ segments[k].B, from });
-    }
+    };
+    for (std::size_t i = splitBegin[k]; i < splitBegin[k + 1]; ++i)
+      add(snapped[i]);
+    add(snapped[endIndex]);
   }
   auto pieceLess = [](const Piece& x, const Piece& y)
   { return Less(x.Lo, y.Lo) || (x.Lo == y.Lo && Less(x.Hi, y.Hi)); };

@@ -258,6 +258,65 @@ bool RingContains(const Ring& ring, const Vec2& p)
   return inside;
 }
 
+// Where a clockwise piece `hole` inside the counter-clockwise piece `outer` touches it at two
+// distinct points or more, the region between them is not one polygon with a hole but two (or
+// more) polygons touching at those points, which ear clipping of the bridged ring gets wrong.
+// Joins the hole into the outer walk at the first shared point and splits the walk at the
+// second one: returns the two walks (both still to be split at their own pinches), or nothing
+// when they share fewer than two points.
+std::vector<Ring> SplitAtSecondTouch(const Ring& outer, const Ring& hole)
+{
+  std::size_t o1 = 0, h1 = 0;
+  bool first = false;
+  for (std::size_t i = 0; i < outer.size() && !first; ++i)
+    for (std::size_t k = 0; k < hole.size() && !first; ++k)
+      if (outer[i].P == hole[k].P)
+      {
+        o1 = i;
+        h1 = k;
+        first = true;
+      }
+  if (!first)
+    return {};
+  // The outer walk up to the shared point, the whole hole from there, the rest of the walk.
+  Ring merged;
+  std::vector<char> inHole;
+  for (std::size_t i = 0; i <= o1; ++i)
+  {
+    merged.push_back(outer[i]);
+    inHole.push_back(0);
+  }
+  for (std::size_t k = 1; k < hole.size(); ++k)
+  {
+    merged.push_back(hole[(h1 + k) % hole.size()]);
+    inHole.push_back(1);
+  }
+  merged.push_back(outer[o1]);
+  inHole.push_back(0);
+  for (std::size_t i = o1 + 1; i < outer.size(); ++i)
+  {
+    merged.push_back(outer[i]);
+    inHole.push_back(0);
+  }
+  for (std::size_t a = 0; a < merged.size(); ++a)
+  {
+    if (!inHole[a] || merged[a].P == outer[o1].P)
+      continue;
+    for (std::size_t b = 0; b < merged.size(); ++b)
+    {
+      if (inHole[b] || !(merged[b].P == merged[a].P))
+        continue;
+      const std::size_t lo = std::min(a, b), hi = std::max(a, b);
+      Ring w1(merged.begin() + static_cast<std::ptrdiff_t>(lo),
+        merged.begin() + static_cast<std::ptrdiff_t>(hi));
+      Ring w2(merged.begin() + static_cast<std::ptrdiff_t>(hi), merged.end());
+      w2.insert(w2.end(), merged.begin(), merged.begin() + static_cast<std::ptrdiff_t>(lo));
+      return { std::move(w1), std::move(w2) };
+    }
+  }
+  return {};
+}
+
 // A point of `hole` for deciding which piece holds it: one not shared with `outer`.
 bool HoleInside(const Ring& outer, const Ring& hole)
 {
@@ -309,6 +368,35 @@ std::size_t PolygonTriangulator::TriangulatePieces(const Ring& outer,
     {
       allHoles.push_back(std::move(piece));
     }
+  }
+  // Holes touching their outer piece twice or more split it; each split removes a hole, so
+  // this ends.
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    for (std::size_t h = 0; h < allHoles.size() && !changed; ++h)
+      for (std::size_t o = 0; o < outers.size() && !changed; ++o)
+      {
+        if (!HoleInside(outers[o], allHoles[h]))
+          continue;
+        std::vector<Ring> walks = SplitAtSecondTouch(outers[o], allHoles[h]);
+        if (walks.empty())
+          continue;
+        outers.erase(outers.begin() + static_cast<std::ptrdiff_t>(o));
+        allHoles.erase(allHoles.begin() + static_cast<std::ptrdiff_t>(h));
+        std::vector<Ring> split;
+        for (const Ring& w : walks)
+          SplitPinches(w, split);
+        for (Ring& piece : split)
+        {
+          const double area = RingArea(piece);
+          if (area > 0.0)
+            outers.push_back(std::move(piece));
+          else if (area < 0.0)
+            allHoles.push_back(std::move(piece));
+        }
+        changed = true;
+      }
   }
   std::size_t written = 0;
   std::vector<Ring> mine;

@@ -187,11 +187,18 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
   }
 
   // Loops that cross, overlap or touch are re-formed into the even-odd region's boundary.
-  if (LoopsIntersect(prepared))
+  // Vertices this close to a segment count as on it: the merge distance, but at least the
+  // rounding level at which the cell clipper makes computed points one (for the coarsest cell).
+  const double roundingLevel = 2e-12 * std::max(domain.u1 - domain.u0, domain.v1 - domain.v0) +
+    2e-14 *
+      std::max(
+        { std::abs(domain.u0), std::abs(domain.u1), std::abs(domain.v0), std::abs(domain.v1) });
+  const double onSegment = std::max(merge, roundingLevel);
+  if (LoopsIntersect(prepared, onSegment))
   {
     diagnostics.Warnings.push_back(
       "trim loops cross, overlap or touch: meshing the region they bound under the even-odd rule");
-    prepared = EvenOddBoundary(prepared);
+    prepared = EvenOddBoundary(prepared, onSegment);
     return;
   }
   std::vector<Loop> nonDegenerate;

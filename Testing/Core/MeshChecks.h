@@ -237,8 +237,17 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
         break;
       }
     }
+    // The centroid, unless it lies on a cancelled overlap (where the even-odd test is a coin
+    // toss): then the triangle is outside only if three other interior points are too.
     const Vec2 centroid{ (a.u + b.u + c.u) / 3.0, (a.v + b.v + c.v) / 3.0 };
-    if (!loops.empty() && !EvenOddInside(centroid, loops))
+    auto outside = [&](double wa, double wb, double wc)
+    {
+      return !EvenOddInside(
+        { wa * a.u + wb * b.u + wc * c.u, wa * a.v + wb * b.v + wc * c.v }, loops);
+    };
+    if (!loops.empty() && !EvenOddInside(centroid, loops) &&
+      (!overlapping ||
+        (outside(0.5, 0.25, 0.25) && outside(0.25, 0.5, 0.25) && outside(0.25, 0.25, 0.5))))
     {
       std::ostringstream m;
       m << "triangle " << t << " in cell " << cell << " has its centroid outside the region: ("
@@ -329,9 +338,11 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
       const Vec2& p = pts[k];
       const Vec2& prev = pts[(k + pts.size() - 1) % pts.size()];
       const Vec2& next = pts[(k + 1) % pts.size()];
-      // With overlapping loops, the tip of a zero-width spike (the loop folds back on itself)
-      // is cancelled with the spike.
-      const bool foldsBack = (prev.u - p.u) * (next.v - p.v) == (prev.v - p.v) * (next.u - p.u) &&
+      // With overlapping loops, the tip of a zero-width spike (the loop folds back on itself,
+      // up to rounding) is cancelled with the spike.
+      const double cross = (prev.u - p.u) * (next.v - p.v) - (prev.v - p.v) * (next.u - p.u);
+      const bool foldsBack = std::abs(cross) <=
+          1e-12 * std::hypot(prev.u - p.u, prev.v - p.v) * std::hypot(next.u - p.u, next.v - p.v) &&
         (prev.u - p.u) * (next.u - p.u) + (prev.v - p.v) * (next.v - p.v) >= 0.0;
       if (overlapping && foldsBack)
         continue;
@@ -344,7 +355,7 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
         {
           if (m == l && (e == k || (e + 1) % q.size() == k))
             continue;
-          onOther = DistanceToSegment(p, q[e], q[(e + 1) % q.size()]) == 0.0;
+          onOther = DistanceToSegment(p, q[e], q[(e + 1) % q.size()]) <= 1e-13 * scale;
         }
       }
       if (onOther)

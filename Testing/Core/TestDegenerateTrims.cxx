@@ -238,6 +238,12 @@ TEST(DegenerateTrims, CrossingAndOverlappingLoopsUseEvenOdd)
       { 1 / 3.0, 2 / 3.0 }, { 0, 1 / 3.0 } }) },
     { Poly({ { 1, 2 / 3.0 }, { 1, 1 }, { 0, 1 / 3.0 }, { 1, 1 / 3.0 }, { 0, 1 / 3.0 },
       { 1 / 3.0, 2 / 3.0 }, { 2 / 3.0, 0 } }) },
+    // Folds along lines that are straight only to rounding (u + v = 4/3 and u + v = 1 with
+    // thirds in doubles), and crossings of one line with both sides of a fold.
+    { Poly({ { 2 / 3.0, 0 }, { 1 / 3.0, 1 / 3.0 }, { 1, 1 / 3.0 }, { 1 / 3.0, 1 },
+      { 2 / 3.0, 2 / 3.0 }, { 0, 1 }, { 0, 1 / 3.0 }, { 0, 0 } }) },
+    { Poly({ { 0, 1 / 3.0 }, { 2 / 3.0, 1 / 3.0 }, { 2 / 3.0, 1 }, { 1 / 3.0, 2 / 3.0 },
+      { 2 / 3.0, 1 / 3.0 }, { 0, 1 }, { 2 / 3.0, 2 / 3.0 }, { 1, 2 / 3.0 } }) },
   };
   const std::pair<int, int> resolutions[] = { { 1, 1 }, { 1, 2 }, { 2, 2 }, { 3, 3 }, { 5, 5 },
     { 8, 8 }, { 13, 13 } }; // 1 x 2 is where the fuzzer found its cases
@@ -256,6 +262,50 @@ TEST(DegenerateTrims, CrossingAndOverlappingLoopsUseEvenOdd)
       EXPECT_TRUE(report.Failures.empty()) << res.first << "x" << res.second << ":\n"
                                            << report.Text();
     }
+}
+
+TEST(DegenerateTrims, RandomPolygonsOnARoundedGrid)
+{
+  // Vertices on multiples of 1/6 and 1/9 (not representable in binary): collinear triples,
+  // folds and coinciding crossings are frequent but hold only up to rounding.
+  std::mt19937_64 rng(2718);
+  int cases = 0, exact = 0;
+  for (int c = 0; c < 1500; ++c)
+  {
+    const int grid = c % 2 == 0 ? 6 : 9;
+    std::uniform_int_distribution<int> coordinate(0, grid);
+    Loop loop;
+    for (int k = 0; k < 4 + c % 8; ++k)
+      loop.Points.push_back({ coordinate(rng) / static_cast<double>(grid),
+        coordinate(rng) / static_cast<double>(grid) });
+    const std::vector<Loop> loops = { loop };
+    const int nu = 1 + c % 7, nv = 1 + (c / 7) % 5;
+    if (std::getenv("LT_DUMP_CASE") && std::atoi(std::getenv("LT_DUMP_CASE")) == c)
+    {
+      for (const Vec2& p : loop.Points)
+        std::cout << "{" << std::lround(p.u * grid) << "," << std::lround(p.v * grid) << "},";
+      std::cout << " / " << grid << "\n";
+    }
+    lattice::TriangulationOptions options;
+    options.NU = nu;
+    options.NV = nv;
+    lattice::PlanarMesh mesh;
+    lattice::Diagnostics diagnostics;
+    lattice::TriangulateDomain(options, loops, mesh, diagnostics);
+    if (!diagnostics.Ok())
+    {
+      EXPECT_EQ(mesh.NumberOfTriangles(), 0u);
+      continue; // fewer than 3 distinct points
+    }
+    const auto report = meshchecks::CheckMesh(
+      mesh, { 0, 1, 0, 1 }, nu, nv, loops, meshchecks::EvenOddArea(loops), true);
+    ++cases;
+    exact += report.Failures.empty() ? 1 : 0;
+    EXPECT_TRUE(report.Failures.empty()) << "case " << c << " at " << nu << "x" << nv << ":\n"
+                                         << report.Text();
+  }
+  EXPECT_GT(cases, 1000);
+  std::cout << "random polygons on a rounded grid: " << exact << " of " << cases << " exact\n";
 }
 
 TEST(DegenerateTrims, RandomSelfIntersectingPolygons)

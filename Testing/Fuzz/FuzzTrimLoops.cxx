@@ -2,9 +2,9 @@
 // resolution and loops whose coordinates lie on a coarse grid (so that vertices on lattice
 // lines, shared points, overlaps and crossings are frequent). The run must not crash, hang or
 // trip a sanitizer, and the mesh must be sane: valid ids, positive-area counter-clockwise
-// triangles. With LT_FUZZ_STRICT set, the total area must also be at most the domain's: off in
-// CI while a known rounding-level fold still breaks it (Testing/Fuzz/open/README.md).
+// triangles whose total area is the loops' even-odd area (computed independently, by slabs).
 #include "LatticeTriangulator.h"
+#include "MeshChecks.h"
 
 #include <cmath>
 #include <cstdint>
@@ -68,10 +68,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     area += a;
   }
-  static const bool strict = std::getenv("LT_FUZZ_STRICT") != nullptr;
-  if (strict && area > 1.0 + 1e-9)
+  // Distinct coordinates differ by at least 1/32, so no point merging changes the region.
+  const double expected = std::abs(meshchecks::EvenOddArea(loops));
+  if (std::abs(area - expected) > 1e-9)
   {
-    std::fprintf(stderr, "mesh area %g exceeds the domain's\n", area);
+    std::fprintf(stderr, "mesh area %.17g, even-odd area of the loops %.17g\n", area, expected);
     std::abort();
   }
   return 0;
