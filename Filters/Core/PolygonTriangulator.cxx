@@ -317,7 +317,9 @@ std::vector<Ring> SplitAtSecondTouch(const Ring& outer, const Ring& hole)
   return {};
 }
 
-// A point of `hole` for deciding which piece holds it: one not shared with `outer`.
+// Whether `hole` lies inside `outer`, decided at a point of the hole not on the outer ring:
+// one of its vertices not shared with it, or else (a hole whose vertices all lie on the outer
+// ring, e.g. a triangle with an edge on a cell side) a point just inside its lowest corner.
 bool HoleInside(const Ring& outer, const Ring& hole)
 {
   for (const RingVertex& v : hole)
@@ -332,7 +334,20 @@ bool HoleInside(const Ring& outer, const Ring& hole)
       return RingContains(outer, v.P);
     }
   }
-  return false;
+  if (hole.size() < 3)
+    return false;
+  std::size_t low = 0;
+  for (std::size_t k = 1; k < hole.size(); ++k)
+    if (hole[k].P.v < hole[low].P.v ||
+      (hole[k].P.v == hole[low].P.v && hole[k].P.u < hole[low].P.u))
+      low = k;
+  const Vec2& a = hole[(low + hole.size() - 1) % hole.size()].P;
+  const Vec2& b = hole[low].P;
+  const Vec2& c = hole[(low + 1) % hole.size()].P;
+  // The lowest vertex is a convex corner: a point near it inside the corner's triangle.
+  const Vec2 inside{ b.u + 0.01 * ((a.u - b.u) + (c.u - b.u)),
+    b.v + 0.01 * ((a.v - b.v) + (c.v - b.v)) };
+  return RingContains(outer, inside);
 }
 }
 
