@@ -59,6 +59,43 @@ double Clamp(double x, double lo, double hi)
 
 }
 
+void RoundingLevel(const Lattice& grid, double& roundU, double& roundV)
+{
+  const Domain& dom = grid.GetDomain();
+  roundU = 1e-12 * grid.CellWidth() + 1e-14 * (std::abs(dom.u0) + std::abs(dom.u1));
+  roundV = 1e-12 * grid.CellHeight() + 1e-14 * (std::abs(dom.v0) + std::abs(dom.v1));
+}
+
+void SnapToLatticeLines(const Lattice& grid, std::vector<Loop>& loops)
+{
+  double roundU, roundV;
+  RoundingLevel(grid, roundU, roundV);
+  auto snap = [](double x, int line, int lines, double round, auto coordinate)
+  {
+    for (int k = std::max(0, line); k <= std::min(lines, line + 1); ++k)
+      if (std::abs(coordinate(k) - x) <= round)
+        return coordinate(k);
+    return x;
+  };
+  std::vector<Loop> kept;
+  for (Loop& loop : loops)
+  {
+    Loop out;
+    for (Vec2 p : loop.Points)
+    {
+      p.u = snap(p.u, grid.Column(p.u), grid.NU(), roundU, [&grid](int i) { return grid.U(i); });
+      p.v = snap(p.v, grid.Row(p.v), grid.NV(), roundV, [&grid](int j) { return grid.V(j); });
+      if (out.Points.empty() || out.Points.back() != p)
+        out.Points.push_back(p);
+    }
+    while (out.Points.size() > 1 && out.Points.back() == out.Points.front())
+      out.Points.pop_back();
+    if (out.Points.size() >= 3 && SignedArea(out.Points) != 0.0)
+      kept.push_back(std::move(out));
+  }
+  loops.swap(kept);
+}
+
 void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced)
 {
   traced = TracedLoops();
@@ -119,9 +156,8 @@ void TraceLoops(const Lattice& grid, Span<const Loop> loops, TracedLoops& traced
   // The id of the lattice node at p, or -1; (c, r) is a cell whose closure holds p.
   // Rounding level of computed points: relative to the cell size and to the coordinates'
   // magnitude (interpolated crossings are off by a few ulps of the latter).
-  const Domain& dom = grid.GetDomain();
-  const double roundU = 1e-12 * grid.CellWidth() + 1e-14 * (std::abs(dom.u0) + std::abs(dom.u1));
-  const double roundV = 1e-12 * grid.CellHeight() + 1e-14 * (std::abs(dom.v0) + std::abs(dom.v1));
+  double roundU, roundV;
+  RoundingLevel(grid, roundU, roundV);
   // The id of the lattice node at p (to rounding), or -1; (c, r) is a cell whose closure
   // holds p.
   auto nodeAt = [&grid, roundU, roundV](const Vec2& p, int c, int r) -> std::int64_t

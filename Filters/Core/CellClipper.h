@@ -95,6 +95,15 @@ struct TracedLoops
   }
 };
 
+/// Rounding level of computed coordinates along u and v for `grid`: relative to the cell size
+/// and to the coordinates' magnitude (interpolated points are off by a few ulps of the latter).
+void RoundingLevel(const Lattice& grid, double& roundU, double& roundV);
+
+/// Moves loop vertices within the rounding level of a lattice line exactly onto it (they are
+/// taken to lie on it, and a vertex a few ulps off would make its cell's polygon cross
+/// itself); drops repeats and loops left without area.
+void SnapToLatticeLines(const Lattice& grid, std::vector<Loop>& loops);
+
 /// Cuts prepared loops (region on the left) at the lattice lines.
 void TraceLoops(const Lattice& lattice, Span<const Loop> loops, TracedLoops& traced);
 

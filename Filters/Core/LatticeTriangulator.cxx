@@ -210,6 +210,7 @@ void Triangulate(const TriangulationOptions& options, Span<const Loop> loops,
     return;
   }
 
+  SnapToLatticeLines(grid, prepared);
   TracedLoops traced;
   TraceLoops(grid, prepared, traced);
   CellClipper clipper(grid, traced);
