@@ -1,5 +1,7 @@
 #include "vtkTrimmedSurfaceTriangulator.h"
 
+#include "ChordalDeviation.h"
+#include "LatticeDensity.h"
 #include "LatticeTriangulator.h"
 #include "Surface.h"
 
@@ -7,6 +9,7 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -303,6 +306,42 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
                                         "whole domain.");
   }
 
+  const ParametricFunctionSurface surface(this->ParametricFunction, this->NumberOfThreads != 1);
+  double deviationBound = 0.0;
+  if (this->ChordalTolerance > 0.0 || this->MaximumEdgeLength > 0.0)
+  {
+    if (!(options.Domain.u1 > options.Domain.u0) || !(options.Domain.v1 > options.Domain.v0) ||
+      !std::isfinite(options.Domain.u1 - options.Domain.u0) ||
+      !std::isfinite(options.Domain.v1 - options.Domain.v0))
+    {
+      vtkErrorMacro("The domain [" << options.Domain.u0 << ", " << options.Domain.u1 << "] x ["
+                                   << options.Domain.v0 << ", " << options.Domain.v1
+                                   << "] is empty or not finite.");
+      return 0;
+    }
+    lattice::DensityRequest request;
+    request.ChordalTolerance = this->ChordalTolerance;
+    request.MaximumEdgeLength = this->MaximumEdgeLength;
+    // Without trims no node is snapped, and the bound need not allow for it.
+    request.NodeSnapFraction = loops.empty() ? 0.0 : this->NodeSnapFraction;
+    request.MaximumResolution = this->MaximumResolution;
+    const lattice::DensityChoice choice = lattice::ChooseDensity(surface, options.Domain, request);
+    options.NU = choice.NU;
+    options.NV = choice.NV;
+    deviationBound = choice.DeviationBound;
+    if (choice.Capped)
+    {
+      vtkWarningMacro("The accuracy asked for (ChordalTolerance "
+        << this->ChordalTolerance << ", MaximumEdgeLength " << this->MaximumEdgeLength
+        << ") needs more than MaximumResolution = " << this->MaximumResolution
+        << " cells per direction: capped at " << choice.NU << " x " << choice.NV
+        << ", where the deviation bound is " << choice.DeviationBound
+        << " and the edge-length bound " << choice.EdgeLengthBound << ".");
+    }
+  }
+  this->ResolutionUsed[0] = options.NU;
+  this->ResolutionUsed[1] = options.NV;
+
   // 32-bit ids and cell indices where they fit: half the memory, and faster.
   auto execute = [&](auto& mesh, auto* idArrayTag, auto* cellArrayTag) -> bool
   {
@@ -324,8 +363,16 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
       return false;
     }
 
-    const ParametricFunctionSurface surface(this->ParametricFunction, this->NumberOfThreads != 1);
     const int threads = this->NumberOfThreads;
+    // Measured on the (u,v) mesh before its points move into the output.
+    vtkNew<vtkFloatArray> deviation;
+    if (this->GenerateChordalDeviation)
+    {
+      deviation->SetName("ChordalDeviation");
+      deviation->SetNumberOfTuples(static_cast<vtkIdType>(mesh.NumberOfTriangles()));
+      lattice::MeasureChordalDeviation(
+        surface, options.Domain, mesh, deviation->GetPointer(0), threads);
+    }
     if (this->OutputPointsPrecision == SINGLE_PRECISION)
     {
       FillPoints<float, vtkFloatArray>(surface, mesh, options.Domain, output,
@@ -343,6 +390,24 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
       FillMinimumAngle(mesh, output);
     }
     FillTriangles<IdArray, CellIndexArray>(mesh, output);
+    if (this->GenerateChordalDeviation)
+    {
+      output->GetCellData()->AddArray(deviation);
+    }
+    vtkNew<vtkIntArray> resolution;
+    resolution->SetName("LatticeResolution");
+    resolution->SetNumberOfTuples(2);
+    resolution->SetValue(0, options.NU);
+    resolution->SetValue(1, options.NV);
+    output->GetFieldData()->AddArray(resolution);
+    if (deviationBound > 0.0)
+    {
+      vtkNew<vtkDoubleArray> bound;
+      bound->SetName("ChordalDeviationBound");
+      bound->SetNumberOfTuples(1);
+      bound->SetValue(0, deviationBound);
+      output->GetFieldData()->AddArray(bound);
+    }
     return true;
   };
   bool ok;
@@ -393,4 +458,11 @@ void vtkTrimmedSurfaceTriangulator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GenerateMinimumAngle: " << (this->GenerateMinimumAngle ? "On" : "Off") << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "ChordalTolerance: " << this->ChordalTolerance << "\n";
+  os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
+  os << indent << "MaximumResolution: " << this->MaximumResolution << "\n";
+  os << indent << "ResolutionUsed: " << this->ResolutionUsed[0] << " x " << this->ResolutionUsed[1]
+     << "\n";
+  os << indent << "GenerateChordalDeviation: " << (this->GenerateChordalDeviation ? "On" : "Off")
+     << "\n";
 }

@@ -4,10 +4,11 @@
  *
  * Implements the lattice triangulation of Sadoyan, Zakarian, Avagyan and Mohanty, "Robust
  * uniform triangulation algorithm for computer aided design", Computer-Aided Design 38
- * (2006). A Cartesian lattice of Resolution[0] x Resolution[1] equal cells covers the (u,v)
- * domain; cells wholly inside the trimmed region become two triangles, cells cut by the
- * trimming loops become the polygons "cell ∩ region", which are triangulated. Every triangle
- * lies in one lattice cell, and every vertex is mapped through the ParametricFunction.
+ * (2006). A Cartesian lattice of Resolution[0] x Resolution[1] equal cells (or as many as
+ * ChordalTolerance / MaximumEdgeLength need) covers the (u,v) domain; cells wholly inside the
+ * trimmed region become two triangles, cells cut by the trimming loops become the polygons "cell ∩
+ * region", which are triangulated. Every triangle lies in one lattice cell, and every vertex is
+ * mapped through the ParametricFunction.
  *
  * Input port 0 (optional): vtkPolyData whose polylines and polygons are the trimming loops,
  * point coordinates (x, y) = (u, v) (or normalised [0,1] coordinates, see TrimCoordinates).
@@ -18,7 +19,8 @@
  * Output: triangles; points S(u,v) (precision: OutputPointsPrecision); point data `Normals`
  * (unit S_u x S_v), `TCoords` ((u,v) normalised to [0,1] over the domain) and `UV` (raw
  * (u,v), double); cell data `LatticeCell` (index j * NU + i of the lattice cell holding each
- * triangle), and optionally `MinimumAngle`. Points shared by neighbouring triangles are stored
+ * triangle), and optionally `MinimumAngle` and `ChordalDeviation`; field data
+ * `LatticeResolution` (NU, NV). Points shared by neighbouring triangles are stored
  * once.
  *
  * Loops that leave the domain are clipped to it; loops that cross, overlap or touch are meshed
@@ -95,6 +97,39 @@ public:
   ///@}
 
   ///@{
+  /// Lattice density from accuracy. With ChordalTolerance > 0 the mesh stays within that
+  /// distance of the surface; with MaximumEdgeLength > 0 no triangle edge is longer than that
+  /// in 3D; with both, the stricter wins. The resolution is then chosen per surface from
+  /// bounds on its derivatives (cells close to square in 3D) and Resolution is ignored; see
+  /// GetResolutionUsed(). 0 (the default) turns each off. Negative values are clamped to 0.
+  vtkSetClampMacro(ChordalTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ChordalTolerance, double);
+  vtkSetClampMacro(MaximumEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumEdgeLength, double);
+  ///@}
+
+  ///@{
+  /// The most lattice cells per direction that ChordalTolerance / MaximumEdgeLength may ask
+  /// for (default 16384); beyond it the resolution is capped with a warning that the request
+  /// is not met.
+  vtkSetClampMacro(MaximumResolution, int, 1, 1 << 20);
+  vtkGetMacro(MaximumResolution, int);
+  ///@}
+
+  /// The lattice resolution of the last update (Resolution, or the one chosen from the
+  /// accuracy limits). Also in the output's field data as `LatticeResolution`.
+  vtkGetVector2Macro(ResolutionUsed, int);
+
+  ///@{
+  /// Add the cell array `ChordalDeviation`: for each triangle, the largest distance between it
+  /// and the surface at the same (u,v), sampled at 12 points per triangle (default off; costs
+  /// about 15 surface evaluations per triangle).
+  vtkSetMacro(GenerateChordalDeviation, vtkTypeBool);
+  vtkGetMacro(GenerateChordalDeviation, vtkTypeBool);
+  vtkBooleanMacro(GenerateChordalDeviation, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// Generate the `Normals` and `TCoords` point arrays (default on). `UV` is always written.
   vtkSetMacro(GenerateNormals, vtkTypeBool);
   vtkGetMacro(GenerateNormals, vtkTypeBool);
@@ -144,6 +179,11 @@ protected:
   int TrimCoordinates = PARAMETRIC_TRIMS;
   double LoopTolerance = 1e-10;
   double NodeSnapFraction = 0.1;
+  double ChordalTolerance = 0.0;
+  double MaximumEdgeLength = 0.0;
+  int MaximumResolution = 16384;
+  int ResolutionUsed[2] = { 0, 0 };
+  vtkTypeBool GenerateChordalDeviation = false;
   vtkTypeBool GenerateNormals = 1;
   vtkTypeBool GenerateTextureCoordinates = 1;
   vtkTypeBool GenerateMinimumAngle = 0;

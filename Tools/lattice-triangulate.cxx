@@ -5,9 +5,12 @@
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkOBJWriter.h"
 #include "vtkPLYWriter.h"
@@ -29,6 +32,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -53,14 +57,22 @@ Triangulates a trimmed parametric surface S(u,v) on a uniform (u,v) lattice.
   --loop-tolerance T    merge loop points closer than T times the domain diagonal and close
                         nearly closed loops (default 1e-10)
   --resolution NU NV    lattice cells along u and v (default 64 64)
+  --tolerance EPS       choose the lattice so that the mesh is within EPS of the surface
+                        (chordal deviation; overrides --resolution)
+  --max-edge-length L   choose the lattice so that no triangle edge is longer than L in 3D
+                        (with --tolerance too, the stricter wins)
+  --deviation           measure each triangle's chordal deviation (cell array
+                        ChordalDeviation; with --stats, its max and mean are printed)
   --node-snap F         move lattice nodes closer than F cells to a trim point on their edges
                         onto it, against slivers (default 0.1, 0 = off, at most 0.45)
   --threads N           threads evaluating the surface (default 0 = all cores)
   --single-precision    write float points (default double)
   -o, --output FILE     write the mesh: .vtp, .stl, .ply or .obj (by extension)
   --screenshot FILE     render the mesh to a PNG (needs an X display: use xvfb-run -a)
-  --stats               print triangle and point counts, time, triangles per second and the
-                        minimum-angle distribution (degrees, measured on the output)
+  --stats               print the resolution used, triangle and point counts, time, triangles
+                        per second and the minimum-angle distribution (degrees, measured on
+                        the output); with --tolerance, --max-edge-length or --deviation also
+                        the measured chordal deviation (max, mean) and longest edge
   --compare-vtk         also time vtkParametricFunctionSource (untrimmed, same surface and
                         resolution) and print both rates, for side-by-side benchmarks
   -h, --help            this text
@@ -237,6 +249,9 @@ int main(int argc, char* argv[])
   bool single = false;
   bool stats = false;
   bool compareVtk = false;
+  double tolerance = 0.0;
+  double maxEdge = 0.0;
+  bool deviation = false;
 
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i)
@@ -301,6 +316,21 @@ int main(int argc, char* argv[])
         }
       }
       i += 2;
+    }
+    else if (a == "--tolerance" || a == "--max-edge-length")
+    {
+      if (int rc = missing(1))
+        return rc;
+      double value = 0.0;
+      if (!ParseDouble(args[++i].c_str(), value) || !(value > 0.0) || !std::isfinite(value))
+      {
+        return Fail(a + " needs a positive number, got '" + args[i] + "'");
+      }
+      (a == "--tolerance" ? tolerance : maxEdge) = value;
+    }
+    else if (a == "--deviation")
+    {
+      deviation = true;
     }
     else if (a == "--loop-tolerance")
     {
@@ -397,6 +427,8 @@ int main(int argc, char* argv[])
     triangulator->SetTrimCoordinatesToNormalized();
   }
   triangulator->SetGenerateMinimumAngle(stats);
+  triangulator->SetChordalTolerance(tolerance);
+  triangulator->SetMaximumEdgeLength(maxEdge);
 
   if (!trimsPath.empty())
   {
@@ -446,16 +478,71 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
+  resolution[0] = triangulator->GetResolutionUsed()[0];
+  resolution[1] = triangulator->GetResolutionUsed()[1];
+  // Measuring costs about 15 surface evaluations per triangle: a second pass, kept out of the
+  // time above.
+  const bool measure = deviation || (stats && (tolerance > 0.0 || maxEdge > 0.0));
+  if (measure)
+  {
+    triangulator->GenerateChordalDeviationOn();
+    triangulator->Update();
+    if (errors.Count > 0)
+    {
+      return 1;
+    }
+  }
   vtkPolyData* mesh = triangulator->GetOutput();
   if (stats)
   {
     const double triangles = static_cast<double>(mesh->GetNumberOfCells());
     std::cout << "surface            " << surfaceName << "\n"
-              << "resolution         " << resolution[0] << " x " << resolution[1] << "\n"
+              << "resolution         " << resolution[0] << " x " << resolution[1]
+              << (tolerance > 0.0 || maxEdge > 0.0 ? " (chosen)" : "") << "\n"
               << "triangles          " << mesh->GetNumberOfCells() << "\n"
               << "points             " << mesh->GetNumberOfPoints() << "\n"
               << "time (s)           " << seconds << "\n"
               << "triangles/s        " << (seconds > 0 ? triangles / seconds : 0.0) << "\n";
+    if (tolerance > 0.0)
+    {
+      std::cout << "tolerance          " << tolerance << "\n";
+    }
+    if (maxEdge > 0.0)
+    {
+      std::cout << "max edge length    " << maxEdge << " (asked)\n";
+    }
+    if (vtkDataArray* bound = mesh->GetFieldData()->GetArray("ChordalDeviationBound"))
+    {
+      std::cout << "deviation bound    " << bound->GetTuple1(0) << "\n";
+    }
+    if (vtkDataArray* d = mesh->GetCellData()->GetArray("ChordalDeviation"))
+    {
+      double maxDeviation = 0.0, sum = 0.0;
+      for (vtkIdType t = 0; t < d->GetNumberOfTuples(); ++t)
+      {
+        maxDeviation = std::max(maxDeviation, d->GetTuple1(t));
+        sum += d->GetTuple1(t);
+      }
+      double longest = 0.0;
+      vtkCellArray* polys = mesh->GetPolys();
+      vtkIdType npts = 0;
+      const vtkIdType* ids = nullptr;
+      for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+      {
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          double a[3], b[3];
+          mesh->GetPoint(ids[k], a);
+          mesh->GetPoint(ids[(k + 1) % npts], b);
+          longest = std::max(longest, std::sqrt(vtkMath::Distance2BetweenPoints(a, b)));
+        }
+      }
+      std::cout << "deviation          max " << maxDeviation << ", mean "
+                << (d->GetNumberOfTuples() > 0 ? sum / static_cast<double>(d->GetNumberOfTuples())
+                                               : 0.0)
+                << " (measured, 12 samples per triangle)\n"
+                << "longest edge       " << longest << "\n";
+    }
     if (vtkDataArray* angles = mesh->GetCellData()->GetArray("MinimumAngle"))
     {
       std::vector<float> a(static_cast<std::size_t>(angles->GetNumberOfTuples()));

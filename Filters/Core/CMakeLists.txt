@@ -2,8 +2,10 @@
 # into the VTK module.
 add_library(LatticeTriangulationCore STATIC
   CellClipper.cxx
+  ChordalDeviation.cxx
   Geometry.cxx
   Lattice.cxx
+  LatticeDensity.cxx
   LatticeTriangulator.cxx
   LoopIntersections.cxx
   PolygonTriangulator.cxx

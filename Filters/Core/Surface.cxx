@@ -21,10 +21,7 @@ void PlaneSurface::Evaluate(double u, double v, double p[3], double du[3], doubl
   dv[2] = 0.0;
 }
 
-namespace
-{
-
-void Derivatives(
+void SurfaceDerivatives(
   const Surface& s, const Domain& d, double u, double v, double p[3], double du[3], double dv[3])
 {
   s.Evaluate(u, v, p, du, dv);
@@ -51,6 +48,40 @@ void Derivatives(
     dv[k] = (b[k] - a[k]) / (vb - va);
   }
 }
+
+void SurfaceSecondDerivatives(const Surface& s, const Domain& d, double u, double v, double duu[3],
+  double duv[3], double dvv[3])
+{
+  if (s.HasSecondDerivatives())
+  {
+    s.EvaluateSecond(u, v, duu, duv, dvv);
+    return;
+  }
+  // Differences of first derivatives; steps of 1e-4 of the domain balance truncation against
+  // the rounding of first derivatives that are themselves differences.
+  const double hu = 1e-4 * (d.u1 - d.u0);
+  const double hv = 1e-4 * (d.v1 - d.v0);
+  double p[3], du0[3], dv0[3], du1[3], dv1[3];
+  const double ua = std::max(d.u0, u - hu), ub = std::min(d.u1, u + hu);
+  SurfaceDerivatives(s, d, ua, v, p, du0, dv0);
+  SurfaceDerivatives(s, d, ub, v, p, du1, dv1);
+  for (int k = 0; k < 3; ++k)
+  {
+    duu[k] = (du1[k] - du0[k]) / (ub - ua);
+    duv[k] = 0.5 * (dv1[k] - dv0[k]) / (ub - ua);
+  }
+  const double va = std::max(d.v0, v - hv), vb = std::min(d.v1, v + hv);
+  SurfaceDerivatives(s, d, u, va, p, du0, dv0);
+  SurfaceDerivatives(s, d, u, vb, p, du1, dv1);
+  for (int k = 0; k < 3; ++k)
+  {
+    dvv[k] = (dv1[k] - dv0[k]) / (vb - va);
+    duv[k] += 0.5 * (du1[k] - du0[k]) / (vb - va);
+  }
+}
+
+namespace
+{
 
 // Unit S_u x S_v; false when it vanishes relative to the derivatives' size.
 bool UnitNormal(const double du[3], const double dv[3], double n[3])
@@ -83,7 +114,7 @@ void AssembleRange(const Surface& surface, Span<const Vec2> points, const Domain
   {
     const Vec2 uv = points[k];
     double p[3], du[3], dv[3], n[3];
-    Derivatives(surface, d, uv.u, uv.v, p, du, dv);
+    SurfaceDerivatives(surface, d, uv.u, uv.v, p, du, dv);
     if (out.Points)
     {
       for (int c = 0; c < 3; ++c)
@@ -104,7 +135,7 @@ void AssembleRange(const Surface& surface, Span<const Vec2> points, const Domain
           break;
         }
         double q[3];
-        Derivatives(surface, d, uv.u + t * (cu - uv.u), uv.v + t * (cv - uv.v), q, du, dv);
+        SurfaceDerivatives(surface, d, uv.u + t * (cu - uv.u), uv.v + t * (cv - uv.v), q, du, dv);
       }
       for (int c = 0; c < 3; ++c)
       {

@@ -6,6 +6,8 @@
 #include "Lattice.h"
 #include "LatticeTriangulator.h"
 
+#include <vector>
+
 namespace lattice
 {
 
@@ -19,7 +21,35 @@ public:
   virtual bool HasDerivatives() const { return true; }
   /// Whether Evaluate may be called from several threads at once.
   virtual bool IsThreadSafe() const { return true; }
+  /// Second derivatives at (u, v), when HasSecondDerivatives(); otherwise they are estimated
+  /// by central differences of the first derivatives (SurfaceSecondDerivatives).
+  virtual bool HasSecondDerivatives() const { return false; }
+  virtual void EvaluateSecond(
+    double /*u*/, double /*v*/, double /*duu*/[3], double /*duv*/[3], double /*dvv*/[3]) const
+  {
+  }
+  /// Upper bounds of |S_uu|, |S_uv| and |S_vv| over pieces that cover the domain, when the
+  /// surface can guarantee them (polynomial B-splines, from their control nets); false when it
+  /// cannot, and the lattice density is then chosen from sampled derivatives.
+  struct SecondDerivativeBound
+  {
+    double Muu, Muv, Mvv;
+  };
+  virtual bool SecondDerivativeBounds(std::vector<SecondDerivativeBound>& /*out*/) const
+  {
+    return false;
+  }
+  /// How many samples per direction show the surface's variation (e.g. a few per knot span).
+  virtual int SuggestedSamples(bool /*alongV*/) const { return 64; }
 };
+
+/// Position and first derivatives, by central differences (one-sided at the border of
+/// `domain`) when the surface has no exact derivatives.
+void SurfaceDerivatives(const Surface& s, const Domain& domain, double u, double v, double p[3],
+  double du[3], double dv[3]);
+/// Second derivatives, exact or by central differences of the first derivatives.
+void SurfaceSecondDerivatives(const Surface& s, const Domain& domain, double u, double v,
+  double duu[3], double duv[3], double dvv[3]);
 
 /// S(u,v) = (u, v, 0): shows the planar result itself.
 class PlaneSurface : public Surface

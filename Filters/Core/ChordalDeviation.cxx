@@ -1,0 +1,113 @@
+#include "ChordalDeviation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+#include <vector>
+
+namespace lattice
+{
+
+namespace
+{
+
+template<typename Index>
+void MeasureRange(const Surface& surface, const Domain& domain, const BasicPlanarMesh<Index>& mesh,
+  std::size_t begin, std::size_t end, double* deviation, double* edge)
+{
+  for (std::size_t t = begin; t < end; ++t)
+  {
+    Vec2 uv[3];
+    double corner[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      uv[k] = mesh.Points[static_cast<std::size_t>(mesh.Triangles[3 * t + k])];
+      double du[3], dv[3];
+      SurfaceDerivatives(surface, domain, uv[k].u, uv[k].v, corner[k], du, dv);
+    }
+    double longest = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double* a = corner[k];
+      const double* b = corner[(k + 1) % 3];
+      longest = std::max(longest,
+        std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+          (a[2] - b[2]) * (a[2] - b[2])));
+    }
+    double worst = 0.0;
+    for (int i = 0; i <= 4; ++i)
+      for (int j = 0; i + j <= 4; ++j)
+      {
+        const int k = 4 - i - j;
+        if (i == 4 || j == 4 || k == 4)
+          continue; // a corner: on the surface
+        const double w[3] = { i / 4.0, j / 4.0, k / 4.0 };
+        const double u = w[0] * uv[0].u + w[1] * uv[1].u + w[2] * uv[2].u;
+        const double v = w[0] * uv[0].v + w[1] * uv[1].v + w[2] * uv[2].v;
+        double s[3], du[3], dv[3];
+        SurfaceDerivatives(surface, domain, u, v, s, du, dv);
+        double d2 = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double flat = w[0] * corner[0][c] + w[1] * corner[1][c] + w[2] * corner[2][c];
+          d2 += (flat - s[c]) * (flat - s[c]);
+        }
+        worst = std::max(worst, d2);
+      }
+    deviation[t] = std::sqrt(worst);
+    edge[t] = longest;
+  }
+}
+
+}
+
+template<typename Index>
+DeviationSummary MeasureChordalDeviation(const Surface& surface, const Domain& domain,
+  const BasicPlanarMesh<Index>& mesh, float* perTriangle, int threads)
+{
+  const std::size_t n = mesh.NumberOfTriangles();
+  std::vector<double> deviation(n), edge(n);
+  unsigned count =
+    threads > 0 ? static_cast<unsigned>(threads) : std::thread::hardware_concurrency();
+  if (count == 0 || !surface.IsThreadSafe())
+    count = 1;
+  count = static_cast<unsigned>(std::min<std::size_t>(count, n / 1024 + 1));
+  if (count <= 1)
+  {
+    MeasureRange(surface, domain, mesh, 0, n, deviation.data(), edge.data());
+  }
+  else
+  {
+    std::vector<std::thread> pool;
+    const std::size_t chunk = (n + count - 1) / count;
+    for (unsigned k = 0; k < count; ++k)
+    {
+      const std::size_t begin = std::min(n, k * chunk), end = std::min(n, begin + chunk);
+      pool.emplace_back([&, begin, end]
+        { MeasureRange(surface, domain, mesh, begin, end, deviation.data(), edge.data()); });
+    }
+    for (std::thread& th : pool)
+      th.join();
+  }
+  // Summed in triangle order, so that the mean does not depend on the thread count.
+  DeviationSummary summary;
+  summary.Triangles = n;
+  double sum = 0.0;
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    summary.Max = std::max(summary.Max, deviation[t]);
+    summary.MaxEdgeLength = std::max(summary.MaxEdgeLength, edge[t]);
+    sum += deviation[t];
+    if (perTriangle)
+      perTriangle[t] = static_cast<float>(deviation[t]);
+  }
+  summary.Mean = n > 0 ? sum / static_cast<double>(n) : 0.0;
+  return summary;
+}
+
+template DeviationSummary MeasureChordalDeviation<std::int32_t>(
+  const Surface&, const Domain&, const BasicPlanarMesh<std::int32_t>&, float*, int);
+template DeviationSummary MeasureChordalDeviation<std::int64_t>(
+  const Surface&, const Domain&, const BasicPlanarMesh<std::int64_t>&, float*, int);
+
+} // namespace lattice

@@ -1,0 +1,167 @@
+#include "LatticeDensity.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lattice
+{
+
+namespace
+{
+
+double Norm(const double x[3])
+{
+  return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+}
+
+struct FirstDerivativeSample
+{
+  double Su2, Sv2, SuSv; // |S_u|^2, |S_v|^2, |S_u . S_v|
+};
+
+struct Sampled
+{
+  std::vector<FirstDerivativeSample> First;
+  std::vector<Surface::SecondDerivativeBound> Second; // per sample cell, with a margin
+  bool Guaranteed = false;
+  double MaxSu = 0.0;
+  double MaxSv = 0.0;
+};
+
+Sampled Sample(const Surface& surface, const Domain& d)
+{
+  const int su = std::min(512, std::max(64, surface.SuggestedSamples(false)));
+  const int sv = std::min(512, std::max(64, surface.SuggestedSamples(true)));
+  Sampled s;
+  std::vector<Surface::SecondDerivativeBound> atPoint;
+  const bool guaranteed = surface.SecondDerivativeBounds(s.Second);
+  s.Guaranteed = guaranteed && !s.Second.empty();
+  if (!s.Guaranteed)
+  {
+    s.Second.clear();
+    atPoint.reserve(static_cast<std::size_t>((su + 1) * (sv + 1)));
+  }
+  s.First.reserve(static_cast<std::size_t>((su + 1) * (sv + 1)));
+  for (int j = 0; j <= sv; ++j)
+  {
+    const double v = j == sv ? d.v1 : d.v0 + (d.v1 - d.v0) * j / sv;
+    for (int i = 0; i <= su; ++i)
+    {
+      const double u = i == su ? d.u1 : d.u0 + (d.u1 - d.u0) * i / su;
+      double p[3], du[3], dv[3];
+      SurfaceDerivatives(surface, d, u, v, p, du, dv);
+      const FirstDerivativeSample f{ du[0] * du[0] + du[1] * du[1] + du[2] * du[2],
+        dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2],
+        std::abs(du[0] * dv[0] + du[1] * dv[1] + du[2] * dv[2]) };
+      s.First.push_back(f);
+      s.MaxSu = std::max(s.MaxSu, std::sqrt(f.Su2));
+      s.MaxSv = std::max(s.MaxSv, std::sqrt(f.Sv2));
+      if (!s.Guaranteed)
+      {
+        double duu[3], duv[3], dvv[3];
+        SurfaceSecondDerivatives(surface, d, u, v, duu, duv, dvv);
+        atPoint.push_back({ Norm(duu), Norm(duv), Norm(dvv) });
+      }
+    }
+  }
+  if (!s.Guaranteed)
+  {
+    // Each sample cell bounded by its corners' maxima, with a margin for what lies between.
+    const double margin = 1.1;
+    for (int j = 0; j < sv; ++j)
+      for (int i = 0; i < su; ++i)
+      {
+        Surface::SecondDerivativeBound b{ 0.0, 0.0, 0.0 };
+        for (int c = 0; c < 4; ++c)
+        {
+          const auto& q = atPoint[static_cast<std::size_t>((j + c / 2) * (su + 1) + i + c % 2)];
+          b.Muu = std::max(b.Muu, margin * q.Muu);
+          b.Muv = std::max(b.Muv, margin * q.Muv);
+          b.Mvv = std::max(b.Mvv, margin * q.Mvv);
+        }
+        s.Second.push_back(b);
+      }
+  }
+  return s;
+}
+
+// Deviation bound / hv^2 for cells of aspect rho = hu / hv: the largest over the pieces of
+// (Muu hu^2 + 2 Muv hu hv + Mvv hv^2) / 8, the cross term split evenly between the u and v
+// parts, the part along which a snapped node reaches past the cell widened by (1 + 2 f)^2.
+double DeviationPerHv2(const Sampled& s, double rho, double snap)
+{
+  const double g2 = (1.0 + 2.0 * snap) * (1.0 + 2.0 * snap);
+  double worst = 0.0;
+  for (const auto& b : s.Second)
+  {
+    const double a = b.Muu * rho * rho + b.Muv * rho;
+    const double c = b.Mvv + b.Muv * rho;
+    worst = std::max(worst, (a + c + (g2 - 1.0) * std::max(a, c)) / 8.0);
+  }
+  return worst;
+}
+
+// Longest triangle edge / hv: the cell diagonal's image (first order, either diagonal), a
+// snapped node lengthening it by up to f, and a 5 % margin for the sampling.
+double EdgePerHv(const Sampled& s, double rho, double snap)
+{
+  double worst = 0.0;
+  for (const auto& f : s.First)
+  {
+    worst = std::max(worst, f.Su2 * rho * rho + 2.0 * f.SuSv * rho + f.Sv2);
+  }
+  return 1.05 * (1.0 + snap) * std::sqrt(worst);
+}
+
+}
+
+DensityChoice ChooseDensity(
+  const Surface& surface, const Domain& domain, const DensityRequest& request)
+{
+  DensityChoice choice;
+  const double width = domain.u1 - domain.u0;
+  const double height = domain.v1 - domain.v0;
+  const Sampled s = Sample(surface, domain);
+  choice.Guaranteed = s.Guaranteed;
+  // Square cells in 3D where the surface is stretched most: MaxSu hu = MaxSv hv.
+  double rho = s.MaxSu > 0.0 && s.MaxSv > 0.0 ? s.MaxSv / s.MaxSu : width / height;
+  choice.CellAspect = rho;
+  double hv = height; // the coarsest: one row
+  if (request.ChordalTolerance > 0.0)
+  {
+    const double c = DeviationPerHv2(s, rho, request.NodeSnapFraction);
+    if (c > 0.0)
+      hv = std::min(hv, std::sqrt(request.ChordalTolerance / c));
+  }
+  if (request.MaximumEdgeLength > 0.0)
+  {
+    const double e = EdgePerHv(s, rho, request.NodeSnapFraction);
+    if (e > 0.0)
+      hv = std::min(hv, request.MaximumEdgeLength / e);
+  }
+  const double maxRes = static_cast<double>(std::max(1, request.MaximumResolution));
+  const double nv = std::ceil(height / hv * (1.0 - 1e-12));
+  const double nu = std::ceil(width / (rho * hv) * (1.0 - 1e-12));
+  choice.Capped = nv > maxRes || nu > maxRes;
+  choice.NV = static_cast<int>(std::max(1.0, std::min(nv, maxRes)));
+  choice.NU = static_cast<int>(std::max(1.0, std::min(nu, maxRes)));
+  const double hu = width / choice.NU;
+  const double hvChosen = height / choice.NV;
+  const double rhoChosen = hu / hvChosen;
+  choice.DeviationBound =
+    DeviationPerHv2(s, rhoChosen, request.NodeSnapFraction) * hvChosen * hvChosen;
+  choice.EdgeLengthBound = EdgePerHv(s, rhoChosen, request.NodeSnapFraction) * hvChosen;
+  return choice;
+}
+
+void DensityBounds(const Surface& surface, const Domain& domain, int nu, int nv,
+  double nodeSnapFraction, double& deviationBound, double& edgeLengthBound)
+{
+  const Sampled s = Sample(surface, domain);
+  const double hu = (domain.u1 - domain.u0) / std::max(1, nu);
+  const double hv = (domain.v1 - domain.v0) / std::max(1, nv);
+  deviationBound = DeviationPerHv2(s, hu / hv, nodeSnapFraction) * hv * hv;
+  edgeLengthBound = EdgePerHv(s, hu / hv, nodeSnapFraction) * hv;
+}
+
+} // namespace lattice

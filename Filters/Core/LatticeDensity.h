@@ -1,0 +1,57 @@
+// Lattice density from accuracy: the resolution NU x NV that keeps the mesh within a chordal
+// tolerance of the surface and its edges below a 3D length, with cells close to square in 3D.
+//
+// For a triangle inside a lattice cell of size hu x hv, with |S_uu| <= Muu, |S_uv| <= Muv and
+// |S_vv| <= Mvv over the cell, the distance between the flat triangle and the surface at the
+// same parameters is at most (Muu hu^2 + 2 Muv hu hv + Mvv hv^2) / 8 (Taylor with integral
+// remainder around the cell centre; the triangle's corners are within the cell's half
+// diagonal of it, in the metric of the bound). Snapped nodes (NodeSnapFraction f) may sit f of
+// an edge past the cell along one lattice line, which the bound also covers.
+#ifndef LatticeTriangulation_LatticeDensity_h
+#define LatticeTriangulation_LatticeDensity_h
+
+#include "Surface.h"
+
+#include <string>
+
+namespace lattice
+{
+
+struct DensityRequest
+{
+  double ChordalTolerance = 0.0;   // > 0: the mesh stays within this distance of the surface
+  double MaximumEdgeLength = 0.0;  // > 0: no triangle edge longer than this in 3D
+  double NodeSnapFraction = 0.1;   // the triangulation's, which widens the bound a little
+  int MaximumResolution = 1 << 15; // per direction
+};
+
+struct DensityChoice
+{
+  int NU = 1;
+  int NV = 1;
+  /// The bound on the chordal deviation at the chosen resolution and on the 3D edge length.
+  double DeviationBound = 0.0;
+  double EdgeLengthBound = 0.0;
+  /// Whether the second-derivative bounds are guaranteed (control nets) or sampled.
+  bool Guaranteed = false;
+  /// The request needs more than MaximumResolution: NU/NV are capped and it is not met.
+  bool Capped = false;
+  /// Aspect hu / hv of the cells in parameter space, chosen for square cells in 3D.
+  double CellAspect = 1.0;
+};
+
+/// Chooses the coarsest lattice (cell aspect fixed so that cells are close to square in 3D)
+/// that meets every positive limit of `request`. With neither limit set, returns 1 x 1.
+/// Derivative maxima are sampled on a grid (SuggestedSamples per direction, at least 64);
+/// second-derivative bounds come from Surface::SecondDerivativeBounds when it gives them, else
+/// from the samples with a 10 % margin.
+DensityChoice ChooseDensity(
+  const Surface& surface, const Domain& domain, const DensityRequest& request);
+
+/// The deviation and edge-length bounds (as in DensityChoice) of an NU x NV lattice.
+void DensityBounds(const Surface& surface, const Domain& domain, int nu, int nv,
+  double nodeSnapFraction, double& deviationBound, double& edgeLengthBound);
+
+} // namespace lattice
+
+#endif

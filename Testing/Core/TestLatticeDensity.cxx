@@ -1,0 +1,220 @@
+// Lattice density from accuracy: the chosen lattice meets the chordal tolerance (measured),
+// is not wastefully fine (at most 2x the triangles of the coarsest lattice of the same cell
+// aspect that meets it, found by bisection on the measured deviation), and the edge-length
+// limit holds.
+#include "AccuracySurfaces.h"
+#include "ChordalDeviation.h"
+#include "LatticeDensity.h"
+#include "LatticeTriangulator.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+using namespace lattice;
+
+namespace
+{
+
+DeviationSummary Measure(
+  const Surface& s, const Domain& d, int nu, int nv, const std::vector<Loop>& loops = {})
+{
+  TriangulationOptions options;
+  options.Domain = d;
+  options.NU = nu;
+  options.NV = nv;
+  PlanarMesh mesh;
+  Diagnostics diagnostics;
+  TriangulateDomain(options, loops, mesh, diagnostics);
+  EXPECT_TRUE(diagnostics.Ok());
+  return MeasureChordalDeviation(s, d, mesh, nullptr, 0);
+}
+
+// The smallest k such that the lattice (round(k * nu / nv), k) meets the tolerance, assuming
+// the measured deviation falls as the lattice is refined (checked at the ends).
+std::pair<int, int> CoarsestSufficient(
+  const Surface& s, const Domain& d, int nu, int nv, double tolerance)
+{
+  auto lattice = [nu, nv](int k)
+  { return std::make_pair(std::max(1, static_cast<int>(std::lround(double(k) * nu / nv))), k); };
+  int lo = 1, hi = nv; // hi meets it
+  if (Measure(s, d, lattice(lo).first, lattice(lo).second).Max <= tolerance)
+    return lattice(lo);
+  while (hi - lo > 1)
+  {
+    const int mid = (lo + hi) / 2;
+    const auto l = lattice(mid);
+    if (Measure(s, d, l.first, l.second).Max <= tolerance)
+      hi = mid;
+    else
+      lo = mid;
+  }
+  return lattice(hi);
+}
+
+void CheckTolerances(const char* name, const Surface& s, const Domain& d, double size)
+{
+  for (double relative : { 1e-1, 1e-2, 1e-3, 1e-4 })
+  {
+    const double tolerance = relative * size;
+    DensityRequest request;
+    request.ChordalTolerance = tolerance;
+    request.NodeSnapFraction = 0.0; // untrimmed: no node moves
+    const auto t0 = std::chrono::steady_clock::now();
+    const DensityChoice choice = ChooseDensity(s, d, request);
+    const DeviationSummary measured = Measure(s, d, choice.NU, choice.NV);
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LE(measured.Max, tolerance) << name << " at " << relative;
+    EXPECT_LE(measured.Max, choice.DeviationBound * (1 + 1e-9)) << name << " bound";
+    const auto coarsest = CoarsestSufficient(s, d, choice.NU, choice.NV, tolerance);
+    const double ratio = double(choice.NU) * choice.NV / (double(coarsest.first) * coarsest.second);
+    // Resolutions are integers: one more cell per direction than the coarsest also passes.
+    const bool quantum = choice.NU <= coarsest.first + 1 && choice.NV <= coarsest.second + 1;
+    EXPECT_TRUE(ratio <= 2.0 || quantum)
+      << name << " at " << relative << ": " << choice.NU << "x" << choice.NV << " vs coarsest "
+      << coarsest.first << "x" << coarsest.second;
+    std::printf("| %s | %g | %d x %d | %zu | %d x %d | %.3g | %.3g | %.2f | %.3f s |%s\n", name,
+      relative, choice.NU, choice.NV, measured.Triangles, coarsest.first, coarsest.second,
+      measured.Max / size, choice.DeviationBound / size, ratio, seconds,
+      choice.Guaranteed ? " guaranteed" : " sampled");
+  }
+}
+
+}
+
+TEST(LatticeDensity, AnalyticTorusMeetsEveryTolerance)
+{
+  const testsurfaces::Torus torus(1.0, 0.3);
+  CheckTolerances("torus R=1 r=0.3", torus, torus.ParameterDomain(), 2.6);
+}
+
+TEST(LatticeDensity, AnalyticSphereMeetsEveryTolerance)
+{
+  const testsurfaces::Sphere sphere(1.0);
+  CheckTolerances("sphere R=1", sphere, sphere.ParameterDomain(), 2.0);
+}
+
+TEST(LatticeDensity, SurfaceWithoutDerivativesUsesDifferences)
+{
+  const testsurfaces::Waves waves;
+  CheckTolerances("waves (no derivatives)", waves, waves.ParameterDomain(), 2.0);
+}
+
+TEST(LatticeDensity, TrimmedMeshMeetsTheToleranceToo)
+{
+  // A trim through many cells, with node snapping on: triangles reaching past their cell are
+  // covered by the bound.
+  const testsurfaces::Torus torus(1.0, 0.3);
+  const Domain d = torus.ParameterDomain();
+  std::vector<Loop> loops(2);
+  for (int k = 0; k < 200; ++k)
+  {
+    const double a = 2 * M_PI * k / 200;
+    loops[0].Points.push_back({ M_PI + 2.9 * std::cos(a), M_PI + 2.9 * std::sin(a) });
+    loops[1].Points.push_back({ M_PI + 1.1 * std::cos(a), M_PI + 0.7 * std::sin(a) });
+  }
+  for (double tolerance : { 1e-2, 1e-3 })
+  {
+    DensityRequest request;
+    request.ChordalTolerance = tolerance;
+    const DensityChoice choice = ChooseDensity(torus, d, request);
+    const DeviationSummary measured = Measure(torus, d, choice.NU, choice.NV, loops);
+    EXPECT_GT(measured.Triangles, 0u);
+    EXPECT_LE(measured.Max, tolerance);
+  }
+}
+
+TEST(LatticeDensity, MaximumEdgeLengthHolds)
+{
+  const testsurfaces::Torus torus(1.0, 0.3);
+  const Domain d = torus.ParameterDomain();
+  for (double length : { 0.5, 0.1, 0.02 })
+  {
+    DensityRequest request;
+    request.MaximumEdgeLength = length;
+    const DensityChoice choice = ChooseDensity(torus, d, request);
+    const DeviationSummary measured = Measure(torus, d, choice.NU, choice.NV);
+    EXPECT_LE(measured.MaxEdgeLength, length);
+    // Not wastefully fine either: the longest edge is more than half the limit.
+    EXPECT_GT(measured.MaxEdgeLength, 0.5 * length);
+    // Cells close to square in 3D where the torus is widest: u-edge ~ v-edge there.
+    const double uEdge = (1.3) * (d.u1 - d.u0) / choice.NU;
+    const double vEdge = 0.3 * (d.v1 - d.v0) / choice.NV;
+    EXPECT_NEAR(uEdge / vEdge, 1.0, 0.2);
+  }
+}
+
+TEST(LatticeDensity, BothLimitsTheStricterWins)
+{
+  const testsurfaces::Sphere sphere(1.0);
+  const Domain d = sphere.ParameterDomain();
+  DensityRequest chord, edge, both;
+  chord.ChordalTolerance = both.ChordalTolerance = 1e-3;
+  edge.MaximumEdgeLength = both.MaximumEdgeLength = 0.01;
+  const DensityChoice a = ChooseDensity(sphere, d, chord);
+  const DensityChoice b = ChooseDensity(sphere, d, edge);
+  const DensityChoice c = ChooseDensity(sphere, d, both);
+  EXPECT_EQ(c.NU, std::max(a.NU, b.NU));
+  EXPECT_EQ(c.NV, std::max(a.NV, b.NV));
+}
+
+TEST(LatticeDensity, ResolutionIsCappedAndSaysSo)
+{
+  const testsurfaces::Sphere sphere(1.0);
+  DensityRequest request;
+  request.ChordalTolerance = 1e-12;
+  request.MaximumResolution = 1000;
+  const DensityChoice choice = ChooseDensity(sphere, sphere.ParameterDomain(), request);
+  EXPECT_TRUE(choice.Capped);
+  EXPECT_LE(choice.NU, 1000);
+  EXPECT_LE(choice.NV, 1000);
+  EXPECT_GT(choice.DeviationBound, request.ChordalTolerance);
+}
+
+TEST(LatticeDensity, FlatSurfaceNeedsOneCell)
+{
+  const PlaneSurface plane;
+  DensityRequest request;
+  request.ChordalTolerance = 1e-6;
+  const DensityChoice choice = ChooseDensity(plane, Domain{ 0, 1, 0, 1 }, request);
+  EXPECT_EQ(choice.NU, 1);
+  EXPECT_EQ(choice.NV, 1);
+}
+
+TEST(ChordalDeviation, IsZeroOnAPlaneAndTheSagittaOnACylinder)
+{
+  const PlaneSurface plane;
+  EXPECT_EQ(Measure(plane, Domain{ 0, 1, 0, 1 }, 7, 5).Max, 0.0);
+  // A unit cylinder cut into n strips around: the largest distance between a flat strip and
+  // the cylinder at the same parameters is the sagitta 1 - cos(pi / n) at the strip's middle,
+  // which the sampled midpoints hit exactly.
+  const testsurfaces::Cylinder cylinder(1.0, 1.0);
+  for (int n : { 6, 24, 100 })
+  {
+    const DeviationSummary m = Measure(cylinder, cylinder.ParameterDomain(), n, 1);
+    EXPECT_NEAR(m.Max, 1.0 - std::cos(M_PI / n), 1e-12);
+    EXPECT_NEAR(m.MaxEdgeLength, std::hypot(2 * std::sin(M_PI / n), 1.0), 1e-12);
+  }
+}
+
+TEST(ChordalDeviation, DoesNotDependOnTheThreadCount)
+{
+  const testsurfaces::Torus torus(1.0, 0.3);
+  const Domain d = torus.ParameterDomain();
+  TriangulationOptions options;
+  options.Domain = d;
+  options.NU = 90;
+  options.NV = 40;
+  PlanarMesh mesh;
+  Diagnostics diagnostics;
+  TriangulateDomain(options, {}, mesh, diagnostics);
+  std::vector<float> one(mesh.NumberOfTriangles()), four(mesh.NumberOfTriangles());
+  const DeviationSummary a = MeasureChordalDeviation(torus, d, mesh, one.data(), 1);
+  const DeviationSummary b = MeasureChordalDeviation(torus, d, mesh, four.data(), 4);
+  EXPECT_EQ(a.Max, b.Max);
+  EXPECT_EQ(a.Mean, b.Mean);
+  EXPECT_EQ(one, four);
+}
