@@ -739,8 +739,20 @@ bool CellClipper::CellStaysSimple(int i, int j, double& area)
   {
     ++last;
   }
+  // A cell no loop passes through is inside or outside as a whole, like its lower left node
+  // (the parity of the crossings left of it on its line); an outside one stays empty.
+  bool inside = true;
+  if (first == last)
+  {
+    const auto& crossings = this->Traced.HorizontalCrossings;
+    const auto lo = std::lower_bound(crossings.begin(), crossings.end(), std::make_pair(j, -1));
+    const auto hi = std::lower_bound(crossings.begin(), crossings.end(), std::make_pair(j, i));
+    inside = (hi - lo) % 2 == 1;
+    if (!inside)
+      return true;
+  }
   CellPolygons polygons;
-  this->Clip(i, j, first, last, true, polygons);
+  this->Clip(i, j, first, last, inside, polygons);
   // All rings of the cell, after dropping repeated points: no two edges may meet except at
   // shared end points, and outer rings keep a positive area.
   std::vector<std::pair<Vec2, Vec2>> edges;
