@@ -8,6 +8,7 @@ add_library(LatticeTriangulationCore STATIC
   LatticeDensity.cxx
   LatticeTriangulator.cxx
   LoopIntersections.cxx
+  Nurbs.cxx
   PolygonTriangulator.cxx
   Surface.cxx
   TrimLoops.cxx)

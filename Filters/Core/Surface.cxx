@@ -110,11 +110,41 @@ void AssembleRange(const Surface& surface, Span<const Vec2> points, const Domain
   const double sv = 1.0 / (d.v1 - d.v0);
   const double cu = 0.5 * (d.u0 + d.u1);
   const double cv = 0.5 * (d.v0 + d.v1);
+  // Runs of points on one lattice row (same v) go through EvaluateRow when that is faster.
+  const bool rows = surface.HasFastRows();
+  std::vector<double> us, rowP, rowDu, rowDv;
+  std::size_t runBegin = begin, runEnd = begin;
   for (std::size_t k = begin; k < end; ++k)
   {
     const Vec2 uv = points[k];
     double p[3], du[3], dv[3], n[3];
-    SurfaceDerivatives(surface, d, uv.u, uv.v, p, du, dv);
+    if (rows)
+    {
+      if (k >= runEnd)
+      {
+        runBegin = k;
+        runEnd = k + 1;
+        while (runEnd < end && runEnd - runBegin < 4096 && points[runEnd].v == uv.v)
+          ++runEnd;
+        us.resize(runEnd - runBegin);
+        for (std::size_t r = runBegin; r < runEnd; ++r)
+          us[r - runBegin] = points[r].u;
+        rowP.resize(3 * us.size());
+        rowDu.resize(3 * us.size());
+        rowDv.resize(3 * us.size());
+        surface.EvaluateRow(uv.v, us, rowP.data(), rowDu.data(), rowDv.data());
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        p[c] = rowP[3 * (k - runBegin) + c];
+        du[c] = rowDu[3 * (k - runBegin) + c];
+        dv[c] = rowDv[3 * (k - runBegin) + c];
+      }
+    }
+    else
+    {
+      SurfaceDerivatives(surface, d, uv.u, uv.v, p, du, dv);
+    }
     if (out.Points)
     {
       for (int c = 0; c < 3; ++c)

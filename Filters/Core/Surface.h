@@ -41,6 +41,16 @@ public:
   }
   /// How many samples per direction show the surface's variation (e.g. a few per knot span).
   virtual int SuggestedSamples(bool /*alongV*/) const { return 64; }
+  /// Whether EvaluateRow is faster than Evaluate point by point (tensor-product surfaces
+  /// evaluate their v-direction once per row); lattice rows then use it.
+  virtual bool HasFastRows() const { return false; }
+  /// Positions and first derivatives at (us[i], v), 3 values each per point.
+  virtual void EvaluateRow(
+    double v, Span<const double> us, double* points, double* du, double* dv) const
+  {
+    for (std::size_t i = 0; i < us.size(); ++i)
+      this->Evaluate(us[i], v, points + 3 * i, du + 3 * i, dv + 3 * i);
+  }
 };
 
 /// Position and first derivatives, by central differences (one-sided at the border of
