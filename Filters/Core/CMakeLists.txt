@@ -9,6 +9,7 @@ add_library(LatticeTriangulationCore STATIC
   LatticeTriangulator.cxx
   LoopIntersections.cxx
   Nurbs.cxx
+  NurbsShapes.cxx
   PolygonTriangulator.cxx
   Surface.cxx
   TrimLoops.cxx)
