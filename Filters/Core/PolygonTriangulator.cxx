@@ -501,14 +501,43 @@ std::size_t PolygonTriangulator::Triangulate(
     }
     return false;
   };
+  // A simple outer ring without holes cannot go wrong; otherwise each result is checked and
+  // the next way tried: holes split at their own pinches, then holes bridged even where they
+  // touch the outer ring. The best of them stays.
+  bool pinched = !holes.empty();
+  for (std::size_t a = 0; a < outer.size() && !pinched; ++a)
+    for (std::size_t b = a + 2; b < outer.size() && !pinched; ++b)
+      pinched = outer[a].P == outer[b].P && !(a == 0 && b + 1 == outer.size());
+  auto error = [&]() { return overlaps() ? 1e300 : std::abs(covered() - expected); };
   std::size_t written = this->TriangulatePieces(outer, holes, false, triangles);
-  if (holes.empty() || (std::abs(covered() - expected) <= 1e-9 * scale && !overlaps()))
-  {
+  if (!pinched)
     return written;
+  double bestError = error();
+  if (bestError <= 1e-9 * scale)
+    return written;
+  Buffer<std::int64_t> best;
+  best.Append(triangles.data() + first, triangles.size() - first);
+  std::size_t bestWritten = written;
+  for (int attempt = 0; attempt < 2; ++attempt)
+  {
+    triangles.resize(first);
+    this->JoinTouchingHoles = attempt == 0;
+    written = this->TriangulatePieces(outer, holes, true, triangles);
+    this->JoinTouchingHoles = true;
+    const double e = error();
+    if (e <= 1e-9 * scale)
+      return written;
+    if (e < bestError)
+    {
+      bestError = e;
+      bestWritten = written;
+      best.clear();
+      best.Append(triangles.data() + first, triangles.size() - first);
+    }
   }
   triangles.resize(first);
-  written = this->TriangulatePieces(outer, holes, true, triangles);
-  return written;
+  triangles.Append(best.data(), best.size());
+  return bestWritten;
 }
 
 Vec2 PolygonTriangulator::Coordinates(std::int64_t id) const
@@ -684,7 +713,7 @@ std::size_t PolygonTriangulator::TriangulateSimple(
       int atOuter = -1, atHole = -1;
       for (std::size_t k = 0; k < holeStarts.size(); ++k)
       {
-        if (touching(holeStarts[k], atOuter, atHole))
+        if (this->JoinTouchingHoles && touching(holeStarts[k], atOuter, atHole))
         {
           pick = k;
           break;

@@ -53,6 +53,7 @@ private:
 
   std::vector<Node> Nodes;
   std::vector<std::pair<std::int64_t, Vec2>> Known; // (id, coordinates) of the polygon, by id
+  bool JoinTouchingHoles = true; // join holes where they touch (else bridge them)
 };
 
 } // namespace lattice
