@@ -8,6 +8,7 @@ set(_lt_filters "${LT_SOURCE_DIR}/Filters")
 
 set(classes
   vtkParametricFunctionCatalog
+  vtkParametricNURBSSurface
   vtkParametricPlane
   vtkTrimmedSurfaceTriangulator)
 

@@ -15,6 +15,7 @@
 #include "vtkParametricKlein.h"
 #include "vtkParametricKuen.h"
 #include "vtkParametricMobius.h"
+#include "vtkParametricNURBSSurface.h"
 #include "vtkParametricPlane.h"
 #include "vtkParametricPluckerConoid.h"
 #include "vtkParametricPseudosphere.h"
@@ -26,6 +27,8 @@
 
 #include <cctype>
 #include <string>
+
+#include "vtkMath.h"
 
 vtkStandardNewMacro(vtkParametricFunctionCatalog);
 
@@ -41,6 +44,37 @@ template<typename T>
 vtkParametricFunction* Make()
 {
   return T::New();
+}
+
+// NURBS presets: exact rational shapes and a free-form patch.
+vtkParametricFunction* NurbsPatch()
+{
+  return vtkParametricNURBSSurface::New();
+}
+vtkParametricFunction* NurbsSphere()
+{
+  vtkParametricNURBSSurface* s = vtkParametricNURBSSurface::New();
+  s->SetToSphere(1.0);
+  return s;
+}
+vtkParametricFunction* NurbsTorus()
+{
+  vtkParametricNURBSSurface* s = vtkParametricNURBSSurface::New();
+  s->SetToTorus(1.0, 0.3);
+  return s;
+}
+vtkParametricFunction* NurbsCylinder()
+{
+  vtkParametricNURBSSurface* s = vtkParametricNURBSSurface::New();
+  s->SetToCylinder(0.5, 1.5);
+  return s;
+}
+vtkParametricFunction* NurbsVase()
+{
+  vtkParametricNURBSSurface* s = vtkParametricNURBSSurface::New();
+  const double profile[] = { 0.3, 0, 0.6, 0.3, 0.2, 0.8, 0.35, 1.2, 0.25, 1.5 };
+  s->SetToSurfaceOfRevolution(5, profile, 2 * vtkMath::Pi());
+  return s;
 }
 
 const Entry Catalog[] = {
@@ -66,6 +100,11 @@ const Entry Catalog[] = {
   { "roman", &Make<vtkParametricRoman> },
   { "superellipsoid", &Make<vtkParametricSuperEllipsoid> },
   { "supertoroid", &Make<vtkParametricSuperToroid> },
+  { "nurbs-patch", &NurbsPatch },
+  { "nurbs-sphere", &NurbsSphere },
+  { "nurbs-torus", &NurbsTorus },
+  { "nurbs-cylinder", &NurbsCylinder },
+  { "nurbs-vase", &NurbsVase },
 };
 }
 

@@ -3,6 +3,7 @@
 #include "ChordalDeviation.h"
 #include "LatticeDensity.h"
 #include "LatticeTriangulator.h"
+#include "Nurbs.h"
 #include "Surface.h"
 
 #include "vtkCellArray.h"
@@ -17,6 +18,7 @@
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkParametricFunction.h"
+#include "vtkParametricNURBSSurface.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -28,6 +30,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -306,7 +309,20 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
                                         "whole domain.");
   }
 
-  const ParametricFunctionSurface surface(this->ParametricFunction, this->NumberOfThreads != 1);
+  // NURBS surfaces are evaluated by the core directly: basis functions once per lattice row,
+  // exact second derivatives and control-net bounds for the lattice density.
+  const ParametricFunctionSurface generic(this->ParametricFunction, this->NumberOfThreads != 1);
+  std::shared_ptr<const lattice::NurbsSurface> nurbs;
+  if (auto* n = vtkParametricNURBSSurface::SafeDownCast(this->ParametricFunction))
+  {
+    nurbs = n->GetCoreSurface();
+    if (!nurbs->Error().empty())
+    {
+      vtkErrorMacro("The NURBS surface is invalid: " << nurbs->Error() << ".");
+      return 0;
+    }
+  }
+  const lattice::Surface& surface = nurbs ? static_cast<const lattice::Surface&>(*nurbs) : generic;
   double deviationBound = 0.0;
   if (this->ChordalTolerance > 0.0 || this->MaximumEdgeLength > 0.0)
   {

@@ -12,6 +12,7 @@ add_library(LatticeTriangulationCore STATIC
   NurbsShapes.cxx
   PolygonTriangulator.cxx
   Surface.cxx
+  TrimCurves.cxx
   TrimLoops.cxx)
 add_library(LatticeTriangulation::Core ALIAS LatticeTriangulationCore)
 target_include_directories(LatticeTriangulationCore PUBLIC

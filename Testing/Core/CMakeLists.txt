@@ -1,5 +1,5 @@
 add_executable(CoreTests TestLatticeTriangulator.cxx TestPolygonTriangulator.cxx
-  TestDegenerateTrims.cxx TestLatticeDensity.cxx TestNurbs.cxx)
+  TestDegenerateTrims.cxx TestLatticeDensity.cxx TestTrimCurves.cxx TestNurbs.cxx)
 target_link_libraries(CoreTests PRIVATE LatticeTriangulation::Core GTest::gtest_main)
 target_compile_options(CoreTests PRIVATE ${LT_WARNING_FLAGS})
 gtest_discover_tests(CoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
