@@ -5,10 +5,12 @@
 #include "LatticeTriangulator.h"
 #include "Nurbs.h"
 #include "Surface.h"
+#include "TrimCurves.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -16,6 +18,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
 #include "vtkParametricFunction.h"
 #include "vtkParametricNURBSSurface.h"
@@ -23,6 +26,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStructuredGrid.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkVersion.h"
@@ -234,6 +238,131 @@ void FillTriangles(Mesh& mesh, vtkPolyData* output)
 }
 }
 
+namespace
+{
+// Diagonal of the bounding box of the surface sampled on a 17 x 17 grid.
+double SurfaceSize(const lattice::Surface& surface, const lattice::Domain& d)
+{
+  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+  for (int j = 0; j <= 16; ++j)
+    for (int i = 0; i <= 16; ++i)
+    {
+      double p[3], du[3], dv[3];
+      lattice::SurfaceDerivatives(
+        surface, d, d.u0 + (d.u1 - d.u0) * i / 16.0, d.v0 + (d.v1 - d.v0) * j / 16.0, p, du, dv);
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = std::min(lo[c], p[c]);
+        hi[c] = std::max(hi[c], p[c]);
+      }
+    }
+  const double size = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+    (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  return size > 0.0 && std::isfinite(size) ? size : 1.0;
+}
+
+const char* BlockName(vtkMultiBlockDataSet* blocks, unsigned int k)
+{
+  vtkInformation* meta = blocks->HasMetaData(k) ? blocks->GetMetaData(k) : nullptr;
+  return meta && meta->Has(vtkCompositeDataSet::NAME()) ? meta->Get(vtkCompositeDataSet::NAME())
+                                                        : "";
+}
+
+std::vector<double> Values(vtkDataArray* a)
+{
+  std::vector<double> v;
+  if (a)
+  {
+    const int nc = a->GetNumberOfComponents();
+    for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+      for (int c = 0; c < nc; ++c)
+        v.push_back(a->GetComponent(t, c));
+  }
+  return v;
+}
+
+// The trimmed-surface format (README "Trimmed NURBS files"): blocks "Surface" (control grid),
+// "Trims" (polylines) and "TrimCurves" (one polydata per B-spline curve).
+bool ReadTrimmedSurface(vtkMultiBlockDataSet* blocks,
+  vtkSmartPointer<vtkParametricNURBSSurface>& surface, vtkPolyData*& trims,
+  std::vector<lattice::CurveLoop>& curveLoops, std::string& error)
+{
+  trims = nullptr;
+  for (unsigned int k = 0; k < blocks->GetNumberOfBlocks(); ++k)
+  {
+    const std::string name = BlockName(blocks, k);
+    vtkDataObject* block = blocks->GetBlock(k);
+    if (name == "Surface")
+    {
+      auto* grid = vtkStructuredGrid::SafeDownCast(block);
+      if (!grid)
+      {
+        error = "block Surface must be a vtkStructuredGrid (the control net)";
+        return false;
+      }
+      surface = vtkSmartPointer<vtkParametricNURBSSurface>::New();
+      if (!surface->SetFromControlGrid(grid))
+      {
+        error = std::string("block Surface: ") + surface->GetErrorMessage();
+        return false;
+      }
+    }
+    else if (name == "Trims")
+    {
+      trims = vtkPolyData::SafeDownCast(block);
+      if (!trims)
+      {
+        error = "block Trims must be a vtkPolyData of polylines or polygons";
+        return false;
+      }
+    }
+    else if (name == "TrimCurves")
+    {
+      auto* curves = vtkMultiBlockDataSet::SafeDownCast(block);
+      if (!curves)
+      {
+        error = "block TrimCurves must be a multiblock of one vtkPolyData per curve";
+        return false;
+      }
+      std::vector<std::pair<int, lattice::NurbsCurveData>> byLoop;
+      for (unsigned int c = 0; c < curves->GetNumberOfBlocks(); ++c)
+      {
+        auto* pd = vtkPolyData::SafeDownCast(curves->GetBlock(c));
+        vtkFieldData* fd = pd ? pd->GetFieldData() : nullptr;
+        if (!pd || !pd->GetPoints() || !fd || !fd->GetArray("Knots") || !fd->GetArray("Degree"))
+        {
+          error = "trim curve " + std::to_string(c) +
+            " must be a vtkPolyData with control points and field data Knots and Degree";
+          return false;
+        }
+        lattice::NurbsCurveData curve;
+        curve.Basis.Degree = static_cast<int>(fd->GetArray("Degree")->GetComponent(0, 0));
+        curve.Basis.Knots = Values(fd->GetArray("Knots"));
+        for (vtkIdType p = 0; p < pd->GetNumberOfPoints(); ++p)
+        {
+          double x[3];
+          pd->GetPoint(p, x);
+          curve.Points.push_back({ x[0], x[1] });
+        }
+        curve.Weights = Values(pd->GetPointData()->GetArray("Weights"));
+        const int loop =
+          fd->GetArray("Loop") ? static_cast<int>(fd->GetArray("Loop")->GetComponent(0, 0)) : 0;
+        byLoop.emplace_back(loop, std::move(curve));
+      }
+      std::stable_sort(byLoop.begin(), byLoop.end(),
+        [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (std::size_t c = 0; c < byLoop.size(); ++c)
+      {
+        if (c == 0 || byLoop[c].first != byLoop[c - 1].first)
+          curveLoops.emplace_back();
+        curveLoops.back().Curves.push_back(byLoop[c].second);
+      }
+    }
+  }
+  return true;
+}
+}
+
 vtkTrimmedSurfaceTriangulator::vtkTrimmedSurfaceTriangulator()
 {
   this->SetNumberOfInputPorts(1);
@@ -247,6 +376,7 @@ vtkTrimmedSurfaceTriangulator::~vtkTrimmedSurfaceTriangulator()
 int vtkTrimmedSurfaceTriangulator::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMultiBlockDataSet");
   info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   return 1;
 }
@@ -265,22 +395,36 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* input = inputVector[0]->GetNumberOfInformationObjects() > 0
-    ? vtkPolyData::GetData(inputVector[0], 0)
+  vtkDataObject* inputObject = inputVector[0]->GetNumberOfInformationObjects() > 0
+    ? vtkDataObject::GetData(inputVector[0], 0)
     : nullptr;
+  vtkPolyData* input = vtkPolyData::SafeDownCast(inputObject);
   output->Initialize();
 
-  if (!this->ParametricFunction)
+  // A trimmed NURBS surface read from a file: its surface replaces ParametricFunction.
+  vtkSmartPointer<vtkParametricNURBSSurface> fileSurface;
+  std::vector<lattice::CurveLoop> curveLoops;
+  if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(inputObject))
   {
-    vtkErrorMacro("No parametric function: call SetParametricFunction() first.");
+    std::string error;
+    if (!ReadTrimmedSurface(blocks, fileSurface, input, curveLoops, error))
+    {
+      vtkErrorMacro("Bad trimmed-surface input: " << error << ".");
+      return 0;
+    }
+  }
+  vtkParametricFunction* function = fileSurface ? fileSurface.Get() : this->ParametricFunction;
+  if (!function)
+  {
+    vtkErrorMacro("No parametric function: call SetParametricFunction() first, or give a "
+                  "multiblock input with a Surface block.");
     return 0;
   }
   lattice::TriangulationOptions options;
   if (this->UseFunctionDomain)
   {
-    options.Domain = { this->ParametricFunction->GetMinimumU(),
-      this->ParametricFunction->GetMaximumU(), this->ParametricFunction->GetMinimumV(),
-      this->ParametricFunction->GetMaximumV() };
+    options.Domain = { function->GetMinimumU(), function->GetMaximumU(), function->GetMinimumV(),
+      function->GetMaximumV() };
   }
   else
   {
@@ -300,7 +444,7 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
 #endif
   };
 
-  const std::vector<lattice::Loop> loops =
+  std::vector<lattice::Loop> loops =
     ExtractLoops(input, options.Domain, this->TrimCoordinates == NORMALIZED_TRIMS);
   if (input && loops.empty() && input->GetNumberOfPoints() > 0)
   {
@@ -311,9 +455,9 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
 
   // NURBS surfaces are evaluated by the core directly: basis functions once per lattice row,
   // exact second derivatives and control-net bounds for the lattice density.
-  const ParametricFunctionSurface generic(this->ParametricFunction, this->NumberOfThreads != 1);
+  const ParametricFunctionSurface generic(function, this->NumberOfThreads != 1);
   std::shared_ptr<const lattice::NurbsSurface> nurbs;
-  if (auto* n = vtkParametricNURBSSurface::SafeDownCast(this->ParametricFunction))
+  if (auto* n = vtkParametricNURBSSurface::SafeDownCast(function))
   {
     nurbs = n->GetCoreSurface();
     if (!nurbs->Error().empty())
@@ -323,6 +467,24 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
     }
   }
   const lattice::Surface& surface = nurbs ? static_cast<const lattice::Surface&>(*nurbs) : generic;
+
+  // Trim curves become polylines that follow the curve on the surface to the tolerance.
+  if (!curveLoops.empty())
+  {
+    const double tolerance = this->ChordalTolerance > 0.0
+      ? this->ChordalTolerance
+      : 1e-4 * SurfaceSize(surface, options.Domain);
+    lattice::Diagnostics diagnostics;
+    lattice::SampleCurveLoops(curveLoops, surface, options.Domain, tolerance, loops, diagnostics);
+    if (!diagnostics.Ok())
+    {
+      for (const std::string& e : diagnostics.Errors)
+      {
+        vtkErrorMacro(<< e);
+      }
+      return 0;
+    }
+  }
   double deviationBound = 0.0;
   if (this->ChordalTolerance > 0.0 || this->MaximumEdgeLength > 0.0)
   {

@@ -11,6 +11,7 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkMath.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkOBJWriter.h"
 #include "vtkPLYWriter.h"
@@ -27,6 +28,7 @@
 #include "vtkSTLWriter.h"
 #include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtkXMLMultiBlockDataReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -49,6 +51,8 @@ Triangulates a trimmed parametric surface S(u,v) on a uniform (u,v) lattice.
 
   --surface NAME        surface (default torus); one of:
                         %NAMES%
+  --input FILE.vtm      a trimmed NURBS surface file (README, "Trimmed NURBS files"): its
+                        surface replaces --surface, its trims replace --trims
   --trims FILE          trimming loops: polylines/polygons in a .vtp or .vtk polydata file,
                         (x, y) = (u, v); the region is even-odd over all loops (default:
                         no trims, the whole domain)
@@ -237,6 +241,7 @@ int main(int argc, char* argv[])
 {
   std::string surfaceName = "torus";
   std::string trimsPath;
+  std::string inputPath;
   std::string outputPath;
   std::string screenshotPath;
   bool normalized = false;
@@ -277,6 +282,12 @@ int main(int argc, char* argv[])
       if (int rc = missing(1))
         return rc;
       surfaceName = args[++i];
+    }
+    else if (a == "--input")
+    {
+      if (int rc = missing(1))
+        return rc;
+      inputPath = args[++i];
     }
     else if (a == "--trims")
     {
@@ -468,6 +479,35 @@ int main(int argc, char* argv[])
     vtkNew<vtkPolyData> trims;
     trims->ShallowCopy(read);
     triangulator->SetInputData(trims);
+  }
+
+  if (!inputPath.empty())
+  {
+    if (!trimsPath.empty())
+    {
+      return Fail("--input and --trims exclude each other: the file holds its own trims");
+    }
+    if (!FileExists(inputPath))
+    {
+      return Fail("cannot open input file '" + inputPath + "'");
+    }
+    if (Extension(inputPath) != "vtm")
+    {
+      return Fail("input file '" + inputPath + "' must be a .vtm trimmed NURBS file");
+    }
+    vtkNew<vtkXMLMultiBlockDataReader> reader;
+    errors.Watch(reader);
+    reader->SetFileName(inputPath.c_str());
+    reader->Update();
+    auto* blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+    if (errors.Count > 0 || !blocks)
+    {
+      return Fail("could not read input file '" + inputPath + "'");
+    }
+    vtkNew<vtkMultiBlockDataSet> copy;
+    copy->ShallowCopy(blocks);
+    triangulator->SetInputData(copy);
+    surfaceName = inputPath;
   }
 
   const auto start = std::chrono::steady_clock::now();
