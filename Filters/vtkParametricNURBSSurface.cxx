@@ -77,6 +77,7 @@ void vtkParametricNURBSSurface::SetDegreeV(int degree)
 
 void vtkParametricNURBSSurface::SetKnotsU(int count, const double* knots)
 {
+  this->ImportError.clear();
   this->Knots[0].assign(knots, knots + std::max(0, count));
   this->UpdateRange();
   this->Modified();
@@ -84,6 +85,7 @@ void vtkParametricNURBSSurface::SetKnotsU(int count, const double* knots)
 
 void vtkParametricNURBSSurface::SetKnotsV(int count, const double* knots)
 {
+  this->ImportError.clear();
   this->Knots[1].assign(knots, knots + std::max(0, count));
   this->UpdateRange();
   this->Modified();
@@ -103,6 +105,7 @@ double vtkParametricNURBSSurface::GetKnotV(int k) const
 
 void vtkParametricNURBSSurface::SetNumberOfControlPoints(int nu, int nv)
 {
+  this->ImportError.clear();
   this->Count[0] = std::max(0, nu);
   this->Count[1] = std::max(0, nv);
   const std::size_t n =
@@ -147,7 +150,7 @@ bool vtkParametricNURBSSurface::SetFromControlGrid(vtkStructuredGrid* grid)
 {
   auto fail = [this](const std::string& why)
   {
-    this->Message = why;
+    this->ImportError = why;
     this->Count[0] = this->Count[1] = 0;
     this->Net.clear();
     this->Modified();
@@ -205,6 +208,7 @@ bool vtkParametricNURBSSurface::SetFromControlGrid(vtkStructuredGrid* grid)
     q[2] = p[2];
     q[3] = weights ? weights->GetComponent(k, 0) : 1.0;
   }
+  this->ImportError.clear();
   this->UpdateRange();
   this->Modified();
   return std::string(this->GetErrorMessage()).empty();
@@ -212,6 +216,7 @@ bool vtkParametricNURBSSurface::SetFromControlGrid(vtkStructuredGrid* grid)
 
 void vtkParametricNURBSSurface::SetToSphere(double r)
 {
+  this->ImportError.clear();
   ToData(lattice::NurbsSphere(r), this->Degree, this->Knots, this->Count, this->Net);
   this->JoinU = 1;
   this->JoinV = 0;
@@ -221,6 +226,7 @@ void vtkParametricNURBSSurface::SetToSphere(double r)
 
 void vtkParametricNURBSSurface::SetToTorus(double R, double r)
 {
+  this->ImportError.clear();
   ToData(lattice::NurbsTorus(R, r), this->Degree, this->Knots, this->Count, this->Net);
   this->JoinU = 1;
   this->JoinV = 1;
@@ -230,6 +236,7 @@ void vtkParametricNURBSSurface::SetToTorus(double R, double r)
 
 void vtkParametricNURBSSurface::SetToCylinder(double r, double h)
 {
+  this->ImportError.clear();
   ToData(lattice::NurbsCylinder(r, h), this->Degree, this->Knots, this->Count, this->Net);
   this->JoinU = 1;
   this->JoinV = 0;
@@ -239,6 +246,7 @@ void vtkParametricNURBSSurface::SetToCylinder(double r, double h)
 
 void vtkParametricNURBSSurface::SetToSurfaceOfRevolution(int count, const double* xz, double angle)
 {
+  this->ImportError.clear();
   std::vector<double> profile(xz, xz + 2 * std::max(0, count));
   ToData(
     lattice::NurbsRevolution(profile, angle), this->Degree, this->Knots, this->Count, this->Net);
@@ -250,6 +258,7 @@ void vtkParametricNURBSSurface::SetToSurfaceOfRevolution(int count, const double
 
 void vtkParametricNURBSSurface::SetToBicubicPatch()
 {
+  this->ImportError.clear();
   ToData(lattice::NurbsBicubicPatch(), this->Degree, this->Knots, this->Count, this->Net);
   this->JoinU = 0;
   this->JoinV = 0;
@@ -315,6 +324,8 @@ std::shared_ptr<const lattice::NurbsSurface> vtkParametricNURBSSurface::GetCoreS
         << this->Count[1];
       this->Message = m.str();
     }
+    if (!this->ImportError.empty())
+      this->Message = this->ImportError;
     this->Core = core;
     this->CoreTime = this->GetMTime();
   }

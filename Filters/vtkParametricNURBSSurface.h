@@ -120,6 +120,7 @@ private:
   std::shared_ptr<const lattice::NurbsSurface> Core;
   vtkMTimeType CoreTime = 0;
   std::string Message;
+  std::string ImportError; // from SetFromControlGrid, until the definition is set again
 };
 
 #endif

@@ -1,6 +1,7 @@
-add_executable(FilterTests TestTrimmedSurfaceTriangulator.cxx)
+add_executable(FilterTests TestTrimmedSurfaceTriangulator.cxx TestNURBSInput.cxx)
 target_link_libraries(FilterTests PRIVATE
   LatticeTriangulation::Filters VTK::CommonCore VTK::CommonDataModel
-  VTK::CommonComputationalGeometry GTest::gtest_main)
+  VTK::CommonComputationalGeometry VTK::IOXML GTest::gtest_main)
+target_compile_definitions(FilterTests PRIVATE LT_DATA_DIR="${LT_SOURCE_DIR}/Data")
 target_compile_options(FilterTests PRIVATE ${LT_WARNING_FLAGS})
 gtest_discover_tests(FilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS filter)
