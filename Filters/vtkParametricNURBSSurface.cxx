@@ -266,6 +266,31 @@ void vtkParametricNURBSSurface::SetToBicubicPatch()
   this->Modified();
 }
 
+void vtkParametricNURBSSurface::SetPreset(int preset)
+{
+  this->Preset = std::max(0, std::min(4, preset));
+  switch (this->Preset)
+  {
+    case 1:
+      this->SetToSphere(1.0);
+      break;
+    case 2:
+      this->SetToTorus(1.0, 0.3);
+      break;
+    case 3:
+      this->SetToCylinder(0.5, 1.5);
+      break;
+    case 4:
+    {
+      const double profile[] = { 0.3, 0, 0.6, 0.3, 0.2, 0.8, 0.35, 1.2, 0.25, 1.5 };
+      this->SetToSurfaceOfRevolution(5, profile, 2 * vtkMath::Pi());
+      break;
+    }
+    default:
+      this->SetToBicubicPatch();
+  }
+}
+
 void vtkParametricNURBSSurface::UpdateRange()
 {
   for (int d = 0; d < 2; ++d)

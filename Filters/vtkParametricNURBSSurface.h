@@ -95,6 +95,11 @@ public:
   void SetToSurfaceOfRevolution(int count, const double* xz, double angle);
   /// A free-form bicubic patch over [0,1]^2 (4 x 4 spans, 7 x 7 control points): the default.
   void SetToBicubicPatch();
+  /// One of the presets with fixed sizes (for the ParaView plugin): 0 bicubic patch, 1 sphere
+  /// r = 1, 2 torus R = 1, r = 0.3, 3 cylinder r = 0.5, h = 1.5, 4 a revolved B-spline vase.
+  /// Clamped to [0, 4].
+  void SetPreset(int preset);
+  int GetPreset() const { return this->Preset; }
   ///@}
 
   /// Empty when the definition is valid, else what is wrong.
@@ -114,6 +119,7 @@ private:
   void UpdateRange();
 
   int Degree[2] = { 3, 3 };
+  int Preset = 0;
   std::vector<double> Knots[2];
   int Count[2] = { 0, 0 };
   std::vector<double> Net; // x, y, z, w per control point

@@ -9,6 +9,19 @@
       <DoubleVectorProperty name="MinimumV" command="SetMinimumV" number_of_elements="1" default_values="0"/>
       <DoubleVectorProperty name="MaximumV" command="SetMaximumV" number_of_elements="1" default_values="1"/>
     </Proxy>
+    <Proxy name="NURBS" label="NURBS surface" class="vtkParametricNURBSSurface">
+      <IntVectorProperty name="Shape" command="SetPreset" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Free-form bicubic patch"/>
+          <Entry value="1" text="Sphere (rational)"/>
+          <Entry value="2" text="Torus (rational)"/>
+          <Entry value="3" text="Cylinder (rational)"/>
+          <Entry value="4" text="Surface of revolution (vase)"/>
+        </EnumerationDomain>
+        <Documentation>A NURBS preset. Other NURBS surfaces come from trimmed-NURBS .vtm files
+        (open the file and apply the triangulator to it).</Documentation>
+      </IntVectorProperty>
+    </Proxy>
     <Proxy name="Boy" label="Boy's surface" class="vtkParametricBoy">
       <DoubleVectorProperty name="Z Scale"
                             command="SetZScale"
@@ -437,14 +450,18 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
+          <DataType value="vtkMultiBlockDataSet"/>
         </DataTypeDomain>
-        <Documentation>Trimming loops: polylines or polygons with (x, y) = (u, v).</Documentation>
+        <Documentation>Trimming loops: polylines or polygons with (x, y) = (u, v); or a trimmed
+        NURBS .vtm (blocks Surface, Trims, TrimCurves), whose surface replaces the Parametric
+        Function.</Documentation>
       </InputProperty>
       <ProxyProperty name="ParametricFunction" command="SetParametricFunction"
                      label="Parametric Function">
         <ProxyListDomain name="proxy_list">
           <Proxy group="lattice_parametric_functions" name="Torus" />
           <Proxy group="lattice_parametric_functions" name="Plane" />
+          <Proxy group="lattice_parametric_functions" name="NURBS" />
           <Proxy group="lattice_parametric_functions" name="Ellipsoid" />
           <Proxy group="lattice_parametric_functions" name="Boy" />
           <Proxy group="lattice_parametric_functions" name="Klein" />
@@ -471,7 +488,35 @@
       <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="2"
                          default_values="64 64">
         <IntRangeDomain name="range" min="1 1"/>
-        <Documentation>Number of lattice cells along u and v.</Documentation>
+        <Documentation>Number of lattice cells along u and v (when neither ChordalTolerance nor
+        MaximumEdgeLength is set).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ChordalTolerance" command="SetChordalTolerance"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>When above 0: the lattice is chosen so that the mesh stays within this
+        distance of the surface (Resolution is then ignored).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumEdgeLength" command="SetMaximumEdgeLength"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>When above 0: the lattice is chosen so that no triangle edge is longer than
+        this in 3D (with ChordalTolerance, the stricter wins).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumResolution" command="SetMaximumResolution"
+                         number_of_elements="1" default_values="16384" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Most lattice cells per direction the accuracy limits may ask for.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ResolutionUsed" command="GetResolutionUsed" information_only="1"
+                         number_of_elements="2" default_values="0 0">
+        <SimpleIntInformationHelper/>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateChordalDeviation" command="SetGenerateChordalDeviation"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add the cell array ChordalDeviation: each triangle's sampled distance to
+        the surface.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="TrimCoordinates" command="SetTrimCoordinates"
                          number_of_elements="1" default_values="0">

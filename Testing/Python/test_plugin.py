@@ -2,7 +2,8 @@
 import os
 import sys
 
-from paraview.simple import LoadPlugin, XMLPolyDataReader, servermanager
+from paraview.simple import (LoadPlugin, XMLMultiBlockDataReader, XMLPolyDataReader,
+                             servermanager)
 
 plugin, data = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -48,7 +49,34 @@ f.UpdatePipeline()
 if servermanager.Fetch(f).GetNumberOfCells() != flat.GetNumberOfCells():
     failures.append("the filter does not recover after bad input")
 
-print("cells", mesh.GetNumberOfCells(), "plane cells", flat.GetNumberOfCells())
+# NURBS: the rational sphere preset to a chordal tolerance, with the deviation measured.
+f.ParametricFunction = "NURBS surface"
+f.ParametricFunction.Shape = "Sphere (rational)"
+f.ChordalTolerance = 1e-3
+f.GenerateChordalDeviation = 1
+f.UpdatePipeline()
+sphere = servermanager.Fetch(f)
+deviation = sphere.GetCellData().GetArray("ChordalDeviation")
+if sphere.GetNumberOfCells() == 0 or deviation is None:
+    failures.append("NURBS sphere: empty mesh or no ChordalDeviation")
+elif deviation.GetRange()[1] > 1e-3:
+    failures.append("NURBS sphere deviation %g above the tolerance" % deviation.GetRange()[1])
+f.UpdatePropertyInformation()
+used = f.GetProperty("ResolutionUsed")
+if list(used) != [sphere.GetFieldData().GetArray("LatticeResolution").GetValue(k) for k in (0, 1)]:
+    failures.append("ResolutionUsed %s does not match the field data" % (list(used),))
+
+# A trimmed NURBS file: the multiblock goes straight into the filter.
+vtm = XMLMultiBlockDataReader(FileName=[os.path.join(data, "bent-plate.vtm")])
+g = TrimmedSurfaceTriangulator(Input=vtm)  # noqa: F821
+g.ChordalTolerance = 1e-3
+g.UpdatePipeline()
+plate = servermanager.Fetch(g)
+if plate.GetNumberOfCells() < 1000:
+    failures.append("bent-plate.vtm gave %d triangles" % plate.GetNumberOfCells())
+
+print("cells", mesh.GetNumberOfCells(), "plane cells", flat.GetNumberOfCells(),
+      "NURBS sphere", sphere.GetNumberOfCells(), "bent plate", plate.GetNumberOfCells())
 for msg in failures:
     print("FAIL:", msg)
 sys.exit(1 if failures else 0)
