@@ -85,11 +85,36 @@ bad = [
     (("--bogus",), "unknown option"),
     (("--loop-tolerance", "1"), "--loop-tolerance needs a number in [0, 0.001]"),
     (("--node-snap", "0.6"), "--node-snap needs a number in [0, 0.45]"),
+    (("--tolerance", "0"), "--tolerance needs a positive number"),
+    (("--tolerance", "x"), "--tolerance needs a positive number"),
+    (("--max-edge-length", "-1"), "--max-edge-length needs a positive number"),
+    (("--input", os.path.join(work, "missing.vtm")), "cannot open input file"),
+    (("--input", trims), "must be a .vtm"),
+    (("--input", os.path.join(data, "bent-plate.vtm"), "--trims", trims), "exclude each other"),
 ]
 for args, message in bad:
     r = run(*args)
     check(r.returncode != 0 and message in r.stderr,
           "bad input %s -> %r (rc %d, stderr %r)" % (args, message, r.returncode, r.stderr))
+
+# Accuracy-driven density: the chosen resolution, the measured deviation within the
+# tolerance, the edge-length limit; and a trimmed NURBS file.
+for surface in ("nurbs-torus", "torus"):
+    r = run("--surface", surface, "--tolerance", "0.002", "--stats")
+    m = re.search(r"deviation\s+max ([0-9.e+-]+), mean", r.stdout)
+    check(r.returncode == 0 and "(chosen)" in r.stdout and m is not None,
+          "--tolerance --stats on %s: %s %s" % (surface, r.stdout, r.stderr))
+    if m:
+        check(float(m.group(1)) <= 0.002, "%s deviation %s within 0.002" % (surface, m.group(1)))
+r = run("--surface", "nurbs-sphere", "--max-edge-length", "0.05", "--stats")
+m = re.search(r"longest edge\s+([0-9.e+-]+)", r.stdout)
+check(r.returncode == 0 and m is not None and float(m.group(1)) <= 0.05,
+      "--max-edge-length 0.05: " + r.stdout)
+r = run("--input", os.path.join(data, "bent-plate.vtm"), "--tolerance", "0.001", "--stats",
+        "-o", os.path.join(work, "plate.vtp"))
+m = re.search(r"deviation\s+max ([0-9.e+-]+), mean", r.stdout)
+check(r.returncode == 0 and m is not None and float(m.group(1)) <= 0.001,
+      "--input bent-plate.vtm: " + r.stdout + r.stderr)
 
 # A trims file with a NaN coordinate names the loop.
 nan_vtp = os.path.join(work, "nan.vtp")
