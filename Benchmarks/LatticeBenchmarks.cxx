@@ -4,6 +4,10 @@
 #include "LatticeTriangulator.h"
 #include "vtkTrimmedSurfaceTriangulator.h"
 
+#include "Nurbs.h"
+#include "NurbsShapes.h"
+#include "vtkParametricNURBSSurface.h"
+
 #include "vtkNew.h"
 #include "vtkParametricFunctionSource.h"
 #include "vtkParametricTorus.h"
@@ -12,6 +16,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <vector>
 
 namespace
 {
@@ -82,6 +87,90 @@ void PlanarTrimmedCore(benchmark::State& state)
 }
 }
 
+// NURBS surface points: the lattice's tensor-product grid evaluation against one general
+// evaluation per point (what vtkParametricFunctionSource does through Evaluate).
+void NurbsGridEvaluation(benchmark::State& state)
+{
+  const lattice::NurbsSurface s(
+    state.range(1) ? lattice::NurbsTorus(1.0, 0.3) : lattice::NurbsBicubicPatch());
+  const int n = static_cast<int>(state.range(0));
+  std::vector<double> us(static_cast<std::size_t>(n) + 1), vs(us.size());
+  for (int k = 0; k <= n; ++k)
+    us[static_cast<std::size_t>(k)] = vs[static_cast<std::size_t>(k)] = static_cast<double>(k) / n;
+  std::vector<double> p(3 * us.size() * vs.size()), du(p.size()), dv(p.size());
+  for (auto _ : state)
+  {
+    s.EvaluateGrid(us, vs, p.data(), du.data(), dv.data());
+    benchmark::DoNotOptimize(p.data());
+  }
+  state.counters["points/s"] = benchmark::Counter(
+    static_cast<double>(us.size() * vs.size()) * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+void NurbsPointEvaluation(benchmark::State& state)
+{
+  const lattice::NurbsSurface s(
+    state.range(1) ? lattice::NurbsTorus(1.0, 0.3) : lattice::NurbsBicubicPatch());
+  const int n = static_cast<int>(state.range(0));
+  std::vector<double> p(3 * static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 1));
+  std::vector<double> du(p.size()), dv(p.size());
+  for (auto _ : state)
+  {
+    std::size_t k = 0;
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i, k += 3)
+        s.Evaluate(static_cast<double>(i) / n, static_cast<double>(j) / n, &p[k], &du[k], &dv[k]);
+    benchmark::DoNotOptimize(p.data());
+  }
+  state.counters["points/s"] = benchmark::Counter(
+    static_cast<double>(p.size() / 3) * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+// The whole filter on a NURBS torus against vtkParametricFunctionSource on the same function.
+void NurbsTorusLattice(benchmark::State& state)
+{
+  vtkNew<vtkParametricNURBSSurface> torus;
+  torus->SetToTorus(1.0, 0.3);
+  vtkNew<vtkTrimmedSurfaceTriangulator> f;
+  f->SetParametricFunction(torus);
+  f->SetResolution(static_cast<int>(state.range(0)), static_cast<int>(state.range(0)));
+  vtkIdType triangles = 0;
+  for (auto _ : state)
+  {
+    f->Modified();
+    f->Update();
+    triangles = f->GetOutput()->GetNumberOfCells();
+  }
+  state.counters["triangles/s"] = benchmark::Counter(
+    static_cast<double>(triangles) * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+void NurbsTorusParametricFunctionSource(benchmark::State& state)
+{
+  vtkNew<vtkParametricNURBSSurface> torus;
+  torus->SetToTorus(1.0, 0.3);
+  vtkNew<vtkParametricFunctionSource> source;
+  source->SetParametricFunction(torus);
+  source->SetUResolution(static_cast<int>(state.range(0)));
+  source->SetVResolution(static_cast<int>(state.range(0)));
+  vtkIdType triangles = 0;
+  for (auto _ : state)
+  {
+    source->Modified();
+    source->Update();
+    triangles = source->GetOutput()->GetNumberOfCells();
+  }
+  state.counters["triangles/s"] = benchmark::Counter(
+    static_cast<double>(triangles) * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(NurbsGridEvaluation)->Args({ 1000, 0 })->Args({ 1000, 1 })->Unit(benchmark::kMillisecond);
+BENCHMARK(NurbsPointEvaluation)
+  ->Args({ 1000, 0 })
+  ->Args({ 1000, 1 })
+  ->Unit(benchmark::kMillisecond);
+BENCHMARK(NurbsTorusLattice)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(NurbsTorusParametricFunctionSource)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(TorusLattice)
   ->Args({ 500, 1 })
   ->Args({ 2000, 1 })
