@@ -10,10 +10,92 @@ namespace lattice
 
 namespace
 {
-// Inclusive test: p inside or on the boundary of the counter-clockwise triangle (a, b, c).
+// Orientation of (a, b, c) with the exact sign: the floating-point Orient() when its error
+// bound shows the sign is right, else the sign of the exact value (Shewchuk's orient2d
+// filter, then an exact sum of the six products split by fma). Twice the signed area,
+// approximately; exactly 0 only for exactly collinear points. Used where a wrong sign a few
+// ulps from a line would join or bridge at the wrong corner or flip into a fold.
+double RobustOrient(const Vec2& a, const Vec2& b, const Vec2& c)
+{
+  const double left = (a.u - c.u) * (b.v - c.v);
+  const double right = (a.v - c.v) * (b.u - c.u);
+  const double det = left - right;
+  const double eps = std::numeric_limits<double>::epsilon() * 0.5;
+  const double bound = (3.0 + 16.0 * eps) * eps * (std::abs(left) + std::abs(right));
+  if (det > bound || -det > bound)
+  {
+    return det;
+  }
+  // det = a.u b.v - a.u c.v - a.v b.u + a.v c.u + b.u c.v - b.v c.u, each product split into
+  // its rounded value and error, summed exactly into a non-overlapping expansion (Shewchuk's
+  // Grow-Expansion) whose largest component has the sign of the sum.
+  const double factors[6][2] = { { a.u, b.v }, { -a.u, c.v }, { -a.v, b.u }, { a.v, c.u },
+    { b.u, c.v }, { -b.v, c.u } };
+  double expansion[12];
+  int size = 0;
+  auto grow = [&expansion, &size](double x)
+  {
+    double q = x;
+    for (int i = 0; i < size; ++i)
+    {
+      const double sum = q + expansion[i];
+      const double bVirtual = sum - q;
+      const double aVirtual = sum - bVirtual;
+      const double error = (q - aVirtual) + (expansion[i] - bVirtual);
+      expansion[i] = error;
+      q = sum;
+    }
+    expansion[size++] = q;
+  };
+  for (const auto& f : factors)
+  {
+    const double product = f[0] * f[1];
+    grow(std::fma(f[0], f[1], -product));
+    grow(product);
+  }
+  for (int i = size - 1; i >= 0; --i)
+  {
+    if (expansion[i] != 0.0)
+    {
+      return expansion[i];
+    }
+  }
+  return 0.0;
+}
+
+// Side of c from the line (a, b), conservatively: +1 or -1 only where Orient(a, b, c) has that
+// sign even after moving each coordinate by a few ulps, 0 (collinear) where it might not. Cell
+// polygon vertices are mostly grid or lattice points whose collinear triples come out a few
+// ulps off a line in doubles; the ear test treats them as collinear, as they are meant to be,
+// instead of clipping an ear across a vertex that lies on its diagonal or a sliver too thin to
+// write (either way the clipping later runs out of proper ears).
+int Side(const Vec2& a, const Vec2& b, const Vec2& c)
+{
+  const double left = (a.u - c.u) * (b.v - c.v);
+  const double right = (a.v - c.v) * (b.u - c.u);
+  const double det = left - right;
+  const double eps = std::numeric_limits<double>::epsilon() * 0.5;
+  const double size = std::max(
+    { std::abs(a.u), std::abs(a.v), std::abs(b.u), std::abs(b.v), std::abs(c.u), std::abs(c.v) });
+  const double span = std::max({ std::abs(a.u - c.u), std::abs(a.v - c.v), std::abs(b.u - c.u),
+    std::abs(b.v - c.v), std::abs(a.u - b.u), std::abs(a.v - b.v) });
+  const double tolerance =
+    16.0 * eps * size * span + 4.0 * eps * (std::abs(left) + std::abs(right));
+  return det > tolerance ? 1 : (det < -tolerance ? -1 : 0);
+}
+
+// Inclusive test, exact: p inside or on the boundary of the counter-clockwise triangle (a, b, c).
 bool InTriangle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p)
 {
-  return Orient(a, b, p) >= 0.0 && Orient(b, c, p) >= 0.0 && Orient(c, a, p) >= 0.0;
+  return RobustOrient(a, b, p) >= 0.0 && RobustOrient(b, c, p) >= 0.0 &&
+    RobustOrient(c, a, p) >= 0.0;
+}
+
+// Whether the segment from corner x towards w (w != x) starts inside the open angle of the
+// counter-clockwise triangle (x, y, z) at x.
+bool IntoCorner(const Vec2& x, const Vec2& y, const Vec2& z, const Vec2& w)
+{
+  return RobustOrient(x, y, w) > 0.0 && RobustOrient(x, w, z) > 0.0;
 }
 
 }
@@ -92,11 +174,11 @@ bool PolygonTriangulator::LocallyInside(int a, const Vec2& b) const
   const Node& n = this->Nodes[static_cast<std::size_t>(a)];
   const Vec2& prev = this->Nodes[static_cast<std::size_t>(n.Prev)].P;
   const Vec2& next = this->Nodes[static_cast<std::size_t>(n.Next)].P;
-  if (Orient(prev, n.P, next) >= 0.0) // convex corner
+  if (RobustOrient(prev, n.P, next) >= 0.0) // convex corner
   {
-    return Orient(n.P, next, b) >= 0.0 && Orient(prev, n.P, b) >= 0.0;
+    return RobustOrient(n.P, next, b) >= 0.0 && RobustOrient(prev, n.P, b) >= 0.0;
   }
-  return Orient(n.P, next, b) >= 0.0 || Orient(prev, n.P, b) >= 0.0;
+  return RobustOrient(n.P, next, b) >= 0.0 || RobustOrient(prev, n.P, b) >= 0.0;
 }
 
 int PolygonTriangulator::FindBridge(int hole, int outerStart) const
@@ -143,7 +225,7 @@ int PolygonTriangulator::FindBridge(int hole, int outerStart) const
       const Vec2 t2{ h.v < mp.v ? qx : h.u, h.v };
       // Triangle (t0, mp, t2) in either orientation.
       const bool inside =
-        Orient(t0, mp, t2) >= 0.0 ? InTriangle(t0, mp, t2, pp) : InTriangle(t0, t2, mp, pp);
+        RobustOrient(t0, mp, t2) >= 0.0 ? InTriangle(t0, mp, t2, pp) : InTriangle(t0, t2, mp, pp);
       if (inside)
       {
         const double tanAngle = std::abs(h.v - pp.v) / (h.u - pp.u);
@@ -177,21 +259,42 @@ bool PolygonTriangulator::IsEar(int ear) const
   const Node& b = this->Nodes[static_cast<std::size_t>(ear)];
   const Vec2& a = this->Nodes[static_cast<std::size_t>(b.Prev)].P;
   const Vec2& c = this->Nodes[static_cast<std::size_t>(b.Next)].P;
-  if (Orient(a, b.P, c) <= 0.0)
+  // Convex beyond rounding (then also exactly, and in Orient() when written); a corner that
+  // is flat up to rounding waits until clipping a neighbour opens it.
+  if (Side(a, b.P, c) <= 0)
   {
     return false;
   }
-  // No other vertex may lie inside or on the candidate triangle (vertices at the triangle's
-  // own corners, e.g. the two copies of a bridge end, do not count).
+  // No other vertex may lie inside or on the candidate triangle. A vertex at one of its
+  // corners (the other copy of a bridge end or of a point where the ring touches itself) is
+  // no obstacle itself, but the boundary leaving it must not enter the triangle's angle there
+  // (the triangle would overlap the polygon's other side at that point with no vertex inside
+  // to show it). In a weakly simple ring that cannot happen; it guards rings joined at the
+  // wrong pass of a point, where clipping such an ear would overlap.
   for (int p = this->Nodes[static_cast<std::size_t>(b.Next)].Next; p != b.Prev;
        p = this->Nodes[static_cast<std::size_t>(p)].Next)
   {
-    const Vec2& q = this->Nodes[static_cast<std::size_t>(p)].P;
-    if (q == a || q == b.P || q == c)
+    const Node& q = this->Nodes[static_cast<std::size_t>(p)];
+    const Vec2* corner[3][3] = { { &a, &b.P, &c }, { &b.P, &c, &a }, { &c, &a, &b.P } };
+    bool atCorner = false;
+    for (const auto& x : corner)
     {
-      continue;
+      if (!(q.P == *x[0]))
+      {
+        continue;
+      }
+      atCorner = true;
+      for (const int w : { q.Prev, q.Next })
+      {
+        const Vec2& wp = this->Nodes[static_cast<std::size_t>(w)].P;
+        if (wp != q.P && IntoCorner(*x[0], *x[1], *x[2], wp))
+        {
+          return false;
+        }
+      }
     }
-    if (InTriangle(a, b.P, c, q))
+    // Inside or on the triangle, or within rounding of it.
+    if (!atCorner && Side(a, b.P, q.P) >= 0 && Side(b.P, c, q.P) >= 0 && Side(c, a, q.P) >= 0)
     {
       return false;
     }
@@ -618,8 +721,9 @@ void PolygonTriangulator::ImproveByFlips(const Ring& outer, const std::vector<Ri
     };
     const std::int64_t c = third(x, a, b), d = third(y, a, b);
     const Vec2 pa = at(a), pb = at(b), pc = at(c), pd = at(d);
-    if (!(Orient(pa, pd, pc) > 0.0 && Orient(pd, pb, pc) > 0.0))
-      continue; // not convex: the edge must stay
+    if (!(RobustOrient(pa, pd, pc) > 0.0 && RobustOrient(pd, pb, pc) > 0.0 &&
+          Orient(pa, pd, pc) > 0.0 && Orient(pd, pb, pc) > 0.0))
+      continue; // not convex (or too nearly flat to tell in floating point): the edge stays
     const double before = std::min(MinAngle(pa, pb, pc), MinAngle(pb, pa, pd));
     const double after = std::min(MinAngle(pa, pd, pc), MinAngle(pd, pb, pc));
     if (!(after > before + 1e-9))
@@ -691,18 +795,29 @@ std::size_t PolygonTriangulator::TriangulateSimple(
       int q = h;
       do
       {
-        const Vec2& hp = this->Nodes[static_cast<std::size_t>(q)].P;
+        // Where the boundary passes the point more than once, join at the pass whose corner
+        // holds the hole's edges there, else the ring overlaps itself at that point.
+        const Node& hn = this->Nodes[static_cast<std::size_t>(q)];
+        const Vec2& before = this->Nodes[static_cast<std::size_t>(hn.Prev)].P;
+        const Vec2& after = this->Nodes[static_cast<std::size_t>(hn.Next)].P;
         int p = start;
         do
         {
-          if (this->Nodes[static_cast<std::size_t>(p)].P == hp)
+          if (this->Nodes[static_cast<std::size_t>(p)].P == hn.P)
           {
-            atOuter = p;
-            atHole = q;
-            return true;
+            const bool fits = this->LocallyInside(p, before) && this->LocallyInside(p, after);
+            if (atOuter < 0 || fits)
+            {
+              atOuter = p;
+              atHole = q;
+            }
+            if (fits)
+              return true;
           }
           p = this->Nodes[static_cast<std::size_t>(p)].Next;
         } while (p != start);
+        if (atOuter >= 0)
+          return true;
         q = this->Nodes[static_cast<std::size_t>(q)].Next;
       } while (q != h);
       return false;
@@ -747,17 +862,23 @@ std::size_t PolygonTriangulator::TriangulateSimple(
     const int next = n.Next;
     const Vec2& a = this->Nodes[static_cast<std::size_t>(prev)].P;
     const Vec2& c = this->Nodes[static_cast<std::size_t>(next)].P;
-    const double area = Orient(a, n.P, c);
-    // A full lap without an ear only happens with degenerate leftovers: then drop an exactly
-    // flat vertex, later force a convex one, and finally drop anything, so the loop
-    // terminates.
-    const bool isEar = this->IsEar(ear);
+    const double area = RobustOrient(a, n.P, c);
+    // A weakly simple polygon always has an ear that IsEar accepts (up to rounding, its tests
+    // are those of the polygon with its nearly collinear triples made collinear), so a full lap
+    // without one only happens with degenerate leftovers (flat spikes) or a ring that crosses
+    // itself: then drop an exactly flat vertex, later force a convex one, and finally drop
+    // anything, so the loop terminates. A vertex on its neighbour (the two copies of a joined or
+    // bridged point, next to each other) goes at once: dropping it leaves the same polygon.
+    const bool repeated = n.P == a || n.P == c;
+    const bool isEar = !repeated && this->IsEar(ear);
     const bool forceConvex = sinceLastClip > 2 * remaining && area > 0.0;
-    const bool clip = isEar || forceConvex || (sinceLastClip > remaining && area == 0.0) ||
-      sinceLastClip > 3 * remaining;
+    const bool clip = repeated || isEar || forceConvex ||
+      (sinceLastClip > remaining && Side(a, n.P, c) == 0) || sinceLastClip > 3 * remaining;
     if (clip)
     {
-      if (isEar || forceConvex)
+      // A forced sliver whose area is positive but below the rounding of Orient() is clipped
+      // without a triangle: written, it would read as flat or clockwise.
+      if (isEar || (forceConvex && Orient(a, n.P, c) > 0.0))
       {
         triangles.push_back(this->Nodes[static_cast<std::size_t>(prev)].Id);
         triangles.push_back(n.Id);

@@ -23,7 +23,8 @@ public:
   /// two triangles' smallest angles (Lawson). Zero-area ears (collinear or repeated vertices)
   /// are dropped, so every triangle written has positive area.
   /// The outer ring may be weakly simple (touch itself at vertices, as where a loop touches a
-  /// lattice line): it is first split at its repeated points into simple pieces.
+  /// lattice line): it is first split at its repeated points into simple pieces. The ear test
+  /// uses exact orientation signs, so vertices a few ulps off a line are placed right.
   std::size_t Triangulate(
     const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles);
 
