@@ -14,7 +14,10 @@
  * point coordinates (x, y) = (u, v) (or normalised [0,1] coordinates, see TrimCoordinates).
  * Each cell is one closed loop (the closing segment is implied). The region is given by the
  * even-odd rule over all loops, so loop orientation does not matter. No input, or an input
- * without lines and polygons, gives the whole domain.
+ * without lines and polygons, gives the whole domain. The input may instead be a trimmed NURBS
+ * multiblock (a .vtm with blocks `Surface`, a control-net vtkStructuredGrid that replaces
+ * ParametricFunction; `Trims`, polyline loops; `TrimCurves`, NURBS curves sampled to the
+ * tolerance; see the README).
  *
  * Output: triangles; points S(u,v) (precision: OutputPointsPrecision); point data `Normals`
  * (unit S_u x S_v), `TCoords` ((u,v) normalised to [0,1] over the domain) and `UV` (raw
