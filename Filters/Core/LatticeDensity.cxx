@@ -22,7 +22,7 @@ struct FirstDerivativeSample
 struct Sampled
 {
   std::vector<FirstDerivativeSample> First;
-  std::vector<Surface::SecondDerivativeBound> Second; // per sample cell, with a margin
+  Surface::SecondDerivativeGrid Second; // guaranteed, or per sample cell with a margin
   bool Guaranteed = false;
   double MaxSu = 0.0;
   double MaxSv = 0.0;
@@ -34,20 +34,25 @@ Sampled Sample(const Surface& surface, const Domain& d)
   const int sv = std::min(512, std::max(64, surface.SuggestedSamples(true)));
   Sampled s;
   std::vector<Surface::SecondDerivativeBound> atPoint;
-  const bool guaranteed = surface.SecondDerivativeBounds(s.Second);
-  s.Guaranteed = guaranteed && !s.Second.empty();
+  s.Guaranteed = surface.SecondDerivativeBounds(s.Second) && !s.Second.M.empty() &&
+    s.Second.M.size() == (s.Second.U.size() - 1) * (s.Second.V.size() - 1);
   if (!s.Guaranteed)
   {
-    s.Second.clear();
+    s.Second = Surface::SecondDerivativeGrid();
     atPoint.reserve(static_cast<std::size_t>((su + 1) * (sv + 1)));
   }
   s.First.reserve(static_cast<std::size_t>((su + 1) * (sv + 1)));
+  std::vector<double> us(static_cast<std::size_t>(su) + 1), vs(static_cast<std::size_t>(sv) + 1);
+  for (int i = 0; i <= su; ++i)
+    us[static_cast<std::size_t>(i)] = i == su ? d.u1 : d.u0 + (d.u1 - d.u0) * i / su;
+  for (int j = 0; j <= sv; ++j)
+    vs[static_cast<std::size_t>(j)] = j == sv ? d.v1 : d.v0 + (d.v1 - d.v0) * j / sv;
   for (int j = 0; j <= sv; ++j)
   {
-    const double v = j == sv ? d.v1 : d.v0 + (d.v1 - d.v0) * j / sv;
+    const double v = vs[static_cast<std::size_t>(j)];
     for (int i = 0; i <= su; ++i)
     {
-      const double u = i == su ? d.u1 : d.u0 + (d.u1 - d.u0) * i / su;
+      const double u = us[static_cast<std::size_t>(i)];
       double p[3], du[3], dv[3];
       SurfaceDerivatives(surface, d, u, v, p, du, dv);
       const FirstDerivativeSample f{ du[0] * du[0] + du[1] * du[1] + du[2] * du[2],
@@ -68,6 +73,8 @@ Sampled Sample(const Surface& surface, const Domain& d)
   {
     // Each sample cell bounded by its corners' maxima, with a margin for what lies between.
     const double margin = 1.1;
+    s.Second.U = us;
+    s.Second.V = vs;
     for (int j = 0; j < sv; ++j)
       for (int i = 0; i < su; ++i)
       {
@@ -79,23 +86,67 @@ Sampled Sample(const Surface& surface, const Domain& d)
           b.Muv = std::max(b.Muv, margin * q.Muv);
           b.Mvv = std::max(b.Mvv, margin * q.Mvv);
         }
-        s.Second.push_back(b);
+        s.Second.M.push_back(b);
       }
   }
   return s;
 }
 
-// Deviation bound / hv^2 for cells of aspect rho = hu / hv: the largest over the pieces of
-// (Muu hu^2 + 2 Muv hu hv + Mvv hv^2) / 8, the cross term split evenly between the u and v
-// parts, the part along which a snapped node reaches past the cell widened by (1 + 2 f)^2.
-double DeviationPerHv2(const Sampled& s, double rho, double snap)
+// y[i] = max of x over the window of cells within `reach` of cell i ([b[i], b[i+1]] the
+// breakpoints): the cells that a lattice cell of that size touching cell i may also touch.
+void SlidingMax(
+  const std::vector<double>& b, double reach, const double* x, std::size_t stride, double* y)
 {
+  const std::size_t n = b.size() - 1;
+  std::vector<std::size_t> window; // a deque of indices with decreasing values
+  std::size_t head = 0, next = 0;
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    while (next < n && b[next] < b[i + 1] + reach)
+    {
+      while (window.size() > head && x[window.back() * stride] <= x[next * stride])
+        window.pop_back();
+      window.push_back(next++);
+      head = std::min(head, window.size() - 1);
+    }
+    while (first < n && b[first + 1] <= b[i] - reach)
+      ++first;
+    while (head < window.size() && window[head] < first)
+      ++head;
+    y[i * stride] = head < window.size() ? x[window[head] * stride] : x[i * stride];
+  }
+}
+
+// Deviation bound / hv^2 for cells of aspect rho = hu / hv and height hv: the largest over the
+// grid cells of (Muu hu^2 + 2 Muv hu hv + Mvv hv^2) / 8, each M the maximum over the grid cells
+// that a triangle touching that one may also reach (it lies in a lattice cell, or f past it),
+// the cross term split evenly between the u and v parts, and the part along which a snapped
+// node reaches past the cell widened by (1 + 2 f)^2.
+double DeviationPerHv2(const Sampled& s, double rho, double hv, double snap)
+{
+  const auto& g = s.Second;
+  const std::size_t nu = g.U.size() - 1, nv = g.V.size() - 1;
+  const double reachU = (1.0 + snap) * rho * hv, reachV = (1.0 + snap) * hv;
+  std::vector<double> m(3 * nu * nv), tmp(3 * nu * nv);
+  for (std::size_t k = 0; k < nu * nv; ++k)
+  {
+    m[3 * k] = g.M[k].Muu;
+    m[3 * k + 1] = g.M[k].Muv;
+    m[3 * k + 2] = g.M[k].Mvv;
+  }
+  for (std::size_t j = 0; j < nv; ++j)
+    for (int c = 0; c < 3; ++c)
+      SlidingMax(g.U, reachU, &m[3 * j * nu + c], 3, &tmp[3 * j * nu + c]);
+  for (std::size_t i = 0; i < nu; ++i)
+    for (int c = 0; c < 3; ++c)
+      SlidingMax(g.V, reachV, &tmp[3 * i + c], 3 * nu, &m[3 * i + c]);
   const double g2 = (1.0 + 2.0 * snap) * (1.0 + 2.0 * snap);
   double worst = 0.0;
-  for (const auto& b : s.Second)
+  for (std::size_t k = 0; k < nu * nv; ++k)
   {
-    const double a = b.Muu * rho * rho + b.Muv * rho;
-    const double c = b.Mvv + b.Muv * rho;
+    const double a = m[3 * k] * rho * rho + m[3 * k + 1] * rho;
+    const double c = m[3 * k + 2] + m[3 * k + 1] * rho;
     worst = std::max(worst, (a + c + (g2 - 1.0) * std::max(a, c)) / 8.0);
   }
   return worst;
@@ -127,17 +178,31 @@ DensityChoice ChooseDensity(
   double rho = s.MaxSu > 0.0 && s.MaxSv > 0.0 ? s.MaxSv / s.MaxSu : width / height;
   choice.CellAspect = rho;
   double hv = height; // the coarsest: one row
-  if (request.ChordalTolerance > 0.0)
-  {
-    const double c = DeviationPerHv2(s, rho, request.NodeSnapFraction);
-    if (c > 0.0)
-      hv = std::min(hv, std::sqrt(request.ChordalTolerance / c));
-  }
   if (request.MaximumEdgeLength > 0.0)
   {
     const double e = EdgePerHv(s, rho, request.NodeSnapFraction);
     if (e > 0.0)
       hv = std::min(hv, request.MaximumEdgeLength / e);
+  }
+  if (request.ChordalTolerance > 0.0)
+  {
+    // The bound c(hv) hv^2 grows with hv (c does, through the reach of a cell): the largest hv
+    // within the tolerance, by bisection between the global bound (every M at its maximum
+    // everywhere: always within) and hv itself.
+    const double tol = request.ChordalTolerance;
+    const double snap = request.NodeSnapFraction;
+    auto bound = [&](double h) { return DeviationPerHv2(s, rho, h, snap) * h * h; };
+    if (bound(hv) > tol)
+    {
+      const double global = DeviationPerHv2(s, rho, 1e300, snap);
+      double lo = std::min(hv, std::sqrt(tol / global)), hi = hv;
+      for (int k = 0; k < 40 && hi - lo > 1e-6 * hi; ++k)
+      {
+        const double mid = 0.5 * (lo + hi);
+        (bound(mid) <= tol ? lo : hi) = mid;
+      }
+      hv = lo;
+    }
   }
   const double maxRes = static_cast<double>(std::max(1, request.MaximumResolution));
   const double nv = std::ceil(height / hv * (1.0 - 1e-12));
@@ -149,7 +214,7 @@ DensityChoice ChooseDensity(
   const double hvChosen = height / choice.NV;
   const double rhoChosen = hu / hvChosen;
   choice.DeviationBound =
-    DeviationPerHv2(s, rhoChosen, request.NodeSnapFraction) * hvChosen * hvChosen;
+    DeviationPerHv2(s, rhoChosen, hvChosen, request.NodeSnapFraction) * hvChosen * hvChosen;
   choice.EdgeLengthBound = EdgePerHv(s, rhoChosen, request.NodeSnapFraction) * hvChosen;
   return choice;
 }
@@ -160,7 +225,7 @@ void DensityBounds(const Surface& surface, const Domain& domain, int nu, int nv,
   const Sampled s = Sample(surface, domain);
   const double hu = (domain.u1 - domain.u0) / std::max(1, nu);
   const double hv = (domain.v1 - domain.v0) / std::max(1, nv);
-  deviationBound = DeviationPerHv2(s, hu / hv, nodeSnapFraction) * hv * hv;
+  deviationBound = DeviationPerHv2(s, hu / hv, hv, nodeSnapFraction) * hv * hv;
   edgeLengthBound = EdgePerHv(s, hu / hv, nodeSnapFraction) * hv;
 }
 

@@ -726,15 +726,35 @@ void NurbsSurface::EvaluateSecond(
   this->Evaluate2(u, v, nullptr, nullptr, nullptr, duu, duv, dvv);
 }
 
-bool NurbsSurface::SecondDerivativeBounds(std::vector<SecondDerivativeBound>& out) const
+bool NurbsSurface::SecondDerivativeBounds(SecondDerivativeGrid& out) const
 {
   std::vector<PatchBounds> patches;
-  if (!this->ControlNetBounds(patches))
+  if (!this->ControlNetBounds(patches) || patches.empty())
     return false;
-  out.clear();
+  out = SecondDerivativeGrid();
   for (const PatchBounds& b : patches)
-    out.push_back({ b.Muu, b.Muv, b.Mvv });
-  return !out.empty();
+  {
+    out.U.push_back(b.U0);
+    out.U.push_back(b.U1);
+    out.V.push_back(b.V0);
+    out.V.push_back(b.V1);
+  }
+  for (std::vector<double>* breaks : { &out.U, &out.V })
+  {
+    std::sort(breaks->begin(), breaks->end());
+    breaks->erase(std::unique(breaks->begin(), breaks->end()), breaks->end());
+  }
+  const std::size_t nu = out.U.size() - 1, nv = out.V.size() - 1;
+  out.M.assign(nu * nv, { 0.0, 0.0, 0.0 });
+  for (const PatchBounds& b : patches)
+  {
+    const std::size_t i =
+      static_cast<std::size_t>(std::lower_bound(out.U.begin(), out.U.end(), b.U0) - out.U.begin());
+    const std::size_t j =
+      static_cast<std::size_t>(std::lower_bound(out.V.begin(), out.V.end(), b.V0) - out.V.begin());
+    out.M[j * nu + i] = { b.Muu, b.Muv, b.Mvv };
+  }
+  return true;
 }
 
 int NurbsSurface::SuggestedSamples(bool alongV) const

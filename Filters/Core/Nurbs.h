@@ -72,7 +72,7 @@ public:
   void EvaluateSecond(
     double u, double v, double duu[3], double duv[3], double dvv[3]) const override;
   /// The control-net bounds (polynomial surfaces only).
-  bool SecondDerivativeBounds(std::vector<SecondDerivativeBound>& out) const override;
+  bool SecondDerivativeBounds(SecondDerivativeGrid& out) const override;
   /// Eight samples per knot span.
   int SuggestedSamples(bool alongV) const override;
   bool HasFastRows() const override { return this->Message.empty(); }

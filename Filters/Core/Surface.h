@@ -28,17 +28,21 @@ public:
     double /*u*/, double /*v*/, double /*duu*/[3], double /*duv*/[3], double /*dvv*/[3]) const
   {
   }
-  /// Upper bounds of |S_uu|, |S_uv| and |S_vv| over pieces that cover the domain, when the
-  /// surface can guarantee them (polynomial B-splines, from their control nets); false when it
-  /// cannot, and the lattice density is then chosen from sampled derivatives.
+  /// Upper bounds of |S_uu|, |S_uv| and |S_vv| over the cells of a grid covering the domain
+  /// (breakpoints U[0..nu], V[0..nv]; M[j * nu + i] for cell [U[i], U[i+1]] x [V[j], V[j+1]]).
   struct SecondDerivativeBound
   {
     double Muu, Muv, Mvv;
   };
-  virtual bool SecondDerivativeBounds(std::vector<SecondDerivativeBound>& /*out*/) const
+  struct SecondDerivativeGrid
   {
-    return false;
-  }
+    std::vector<double> U, V;
+    std::vector<SecondDerivativeBound> M;
+  };
+  /// The grid of guaranteed bounds, when the surface can give them (polynomial B-splines, from
+  /// their control nets, per knot span); false when it cannot, and the lattice density is then
+  /// chosen from sampled derivatives.
+  virtual bool SecondDerivativeBounds(SecondDerivativeGrid& /*out*/) const { return false; }
   /// How many samples per direction show the surface's variation (e.g. a few per knot span).
   virtual int SuggestedSamples(bool /*alongV*/) const { return 64; }
   /// Whether EvaluateRow is faster than Evaluate point by point (tensor-product surfaces
