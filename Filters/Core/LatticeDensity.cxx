@@ -152,6 +152,63 @@ double DeviationPerHv2(const Sampled& s, double rho, double hv, double snap)
   return worst;
 }
 
+// The deviation bound of the nu x nv lattice over `d`, cell by cell: each lattice cell, grown
+// by the snap reach, takes the maxima over the grid pieces it overlaps. Tighter than
+// DeviationPerHv2 (which allows for every position of a cell), so it can only coarsen.
+double LatticeBound(const Sampled& s, const Domain& d, int nu, int nv, double snap)
+{
+  const auto& g = s.Second;
+  const std::size_t pu = g.U.size() - 1, pv = g.V.size() - 1;
+  const double hu = (d.u1 - d.u0) / nu, hv = (d.v1 - d.v0) / nv;
+  auto range = [](const std::vector<double>& b, double x0, double x1)
+  {
+    // Pieces k with b[k] < x1 and b[k + 1] > x0.
+    const std::size_t n = b.size() - 1;
+    std::size_t lo = static_cast<std::size_t>(std::upper_bound(b.begin(), b.end(), x0) - b.begin());
+    lo = lo > 0 ? lo - 1 : 0;
+    std::size_t hi = static_cast<std::size_t>(std::lower_bound(b.begin(), b.end(), x1) - b.begin());
+    hi = std::min(n, std::max(hi, lo + 1));
+    return std::make_pair(std::min(lo, n - 1), hi);
+  };
+  // Maxima over each lattice column's pieces, per piece row; then over each lattice row's.
+  std::vector<double> columns(3 * pv * static_cast<std::size_t>(nu));
+  for (int i = 0; i < nu; ++i)
+  {
+    const double x0 = d.u0 + i * hu;
+    const auto r = range(g.U, x0 - snap * hu, x0 + (1.0 + snap) * hu);
+    for (std::size_t l = 0; l < pv; ++l)
+    {
+      double m[3] = { 0.0, 0.0, 0.0 };
+      for (std::size_t k = r.first; k < r.second; ++k)
+      {
+        const auto& b = g.M[l * pu + k];
+        m[0] = std::max(m[0], b.Muu);
+        m[1] = std::max(m[1], b.Muv);
+        m[2] = std::max(m[2], b.Mvv);
+      }
+      std::copy(m, m + 3, &columns[3 * (l * static_cast<std::size_t>(nu) + i)]);
+    }
+  }
+  const double g2 = (1.0 + 2.0 * snap) * (1.0 + 2.0 * snap);
+  double worst = 0.0;
+  for (int j = 0; j < nv; ++j)
+  {
+    const double y0 = d.v0 + j * hv;
+    const auto r = range(g.V, y0 - snap * hv, y0 + (1.0 + snap) * hv);
+    for (int i = 0; i < nu; ++i)
+    {
+      double m[3] = { 0.0, 0.0, 0.0 };
+      for (std::size_t l = r.first; l < r.second; ++l)
+        for (int c = 0; c < 3; ++c)
+          m[c] = std::max(m[c], columns[3 * (l * static_cast<std::size_t>(nu) + i) + c]);
+      const double a = m[0] * hu * hu + m[1] * hu * hv;
+      const double c = m[2] * hv * hv + m[1] * hu * hv;
+      worst = std::max(worst, (a + c + (g2 - 1.0) * std::max(a, c)) / 8.0);
+    }
+  }
+  return worst;
+}
+
 // Longest triangle edge / hv: the cell diagonal's image (first order, either diagonal), a
 // snapped node lengthening it by up to f, and a 5 % margin for the sampling.
 double EdgePerHv(const Sampled& s, double rho, double snap)
@@ -210,12 +267,38 @@ DensityChoice ChooseDensity(
   choice.Capped = nv > maxRes || nu > maxRes;
   choice.NV = static_cast<int>(std::max(1.0, std::min(nv, maxRes)));
   choice.NU = static_cast<int>(std::max(1.0, std::min(nu, maxRes)));
+  // Coarser lattices of the same aspect whose cell-by-cell bound still meets the tolerance
+  // (the bound above allows for any cell position; coarse lattices gain most).
+  const double snap = request.NodeSnapFraction;
+  const double cells = static_cast<double>(choice.NU) * choice.NV;
+  if (request.ChordalTolerance > 0.0 && !choice.Capped && cells <= 4e6 && choice.NV > 1)
+  {
+    const int nu0 = choice.NU, nv0 = choice.NV;
+    auto lattice = [nu0, nv0](int k)
+    { return std::max(1, static_cast<int>(std::ceil(static_cast<double>(nu0) * k / nv0 - 1e-9))); };
+    auto meets = [&](int k)
+    {
+      const int kuCells = lattice(k);
+      const double hvk = height / k, huk = width / kuCells;
+      if (request.MaximumEdgeLength > 0.0 &&
+        EdgePerHv(s, huk / hvk, snap) * hvk > request.MaximumEdgeLength)
+        return false;
+      return LatticeBound(s, domain, kuCells, k, snap) <= request.ChordalTolerance;
+    };
+    int lo = 0, hi = nv0; // hi meets it (the bound above is no tighter)
+    while (hi - lo > 1)
+    {
+      const int mid = (lo + hi) / 2;
+      (meets(mid) ? hi : lo) = mid;
+    }
+    choice.NV = hi;
+    choice.NU = lattice(hi);
+  }
   const double hu = width / choice.NU;
   const double hvChosen = height / choice.NV;
   const double rhoChosen = hu / hvChosen;
-  choice.DeviationBound =
-    DeviationPerHv2(s, rhoChosen, hvChosen, request.NodeSnapFraction) * hvChosen * hvChosen;
-  choice.EdgeLengthBound = EdgePerHv(s, rhoChosen, request.NodeSnapFraction) * hvChosen;
+  choice.DeviationBound = LatticeBound(s, domain, choice.NU, choice.NV, snap);
+  choice.EdgeLengthBound = EdgePerHv(s, rhoChosen, snap) * hvChosen;
   return choice;
 }
 
@@ -225,7 +308,7 @@ void DensityBounds(const Surface& surface, const Domain& domain, int nu, int nv,
   const Sampled s = Sample(surface, domain);
   const double hu = (domain.u1 - domain.u0) / std::max(1, nu);
   const double hv = (domain.v1 - domain.v0) / std::max(1, nv);
-  deviationBound = DeviationPerHv2(s, hu / hv, hv, nodeSnapFraction) * hv * hv;
+  deviationBound = LatticeBound(s, domain, std::max(1, nu), std::max(1, nv), nodeSnapFraction);
   edgeLengthBound = EdgePerHv(s, hu / hv, nodeSnapFraction) * hv;
 }
 
