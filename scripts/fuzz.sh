@@ -2,10 +2,9 @@
 # Builds the libFuzzer target over the trim-loop input (clang, ASan + UBSan) and runs it from the
 # seeds in Testing/Fuzz/corpus: ${FUZZ_RUNS:-30000} inputs (about a minute here) from random
 # seed ${FUZZ_SEED:-1}, so that a run is reproducible, and at most ${FUZZ_SECONDS:-120} s.
-# FUZZ_SEED=0 picks a new seed each time, for exploring; LT_FUZZ_STRICT=1 also fails on a
-# mesh area other than the loops' even-odd area (inputs that still do: Testing/Fuzz/open). A
-# failure (crash, sanitizer report, invalid mesh) leaves its input in build-fuzz/ (crash-*):
-# copy it into Testing/Fuzz/corpus once fixed, as a regression test.
+# FUZZ_SEED=0 picks a new seed each time, for exploring. A failure (crash, sanitizer report,
+# invalid mesh, or a mesh area other than the loops' even-odd area) leaves its input in
+# build-fuzz/ (crash-*): copy it into Testing/Fuzz/corpus once fixed, as a regression test.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out="$here/build-fuzz"

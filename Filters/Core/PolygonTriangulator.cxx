@@ -304,36 +304,239 @@ bool PolygonTriangulator::IsEar(int ear) const
 
 namespace
 {
-// Splits a ring at its repeated points (same coordinates, not adjacent) into rings that do not
-// touch themselves; consecutive repeats are dropped first.
-void SplitPinches(const Ring& ring, std::vector<Ring>& pieces)
+// The ring without consecutive repeats of a point, nor the closing repeat of its first one.
+Ring Cleaned(const Ring& ring)
 {
-  Ring stack;
-  stack.reserve(ring.size());
+  Ring clean;
+  clean.reserve(ring.size());
   for (const RingVertex& v : ring)
+    if (clean.empty() || clean.back().P != v.P)
+      clean.push_back(v);
+  while (clean.size() > 1 && clean.back().P == clean.front().P)
+    clean.pop_back();
+  return clean;
+}
+
+bool PointLess(const Vec2& a, const Vec2& b)
+{
+  return a.u < b.u || (a.u == b.u && a.v < b.v);
+}
+
+// Whether any point is visited twice by the (cleaned) rings: then they touch themselves or
+// each other.
+bool HasRepeatedPoint(const std::vector<Ring>& rings)
+{
+  std::vector<Vec2> points;
+  for (const Ring& ring : rings)
+    for (const RingVertex& v : ring)
+      points.push_back(v.P);
+  std::sort(points.begin(), points.end(), PointLess);
+  return std::adjacent_find(points.begin(), points.end()) != points.end();
+}
+
+// The closed walk without its spikes (a point between two visits of one other point: an edge
+// followed by its reverse), which enclose nothing.
+Ring WithoutSpikes(const Ring& walk)
+{
+  Ring kept;
+  kept.reserve(walk.size());
+  for (const RingVertex& v : walk)
   {
-    if (!stack.empty() && stack.back().P == v.P)
+    if (!kept.empty() && kept.back().P == v.P)
+      continue;
+    if (kept.size() >= 2 && kept[kept.size() - 2].P == v.P)
     {
+      kept.pop_back();
       continue;
     }
-    // A repeat of a point already on the stack closes the loop between the two visits.
-    std::size_t k = stack.size();
-    while (k > 0 && !(stack[k - 1].P == v.P))
-    {
-      --k;
-    }
-    if (k > 0)
-    {
-      pieces.emplace_back(stack.begin() + static_cast<std::ptrdiff_t>(k - 1), stack.end());
-      stack.resize(k - 1);
-    }
-    stack.push_back(v);
+    kept.push_back(v);
   }
-  while (stack.size() > 1 && stack.back().P == stack.front().P)
+  for (bool changed = true; changed && kept.size() >= 2;)
   {
-    stack.pop_back();
+    const std::size_t n = kept.size();
+    changed = true;
+    if (kept[n - 1].P == kept[0].P)
+      kept.pop_back();
+    else if (n >= 3 && kept[n - 2].P == kept[0].P)
+      kept.resize(n - 2);
+    else if (n >= 3 && kept[n - 1].P == kept[1].P)
+      kept.erase(kept.begin(), kept.begin() + 2);
+    else
+      changed = false;
   }
-  pieces.push_back(std::move(stack));
+  return kept;
+}
+
+// An edge end at a point: the edge, whether it arrives there or leaves, its other end.
+struct End
+{
+  Vec2 At;
+  Vec2 Other;
+  std::size_t Edge;
+  bool Arriving;
+};
+
+// Whether two ends at one point leave it along the same direction, up to rounding (as for
+// a spike of two edges a few ulps apart).
+bool SameDirection(const End& x, const End& y)
+{
+  const Vec2& o = x.At;
+  const double dot = (x.Other.u - o.u) * (y.Other.u - o.u) + (x.Other.v - o.v) * (y.Other.v - o.v);
+  return dot > 0.0 && Side(o, x.Other, y.Other) == 0;
+}
+
+// Orders the ends at one point, sorted counter-clockwise, so that arriving and leaving ones
+// alternate, reordering only ends along the same direction (an edge and its reverse: a spike
+// out of the region, whose leaving end must come first, or a slit into it, whose arriving end
+// must): returns false when no such order exists.
+bool AlternateAround(std::vector<End>& around)
+{
+  // Start between two directions, then groups of ends along one direction, in order.
+  std::size_t begin = 0;
+  while (begin < around.size() &&
+    SameDirection(around[(begin + around.size() - 1) % around.size()], around[begin]))
+    ++begin;
+  if (begin == around.size())
+    begin = 0; // all along one direction
+  std::rotate(around.begin(), around.begin() + static_cast<std::ptrdiff_t>(begin), around.end());
+  std::vector<std::size_t> starts;
+  for (std::size_t k = 0; k < around.size(); ++k)
+    if (k == 0 || !SameDirection(around[k - 1], around[k]))
+      starts.push_back(k);
+  const std::size_t groups = starts.size();
+  starts.push_back(around.size());
+  // Start after a group of one end (whose kind is fixed) or try both kinds at the first.
+  std::size_t anchor = 0;
+  for (std::size_t g = 0; g < groups; ++g)
+    if (starts[g + 1] - starts[g] == 1)
+    {
+      anchor = g;
+      break;
+    }
+  const std::vector<End> sorted = around;
+  const bool fixed = starts[anchor + 1] - starts[anchor] == 1;
+  for (const bool firstArriving : { fixed ? sorted[starts[anchor]].Arriving : true, false })
+  {
+    bool ok = true;
+    bool previous = !firstArriving; // kind of the end placed last
+    for (std::size_t i = 0; i < groups && ok; ++i)
+    {
+      const std::size_t g = (anchor + i) % groups;
+      std::vector<End> in, out;
+      for (std::size_t k = starts[g]; k < starts[g + 1]; ++k)
+        (sorted[k].Arriving ? in : out).push_back(sorted[k]);
+      // Alternate from the kind after `previous`; that kind must not be the smaller one.
+      bool kind = !previous;
+      const std::size_t now = kind ? in.size() : out.size();
+      const std::size_t other = kind ? out.size() : in.size();
+      if (!(now == other || now == other + 1))
+      {
+        ok = false;
+        break;
+      }
+      std::size_t k = starts[g], a = 0, b = 0;
+      for (; k < starts[g + 1]; ++k, kind = !kind)
+        around[k] = kind ? in[a++] : out[b++];
+      previous = !kind;
+    }
+    if (ok && previous != around[starts[anchor]].Arriving)
+      return true;
+    if (fixed)
+      break; // the anchor's kind is fixed
+  }
+  return false;
+}
+
+// The boundary walks of the faces of the region bounded by `rings` (weakly simple together:
+// they may touch themselves and each other at vertices, the region lies on the left of every
+// edge), as closed walks over the rings' directed edges. At a point visited several times the
+// edges are re-paired by their angular order: an edge arriving at the point goes on along the
+// first leaving edge clockwise from its own reverse, which closes the wedge of the region
+// between them with no other edge inside it. So each walk is the whole boundary of one face
+// (counter-clockwise) or one boundary component of it that meets the rest nowhere (a clockwise
+// hole); a walk revisits a point only where its face touches itself there, in separate wedges,
+// and pieces never cross each other nor overlap, whatever the order or nesting of the touches
+// in the rings. Ends along one direction up to rounding (spikes, slits) are ordered as the
+// alternation needs. A repeated point whose edges do not alternate arriving / leaving in
+// angular order even so (a ring crossing itself or another there) keeps the rings' own pairing.
+void FaceWalks(const std::vector<Ring>& rings, std::vector<Ring>& walks)
+{
+  struct Edge
+  {
+    RingVertex From;
+    Vec2 To;
+    std::size_t RingNext; // the edge after this one in its ring
+  };
+  std::vector<Edge> edges;
+  for (const Ring& ring : rings)
+  {
+    const std::size_t base = edges.size();
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      edges.push_back({ ring[k], ring[(k + 1) % ring.size()].P, base + (k + 1) % ring.size() });
+  }
+  std::vector<std::size_t> next(edges.size());
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    next[e] = edges[e].RingNext;
+  std::vector<End> ends;
+  ends.reserve(2 * edges.size());
+  for (std::size_t e = 0; e < edges.size(); ++e)
+  {
+    ends.push_back({ edges[e].From.P, edges[e].To, e, false });
+    ends.push_back({ edges[e].To, edges[e].From.P, e, true });
+  }
+  std::sort(ends.begin(), ends.end(),
+    [](const End& x, const End& y)
+    {
+      if (x.At != y.At)
+        return PointLess(x.At, y.At);
+      // Counter-clockwise around the point from direction +u (exactly; ends along one
+      // direction are ordered by AlternateAround).
+      const Vec2& o = x.At;
+      const bool xUpper = x.Other.v > o.v || (x.Other.v == o.v && x.Other.u > o.u);
+      const bool yUpper = y.Other.v > o.v || (y.Other.v == o.v && y.Other.u > o.u);
+      if (xUpper != yUpper)
+        return xUpper;
+      const double turn = RobustOrient(o, x.Other, y.Other);
+      if (turn != 0.0)
+        return turn > 0.0;
+      if (x.Arriving != y.Arriving)
+        return x.Arriving;
+      return x.Edge < y.Edge;
+    });
+  for (std::size_t first = 0; first < ends.size();)
+  {
+    std::size_t last = first + 1;
+    while (last < ends.size() && ends[last].At == ends[first].At)
+      ++last;
+    const std::size_t count = last - first;
+    if (count > 2)
+    {
+      std::vector<End> around(ends.begin() + static_cast<std::ptrdiff_t>(first),
+        ends.begin() + static_cast<std::ptrdiff_t>(last));
+      if (AlternateAround(around))
+      {
+        // The first leaving edge clockwise from an arriving one is the one before it in this
+        // counter-clockwise order; alternation makes that a one-to-one pairing.
+        for (std::size_t k = 0; k < count; ++k)
+          if (around[k].Arriving)
+            next[around[k].Edge] = around[(k + count - 1) % count].Edge;
+      }
+    }
+    first = last;
+  }
+  std::vector<char> used(edges.size(), 0);
+  for (std::size_t start = 0; start < edges.size(); ++start)
+  {
+    if (used[start])
+      continue;
+    Ring walk;
+    for (std::size_t e = start; !used[e]; e = next[e])
+    {
+      used[e] = 1;
+      walk.push_back(edges[e].From);
+    }
+    walks.push_back(std::move(walk));
+  }
 }
 
 double RingArea(const Ring& ring)
@@ -359,65 +562,6 @@ bool RingContains(const Ring& ring, const Vec2& p)
     }
   }
   return inside;
-}
-
-// Where a clockwise piece `hole` inside the counter-clockwise piece `outer` touches it at two
-// distinct points or more, the region between them is not one polygon with a hole but two (or
-// more) polygons touching at those points, which ear clipping of the bridged ring gets wrong.
-// Joins the hole into the outer walk at the first shared point and splits the walk at the
-// second one: returns the two walks (both still to be split at their own pinches), or nothing
-// when they share fewer than two points.
-std::vector<Ring> SplitAtSecondTouch(const Ring& outer, const Ring& hole)
-{
-  std::size_t o1 = 0, h1 = 0;
-  bool first = false;
-  for (std::size_t i = 0; i < outer.size() && !first; ++i)
-    for (std::size_t k = 0; k < hole.size() && !first; ++k)
-      if (outer[i].P == hole[k].P)
-      {
-        o1 = i;
-        h1 = k;
-        first = true;
-      }
-  if (!first)
-    return {};
-  // The outer walk up to the shared point, the whole hole from there, the rest of the walk.
-  Ring merged;
-  std::vector<char> inHole;
-  for (std::size_t i = 0; i <= o1; ++i)
-  {
-    merged.push_back(outer[i]);
-    inHole.push_back(0);
-  }
-  for (std::size_t k = 1; k < hole.size(); ++k)
-  {
-    merged.push_back(hole[(h1 + k) % hole.size()]);
-    inHole.push_back(1);
-  }
-  merged.push_back(outer[o1]);
-  inHole.push_back(0);
-  for (std::size_t i = o1 + 1; i < outer.size(); ++i)
-  {
-    merged.push_back(outer[i]);
-    inHole.push_back(0);
-  }
-  for (std::size_t a = 0; a < merged.size(); ++a)
-  {
-    if (!inHole[a] || merged[a].P == outer[o1].P)
-      continue;
-    for (std::size_t b = 0; b < merged.size(); ++b)
-    {
-      if (inHole[b] || !(merged[b].P == merged[a].P))
-        continue;
-      const std::size_t lo = std::min(a, b), hi = std::max(a, b);
-      Ring w1(merged.begin() + static_cast<std::ptrdiff_t>(lo),
-        merged.begin() + static_cast<std::ptrdiff_t>(hi));
-      Ring w2(merged.begin() + static_cast<std::ptrdiff_t>(hi), merged.end());
-      w2.insert(w2.end(), merged.begin(), merged.begin() + static_cast<std::ptrdiff_t>(lo));
-      return { std::move(w1), std::move(w2) };
-    }
-  }
-  return {};
 }
 
 // Whether `hole` lies inside `outer`, decided at a point of the hole not on the outer ring:
@@ -454,91 +598,62 @@ bool HoleInside(const Ring& outer, const Ring& hole)
 }
 }
 
-std::size_t PolygonTriangulator::TriangulatePieces(const Ring& outer,
-  const std::vector<Ring>& holes, bool splitHoles, Buffer<std::int64_t>& triangles)
+std::size_t PolygonTriangulator::TriangulateFaces(
+  const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
 {
-  std::vector<Ring> pieces;
-  SplitPinches(outer, pieces);
-  std::vector<Ring> holePieces;
+  std::vector<Ring> rings;
+  rings.push_back(Cleaned(outer));
+  if (rings.front().size() < 3)
+    return 0;
   for (const Ring& h : holes)
+    rings.push_back(Cleaned(h));
+  rings.erase(
+    std::remove_if(rings.begin(), rings.end(), [](const Ring& r) { return r.size() < 3; }),
+    rings.end());
+  if (!HasRepeatedPoint(rings))
+    return this->TriangulateSimple(
+      rings.front(), std::vector<Ring>(rings.begin() + 1, rings.end()), triangles);
+  std::vector<Ring> walks;
+  FaceWalks(rings, walks);
+  std::vector<Ring> outers, inner;
+  for (Ring& face : walks)
   {
-    if (splitHoles)
-      SplitPinches(h, holePieces);
-    else
-      holePieces.push_back(h);
-  }
-  if (pieces.size() == 1 && holePieces.size() == holes.size())
-  {
-    return this->TriangulateSimple(pieces.front(), holes, triangles);
-  }
-  pieces.insert(pieces.end(), holePieces.begin(), holePieces.end());
-  // Counter-clockwise pieces are outer boundaries; clockwise ones are holes touching them.
-  std::vector<Ring> outers;
-  std::vector<Ring> allHoles;
-  for (Ring& piece : pieces)
-  {
-    const double area = RingArea(piece);
+    Ring walk = WithoutSpikes(face);
+    if (walk.size() < 3)
+      continue;
+    const double area = RingArea(walk);
     if (area > 0.0)
-    {
-      outers.push_back(std::move(piece));
-    }
+      outers.push_back(std::move(walk));
     else if (area < 0.0)
-    {
-      allHoles.push_back(std::move(piece));
-    }
+      inner.push_back(std::move(walk));
   }
-  // Holes touching their outer piece twice or more split it; each split removes a hole, so
-  // this ends.
-  for (bool changed = true; changed;)
+  // A clockwise walk is a hole of the smallest face around it (an island in a hole is a face
+  // of its own, around the holes inside it).
+  std::vector<std::vector<Ring>> mine(outers.size());
+  std::vector<double> areas(outers.size());
+  for (std::size_t o = 0; o < outers.size(); ++o)
+    areas[o] = RingArea(outers[o]);
+  for (Ring& h : inner)
   {
-    changed = false;
-    for (std::size_t h = 0; h < allHoles.size() && !changed; ++h)
-      for (std::size_t o = 0; o < outers.size() && !changed; ++o)
-      {
-        if (!HoleInside(outers[o], allHoles[h]))
-          continue;
-        std::vector<Ring> walks = SplitAtSecondTouch(outers[o], allHoles[h]);
-        if (walks.empty())
-          continue;
-        outers.erase(outers.begin() + static_cast<std::ptrdiff_t>(o));
-        allHoles.erase(allHoles.begin() + static_cast<std::ptrdiff_t>(h));
-        std::vector<Ring> split;
-        for (const Ring& w : walks)
-          SplitPinches(w, split);
-        for (Ring& piece : split)
-        {
-          const double area = RingArea(piece);
-          if (area > 0.0)
-            outers.push_back(std::move(piece));
-          else if (area < 0.0)
-            allHoles.push_back(std::move(piece));
-        }
-        changed = true;
-      }
+    std::size_t best = outers.size();
+    for (std::size_t o = 0; o < outers.size(); ++o)
+      if ((best == outers.size() || areas[o] < areas[best]) && HoleInside(outers[o], h))
+        best = o;
+    if (best < outers.size())
+      mine[best].push_back(std::move(h));
   }
   std::size_t written = 0;
-  std::vector<Ring> mine;
-  for (const Ring& o : outers)
-  {
-    mine.clear();
-    for (const Ring& h : allHoles)
-    {
-      if (HoleInside(o, h))
-      {
-        mine.push_back(h);
-      }
-    }
-    written += this->TriangulateSimple(o, mine, triangles);
-  }
+  for (std::size_t o = 0; o < outers.size(); ++o)
+    written += this->TriangulateSimple(outers[o], mine[o], triangles);
   return written;
 }
 
 std::size_t PolygonTriangulator::Triangulate(
   const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
 {
-  // Ear clipping can go wrong on polygons whose holes touch each other or themselves: check
-  // the area covered against the polygon's and, if it differs, try again with the holes
-  // split at the points where they touch themselves.
+  // Rings touching themselves or each other are split into the boundaries of their faces
+  // first (TriangulateFaces); the result is checked against the polygon's area, overlaps and
+  // gaps, and tried once more another way where that fails (rings that are not weakly simple).
   double expected = RingArea(outer);
   double scale = std::abs(expected);
   for (const Ring& h : holes)
@@ -604,43 +719,33 @@ std::size_t PolygonTriangulator::Triangulate(
     }
     return false;
   };
-  // A simple outer ring without holes cannot go wrong; otherwise each result is checked and
-  // the next way tried: holes split at their own pinches, then holes bridged even where they
-  // touch the outer ring. The best of them stays.
+  // A simple outer ring without holes cannot go wrong and is clipped as it is.
   bool pinched = !holes.empty();
   for (std::size_t a = 0; a < outer.size() && !pinched; ++a)
     for (std::size_t b = a + 2; b < outer.size() && !pinched; ++b)
       pinched = outer[a].P == outer[b].P && !(a == 0 && b + 1 == outer.size());
   auto error = [&]() { return overlaps() ? 1e300 : std::abs(covered() - expected); };
-  std::size_t written = this->TriangulatePieces(outer, holes, false, triangles);
+  std::size_t written = pinched ? this->TriangulateFaces(outer, holes, triangles)
+                                : this->TriangulateSimple(outer, {}, triangles);
   if (!pinched)
     return written;
-  double bestError = error();
-  if (bestError <= 1e-9 * scale)
+  const double firstError = error();
+  if (firstError <= 1e-9 * scale)
     return written;
+  // Rings that cross themselves or each other at a shared point keep their own pairing of
+  // the edges there, and a hole may then touch its face: try bridging such holes instead of
+  // joining them where they touch, and keep the better result.
   Buffer<std::int64_t> best;
   best.Append(triangles.data() + first, triangles.size() - first);
-  std::size_t bestWritten = written;
-  for (int attempt = 0; attempt < 2; ++attempt)
-  {
-    triangles.resize(first);
-    this->JoinTouchingHoles = attempt == 0;
-    written = this->TriangulatePieces(outer, holes, true, triangles);
-    this->JoinTouchingHoles = true;
-    const double e = error();
-    if (e <= 1e-9 * scale)
-      return written;
-    if (e < bestError)
-    {
-      bestError = e;
-      bestWritten = written;
-      best.clear();
-      best.Append(triangles.data() + first, triangles.size() - first);
-    }
-  }
+  triangles.resize(first);
+  this->JoinTouchingHoles = false;
+  const std::size_t bridged = this->TriangulateFaces(outer, holes, triangles);
+  this->JoinTouchingHoles = true;
+  if (error() < firstError)
+    return bridged;
   triangles.resize(first);
   triangles.Append(best.data(), best.size());
-  return bestWritten;
+  return written;
 }
 
 Vec2 PolygonTriangulator::Coordinates(std::int64_t id) const

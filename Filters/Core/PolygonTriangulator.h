@@ -22,9 +22,11 @@ public:
   /// ears are clipped, then interior edges are flipped where that raises the smaller of the
   /// two triangles' smallest angles (Lawson). Zero-area ears (collinear or repeated vertices)
   /// are dropped, so every triangle written has positive area.
-  /// The outer ring may be weakly simple (touch itself at vertices, as where a loop touches a
-  /// lattice line): it is first split at its repeated points into simple pieces. The ear test
-  /// uses exact orientation signs, so vertices a few ulps off a line are placed right.
+  /// The rings may be weakly simple (touch themselves and each other at vertices, as where a
+  /// loop touches a lattice line, in any nesting or order): they are first split into the
+  /// boundaries of the region's faces by re-pairing their edges at each repeated point in
+  /// angular order, and each face is clipped with the holes inside it. The ear test uses
+  /// exact orientation signs, so vertices a few ulps off a line are placed right.
   std::size_t Triangulate(
     const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles);
 
@@ -37,8 +39,10 @@ private:
     int Next;
   };
 
-  std::size_t TriangulatePieces(const Ring& outer, const std::vector<Ring>& holes, bool splitHoles,
-    Buffer<std::int64_t>& triangles);
+  // Splits the rings into face boundaries (counter-clockwise) and holes not touching them,
+  // and clips each face with its holes.
+  std::size_t TriangulateFaces(
+    const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles);
   Vec2 Coordinates(std::int64_t id) const;
   std::size_t TriangulateSimple(
     const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles);

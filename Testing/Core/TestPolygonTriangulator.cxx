@@ -500,3 +500,296 @@ TEST(PolygonTriangulator, RandomHolesTouchingOnce)
   EXPECT_EQ(cases, 3000);
   EXPECT_GT(collinearCases, 300);
 }
+
+// The polygon of cell (1, 0) from the fuzz input Testing/Fuzz/corpus/crash-nested-pinches: one
+// outer ring touching itself at three points, 11, 13 and 15, the pinch at 13 nested in the
+// one at 15 and interleaved with the one at 11. Split at its repeats in the order of a stack
+// (13 first), it became an outer piece with two clockwise triangles (13, 14, 15) and (11, 12,
+// 13) touching each other and it, and the triangles covered 0.34375 instead of 0.3125. Only the
+// touch at 15 separates the region (two wedges of it meet there); at 11 and 13 the ring's own
+// pairing of its edges is the region's.
+TEST(PolygonTriangulator, NestedPinches)
+{
+  std::vector<Vec2> pts(18);
+  pts[4] = { 0.5, 1 };
+  pts[8] = { 0.75, 0 };
+  pts[9] = { 1, 0.5 };
+  pts[10] = { 0.75, 1 };
+  pts[11] = { 0.58333333333333337, 0.75 };
+  pts[12] = { 0.75, 0.75 };
+  pts[13] = { 0.625, 0.625 };
+  pts[14] = { 0.75, 0.25 };
+  pts[15] = { 0.5, 0.5 };
+  pts[16] = { 0.5, 1.0 / 12.0 };
+  pts[17] = { 0.5, 0.75 };
+  const std::vector<std::int64_t> ring = { 16, 8, 9, 10, 4, 11, 12, 13, 14, 15, 13, 11, 17, 15 };
+  std::vector<Vec2> ringPts;
+  for (auto id : ring)
+    ringPts.push_back(pts[static_cast<std::size_t>(id)]);
+  const double expected = meshchecks::Shoelace(ringPts);
+  EXPECT_NEAR(expected, 0.3125, 1e-15);
+  const auto inside = [&](const Vec2& q) { return InsideRings(pts, { ring }, q); };
+  // From every start along the ring, and with the closing point repeated.
+  for (std::size_t start = 0; start < ring.size(); ++start)
+    for (const bool closed : { false, true })
+    {
+      lattice::Ring r;
+      for (std::size_t k = 0; k <= ring.size(); ++k)
+        if (k < ring.size() || closed)
+        {
+          const std::int64_t id = ring[(start + k) % ring.size()];
+          r.push_back({ id, pts[static_cast<std::size_t>(id)] });
+        }
+      lattice::PolygonTriangulator tri;
+      lattice::Buffer<std::int64_t> out;
+      const std::size_t count = tri.Triangulate(r, {}, out);
+      EXPECT_EQ(CheckCover(pts, out, count, RingEdges(ring), expected, inside), "")
+        << "start " << start << (closed ? ", closed" : "");
+    }
+}
+
+// A cell polygon from the fuzz input Testing/Fuzz/corpus/crash-spike-twisted-by-ulps: the ring
+// leaves its region at 274 along a spike out and back (274 -> 287 -> 273 -> 274) whose two
+// sides, meant to lie on one line, cross by a few ulps, so that at 274 its arriving edge comes
+// before its leaving one counter-clockwise (exactly, not by rounding). Ends along one
+// direction up to rounding are ordered as the region needs: the spike is cut off there.
+TEST(PolygonTriangulator, SpikeTwistedByUlps)
+{
+  std::vector<Vec2> pts(330);
+  pts[287] = { 0.071428571428571425, 0.068681318681318673 };
+  pts[273] = { 0.046712802768166084, 0.064878892733564009 };
+  pts[274] = { 0.03125, 0.0625 };
+  pts[275] = { 0.047739852398523984, 0.066305350553505532 };
+  pts[288] = { 0.071428571428571425, 0.071771978021978017 };
+  pts[31] = { 0.071428571428571425, 0.125 };
+  pts[325] = { 0.01, 0.125 };
+  pts[326] = { 0.0049999999999999992, 0.0625 };
+  const std::vector<std::int64_t> ring = { 287, 273, 274, 275, 288, 31, 325, 326, 326, 274, 287 };
+  const std::vector<std::int64_t> region = { 274, 275, 288, 31, 325, 326 };
+  std::vector<Vec2> regionPts;
+  for (auto id : region)
+    regionPts.push_back(pts[static_cast<std::size_t>(id)]);
+  const double expected = meshchecks::Shoelace(regionPts);
+  const auto inside = [&](const Vec2& q) { return InsideRings(pts, { region }, q); };
+  lattice::Ring r;
+  for (auto id : ring)
+    r.push_back({ id, pts[static_cast<std::size_t>(id)] });
+  lattice::PolygonTriangulator tri;
+  lattice::Buffer<std::int64_t> out;
+  const std::size_t count = tri.Triangulate(r, {}, out);
+  EXPECT_EQ(CheckCover(pts, out, count, RingEdges(region), expected, inside), "");
+}
+
+namespace
+{
+// A region of cells of an n x n grid, the even-odd union of random squares, bounded by
+// rings over its boundary edges (counter-clockwise around the region). Where two cells touch
+// diagonally only, two boundary passes meet at the corner; the passes are paired there at
+// random, merging the rings they belong to when different (and now and then splitting one),
+// so rings touch themselves and each other in nested and interleaved orders. Returns the
+// rings as grid point ids (i * (n + 1) + j for point (i, j)) and the number of cells.
+template<typename Rng>
+std::vector<std::vector<std::int64_t>> RandomCellRegion(Rng& rng, int n, int& cellCount)
+{
+  std::vector<char> cells(static_cast<std::size_t>(n * n), 0);
+  auto cell = [&cells, n](int i, int j)
+  { return i >= 0 && j >= 0 && i < n && j < n && cells[static_cast<std::size_t>(i * n + j)]; };
+  const int squares = 2 + static_cast<int>(rng() % 7);
+  for (int s = 0; s < squares; ++s)
+  {
+    const int size = 1 + static_cast<int>(rng() % 3);
+    const int i0 = static_cast<int>(rng() % static_cast<unsigned>(n - size + 1));
+    const int j0 = static_cast<int>(rng() % static_cast<unsigned>(n - size + 1));
+    for (int i = i0; i < i0 + size; ++i)
+      for (int j = j0; j < j0 + size; ++j)
+        cells[static_cast<std::size_t>(i * n + j)] ^= 1;
+  }
+  cellCount = static_cast<int>(std::count(cells.begin(), cells.end(), 1));
+  auto id = [n](int i, int j) { return static_cast<std::int64_t>(i * (n + 1) + j); };
+  // Boundary edges, counter-clockwise around each cell, those between two cells left out.
+  std::vector<std::pair<std::int64_t, std::int64_t>> edges;
+  std::vector<int> owner; // the cell of each edge
+  auto add = [&edges, &owner](std::int64_t a, std::int64_t b, int c)
+  {
+    edges.emplace_back(a, b);
+    owner.push_back(c);
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+    {
+      if (!cell(i, j))
+        continue;
+      const int c = i * n + j;
+      if (!cell(i, j - 1))
+        add(id(i, j), id(i + 1, j), c);
+      if (!cell(i + 1, j))
+        add(id(i + 1, j), id(i + 1, j + 1), c);
+      if (!cell(i, j + 1))
+        add(id(i + 1, j + 1), id(i, j + 1), c);
+      if (!cell(i - 1, j))
+        add(id(i, j + 1), id(i, j), c);
+    }
+  // next[e]: the edge after e; at first the edge leaving e's end along the same cell, which
+  // bounds the cell's corner there: the faces of the region.
+  std::vector<std::size_t> next(edges.size());
+  std::vector<std::size_t> pinches; // edges arriving at a corner where two passes meet
+  for (std::size_t e = 0; e < edges.size(); ++e)
+  {
+    std::vector<std::size_t> leaving;
+    for (std::size_t f = 0; f < edges.size(); ++f)
+      if (edges[f].first == edges[e].second)
+        leaving.push_back(f);
+    next[e] = leaving.front();
+    if (leaving.size() == 2)
+    {
+      for (std::size_t f : leaving)
+        if (owner[f] == owner[e])
+          next[e] = f;
+      pinches.push_back(e);
+    }
+  }
+  auto labels = [&]()
+  {
+    std::vector<int> label(edges.size(), -1);
+    int count = 0;
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      if (label[e] < 0)
+      {
+        for (std::size_t f = e; label[f] < 0; f = next[f])
+          label[f] = count;
+        ++count;
+      }
+    return label;
+  };
+  // Pair the passes at the pinches in random order.
+  for (std::size_t k = pinches.size(); k > 1; --k)
+    std::swap(pinches[k - 1], pinches[rng() % k]);
+  for (const std::size_t e : pinches)
+  {
+    std::size_t other = e;
+    for (std::size_t f = 0; f < edges.size(); ++f)
+      if (f != e && edges[f].second == edges[e].second)
+        other = f;
+    if (other < e)
+      continue; // each corner once
+    const std::vector<int> label = labels();
+    if (label[e] != label[other] || rng() % 4 == 0)
+      std::swap(next[e], next[other]);
+  }
+  std::vector<std::vector<std::int64_t>> rings;
+  std::vector<char> used(edges.size(), 0);
+  for (std::size_t e = 0; e < edges.size(); ++e)
+  {
+    if (used[e])
+      continue;
+    std::vector<std::int64_t> ring;
+    for (std::size_t f = e; !used[f]; f = next[f])
+    {
+      used[f] = 1;
+      ring.push_back(edges[f].first);
+    }
+    // A random start along it.
+    std::rotate(
+      ring.begin(), ring.begin() + static_cast<std::ptrdiff_t>(rng() % ring.size()), ring.end());
+    rings.push_back(ring);
+  }
+  return rings;
+}
+}
+
+// Regions of grid cells bounded by one ring touching itself at nested and interleaved corners,
+// or by a counter-clockwise ring and clockwise holes touching it and each other at several
+// corners, on grids whose points are exact in binary (1, 1/4) and not (1/12, 1/10): the
+// triangles cover the region exactly once (area to 1e-12, counter-clockwise, no directed edge
+// twice, no boundary edge but the rings').
+TEST(PolygonTriangulator, RandomNestedPinches)
+{
+  std::uint64_t state = 0x2545f4914f6cdd1dull;
+  auto rng = [&state]()
+  {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  int singles = 0, withHoles = 0, pinchedSingles = 0;
+  for (int draw = 0; draw < 8000; ++draw)
+  {
+    const int n = 3 + static_cast<int>(rng() % 5);
+    int cellCount = 0;
+    const auto rings = RandomCellRegion(rng, n, cellCount);
+    if (rings.empty())
+      continue;
+    // One counter-clockwise ring, the others clockwise (holes): what Triangulate takes.
+    auto twice = [n](const std::vector<std::int64_t>& ring)
+    {
+      std::int64_t s = 0;
+      for (std::size_t k = 0; k < ring.size(); ++k)
+      {
+        const std::int64_t a = ring[k], b = ring[(k + 1) % ring.size()];
+        s += (a / (n + 1)) * (b % (n + 1)) - (b / (n + 1)) * (a % (n + 1));
+      }
+      return s;
+    };
+    std::size_t outerIndex = rings.size();
+    bool representable = true;
+    for (std::size_t r = 0; r < rings.size(); ++r)
+      if (twice(rings[r]) > 0)
+      {
+        representable = representable && outerIndex == rings.size();
+        outerIndex = r;
+      }
+    if (!representable || outerIndex == rings.size())
+      continue;
+    std::vector<std::int64_t> sorted = rings[outerIndex];
+    std::sort(sorted.begin(), sorted.end());
+    const bool pinched = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    if (rings.size() == 1)
+    {
+      ++singles;
+      pinchedSingles += pinched ? 1 : 0;
+    }
+    else
+      ++withHoles;
+    std::vector<std::pair<std::int64_t, std::int64_t>> edges;
+    for (const auto& ring : rings)
+      for (const auto& e : RingEdges(ring))
+        edges.push_back(e);
+    for (const double grid : { 1.0, 4.0, 12.0, 10.0 })
+    {
+      std::vector<Vec2> pts;
+      for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j)
+          pts.push_back({ i / grid, j / grid });
+      auto toRing = [&pts](const std::vector<std::int64_t>& ids)
+      {
+        lattice::Ring r;
+        for (std::int64_t id : ids)
+          r.push_back({ id, pts[static_cast<std::size_t>(id)] });
+        return r;
+      };
+      std::vector<lattice::Ring> holes;
+      for (std::size_t r = 0; r < rings.size(); ++r)
+        if (r != outerIndex)
+          holes.push_back(toRing(rings[r]));
+      const double expected = cellCount / (grid * grid);
+      const auto inside = [&](const Vec2& q) { return InsideRings(pts, rings, q); };
+      lattice::PolygonTriangulator tri;
+      lattice::Buffer<std::int64_t> out;
+      const std::size_t count = tri.Triangulate(toRing(rings[outerIndex]), holes, out);
+      std::ostringstream what;
+      what << "draw " << draw << " grid " << grid << " n " << n << " rings";
+      for (const auto& ring : rings)
+      {
+        what << " [";
+        for (const std::int64_t p : ring)
+          what << " (" << p / (n + 1) << "," << p % (n + 1) << ")";
+        what << " ]";
+      }
+      ASSERT_EQ(CheckCover(pts, out, count, edges, expected, inside), "") << what.str();
+    }
+  }
+  EXPECT_GT(singles, 2000);
+  EXPECT_GT(pinchedSingles, 500);
+  EXPECT_GT(withHoles, 300) << singles << " single rings, " << pinchedSingles << " pinched";
+}

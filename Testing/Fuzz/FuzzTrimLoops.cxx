@@ -2,9 +2,7 @@
 // resolution and loops whose coordinates lie on a coarse grid (so that vertices on lattice
 // lines, shared points, overlaps and crossings are frequent). The run must not crash, hang or
 // trip a sanitizer, and the mesh must be sane: valid ids, positive-area counter-clockwise
-// triangles. With LT_FUZZ_STRICT set (the seed replay in ctest) the total area must also be the
-// loops' even-odd area, computed independently by slabs; the fuzzing run in CI leaves that off
-// while Testing/Fuzz/open holds an input that still fails it.
+// triangles whose total area is the loops' even-odd area (computed independently, by slabs).
 #include "LatticeTriangulator.h"
 #include "MeshChecks.h"
 
@@ -71,8 +69,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     area += a;
   }
   // Distinct coordinates differ by at least 1/32, so no point merging changes the region.
-  static const bool strict = std::getenv("LT_FUZZ_STRICT") != nullptr;
-  const double expected = strict ? std::abs(meshchecks::EvenOddArea(loops)) : area;
+  const double expected = std::abs(meshchecks::EvenOddArea(loops));
   if (std::abs(area - expected) > 1e-9)
   {
     std::fprintf(stderr, "mesh area %.17g, even-odd area of the loops %.17g\n", area, expected);
