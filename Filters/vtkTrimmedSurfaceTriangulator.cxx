@@ -502,6 +502,7 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
     request.MaximumEdgeLength = this->MaximumEdgeLength;
     // Without trims no node is snapped, and the bound need not allow for it.
     request.NodeSnapFraction = loops.empty() ? 0.0 : this->NodeSnapFraction;
+    request.Untrimmed = loops.empty();
     request.MaximumResolution = this->MaximumResolution;
     const lattice::DensityChoice choice = lattice::ChooseDensity(surface, options.Domain, request);
     options.NU = choice.NU;

@@ -209,6 +209,68 @@ double LatticeBound(const Sampled& s, const Domain& d, int nu, int nv, double sn
   return worst;
 }
 
+// A-posteriori bound for the untrimmed nu x nv lattice: per triangle, the largest distance
+// |S(x) - L(x)| (L the flat triangle through S at the corners) on a barycentric grid of m
+// subdivisions, plus 2 G r, where G bounds |S(x) - S(y)| / |x - y| (and so the slope of L) and r
+// = half the sub-triangles' hypotenuse is the farthest any point is from a sample. m is chosen
+// so that the remainder is 10 % of `tolerance`; +inf when that would take more than `budget`
+// evaluations.
+double SampledLatticeBound(const Surface& surface, const Domain& d, int nu, int nv, double G,
+  double tolerance, double budget)
+{
+  const double hu = (d.u1 - d.u0) / nu, hv = (d.v1 - d.v0) / nv;
+  const double diagonal = std::hypot(hu, hv);
+  const double m = std::max(2.0, std::ceil(2.0 * G * 0.5 * diagonal / (0.1 * tolerance)));
+  if (!(m * m * nu * nv <= budget))
+    return 1e300;
+  const int steps = static_cast<int>(m);
+  // S on the whole sample grid: the lattice nodes are on it, so the corners come from it too.
+  const int gu = nu * steps, gv = nv * steps;
+  std::vector<double> S(3 * static_cast<std::size_t>(gu + 1) * static_cast<std::size_t>(gv + 1));
+  // Positions only; rows through EvaluateRow where that is faster.
+  std::vector<double> us(static_cast<std::size_t>(gu) + 1), du(3 * us.size()), dv(3 * us.size());
+  for (int i = 0; i <= gu; ++i)
+    us[static_cast<std::size_t>(i)] = d.u0 + (d.u1 - d.u0) * i / gu;
+  for (int j = 0; j <= gv; ++j)
+  {
+    const double v = d.v0 + (d.v1 - d.v0) * j / gv;
+    double* row = &S[3 * static_cast<std::size_t>(j) * (gu + 1)];
+    if (surface.HasFastRows())
+      surface.EvaluateRow(v, us, row, du.data(), dv.data());
+    else
+      for (int i = 0; i <= gu; ++i)
+        surface.Evaluate(us[static_cast<std::size_t>(i)], v, row + 3 * i, du.data(), dv.data());
+  }
+  auto at = [&](int i, int j) { return &S[3 * (static_cast<std::size_t>(j) * (gu + 1) + i)]; };
+  double worst = 0.0;
+  for (int cj = 0; cj < nv; ++cj)
+    for (int ci = 0; ci < nu; ++ci)
+    {
+      const int i0 = ci * steps, j0 = cj * steps;
+      const double* bl = at(i0, j0);
+      const double* br = at(i0 + steps, j0);
+      const double* tl = at(i0, j0 + steps);
+      const double* tr = at(i0 + steps, j0 + steps);
+      // Sample (a, b) of the cell, 0 <= a, b <= steps: below the diagonal (a >= b) it lies in
+      // triangle (bl, br, tr), above it in (bl, tr, tl); both contain the diagonal.
+      for (int b = 0; b <= steps; ++b)
+        for (int a = 0; a <= steps; ++a)
+        {
+          const double x = static_cast<double>(a) / steps, y = static_cast<double>(b) / steps;
+          const double* s = at(i0 + a, j0 + b);
+          double e2 = 0.0;
+          for (int c = 0; c < 3; ++c)
+          {
+            const double flat = a >= b ? bl[c] + x * (br[c] - bl[c]) + y * (tr[c] - br[c])
+                                       : bl[c] + y * (tl[c] - bl[c]) + x * (tr[c] - tl[c]);
+            e2 += (flat - s[c]) * (flat - s[c]);
+          }
+          worst = std::max(worst, e2);
+        }
+    }
+  return std::sqrt(worst) + 2.0 * G * 0.5 * diagonal / m;
+}
+
 // Longest triangle edge / hv: the cell diagonal's image (first order, either diagonal), a
 // snapped node lengthening it by up to f, and a 5 % margin for the sampling.
 double EdgePerHv(const Sampled& s, double rho, double snap)
@@ -274,6 +336,9 @@ DensityChoice ChooseDensity(
   if (request.ChordalTolerance > 0.0 && !choice.Capped && cells <= 4e6 && choice.NV > 1)
   {
     const int nu0 = choice.NU, nv0 = choice.NV;
+    // |S(x) - S(y)| <= G |x - y| and the flat triangles' slopes too, from the sampled first
+    // derivatives with a 10 % margin.
+    const double gradient = 1.1 * std::hypot(s.MaxSu, s.MaxSv);
     auto lattice = [nu0, nv0](int k)
     { return std::max(1, static_cast<int>(std::ceil(static_cast<double>(nu0) * k / nv0 - 1e-9))); };
     auto meets = [&](int k)
@@ -283,7 +348,11 @@ DensityChoice ChooseDensity(
       if (request.MaximumEdgeLength > 0.0 &&
         EdgePerHv(s, huk / hvk, snap) * hvk > request.MaximumEdgeLength)
         return false;
-      return LatticeBound(s, domain, kuCells, k, snap) <= request.ChordalTolerance;
+      if (LatticeBound(s, domain, kuCells, k, snap) <= request.ChordalTolerance)
+        return true;
+      return request.Untrimmed &&
+        SampledLatticeBound(surface, domain, kuCells, k, gradient, request.ChordalTolerance, 2e6) <=
+        request.ChordalTolerance;
     };
     int lo = 0, hi = nv0; // hi meets it (the bound above is no tighter)
     while (hi - lo > 1)
@@ -298,6 +367,13 @@ DensityChoice ChooseDensity(
   const double hvChosen = height / choice.NV;
   const double rhoChosen = hu / hvChosen;
   choice.DeviationBound = LatticeBound(s, domain, choice.NU, choice.NV, snap);
+  if (request.Untrimmed && request.ChordalTolerance > 0.0 &&
+    choice.DeviationBound > request.ChordalTolerance)
+  {
+    choice.DeviationBound = std::min(choice.DeviationBound,
+      SampledLatticeBound(surface, domain, choice.NU, choice.NV, 1.1 * std::hypot(s.MaxSu, s.MaxSv),
+        request.ChordalTolerance, 2e6));
+  }
   choice.EdgeLengthBound = EdgePerHv(s, rhoChosen, snap) * hvChosen;
   return choice;
 }

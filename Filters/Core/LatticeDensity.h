@@ -23,6 +23,11 @@ struct DensityRequest
   double MaximumEdgeLength = 0.0;  // > 0: no triangle edge longer than this in 3D
   double NodeSnapFraction = 0.1;   // the triangulation's, which widens the bound a little
   int MaximumResolution = 1 << 15; // per direction
+  /// The mesh will be the plain lattice (no trims: two triangles per cell, split along the
+  /// lower-left to upper-right diagonal). Coarse lattices then also get an a-posteriori bound:
+  /// the deviation sampled densely over each triangle plus a Lipschitz remainder, which is much
+  /// tighter where a handful of cells suffice.
+  bool Untrimmed = false;
 };
 
 struct DensityChoice

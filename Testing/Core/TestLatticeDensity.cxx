@@ -65,6 +65,7 @@ void CheckTolerances(const char* name, const Surface& s, const Domain& d, double
     DensityRequest request;
     request.ChordalTolerance = tolerance;
     request.NodeSnapFraction = 0.0; // untrimmed: no node moves
+    request.Untrimmed = true;
     const auto t0 = std::chrono::steady_clock::now();
     const DensityChoice choice = ChooseDensity(s, d, request);
     const DeviationSummary measured = Measure(s, d, choice.NU, choice.NV);
@@ -75,12 +76,8 @@ void CheckTolerances(const char* name, const Surface& s, const Domain& d, double
     const auto coarsest = CoarsestSufficient(s, d, choice.NU, choice.NV, tolerance);
     const double ratio = double(choice.NU) * choice.NV / (double(coarsest.first) * coarsest.second);
     // Resolutions are integers: one more cell per direction than the coarsest also passes.
-    // At 1e-1 of the model size (a handful of cells) the measured deviation falls faster than
-    // the h^2 of the bound, which then over-refines by up to 3x (bicubic patch, revolved
-    // profile: 8 x 7 where 5 x 4 suffices); finer tolerances are held to 2x.
     const bool quantum = choice.NU <= coarsest.first + 1 && choice.NV <= coarsest.second + 1;
-    const double allowed = relative >= 0.1 ? 3.0 : 2.0;
-    EXPECT_TRUE(ratio <= allowed || quantum || relative > coarsestRatioChecked)
+    EXPECT_TRUE(ratio <= 2.0 || quantum || relative > coarsestRatioChecked)
       << name << " at " << relative << ": " << choice.NU << "x" << choice.NV << " vs coarsest "
       << coarsest.first << "x" << coarsest.second;
     std::printf("| %s | %g | %d x %d | %zu | %d x %d | %.3g | %.3g | %.2f | %.3f s |%s\n", name,
