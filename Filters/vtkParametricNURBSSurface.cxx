@@ -182,10 +182,15 @@ bool vtkParametricNURBSSurface::SetFromControlGrid(vtkStructuredGrid* grid)
   {
     return fail("the Weights array must have one value per control point");
   }
-  this->Degree[0] = static_cast<int>(degrees->GetComponent(0, 0));
-  this->Degree[1] =
-    static_cast<int>(degrees->GetNumberOfComponents() > 1 ? degrees->GetComponent(0, 1)
-                                                          : degrees->GetComponent(1, 0));
+  const double du = degrees->GetComponent(0, 0);
+  const double dv = degrees->GetNumberOfComponents() > 1 ? degrees->GetComponent(0, 1)
+                                                         : degrees->GetComponent(1, 0);
+  if (!(du >= 1.0 && du <= 15.0 && dv >= 1.0 && dv <= 15.0))
+  {
+    return fail("the Degrees array must hold two integers in [1, 15]");
+  }
+  this->Degree[0] = static_cast<int>(du);
+  this->Degree[1] = static_cast<int>(dv);
   this->Knots[0].resize(static_cast<std::size_t>(ku->GetNumberOfValues()));
   for (vtkIdType k = 0; k < ku->GetNumberOfValues(); ++k)
     this->Knots[0][static_cast<std::size_t>(k)] = ku->GetComponent(

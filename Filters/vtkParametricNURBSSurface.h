@@ -87,8 +87,10 @@ public:
   ///@{
   /// Exact rational shapes: a sphere of radius r (u around z, v from pole to pole), a torus
   /// (major R, minor r), a cylinder (radius r, height h, v along z), and the surface swept by
-  /// revolving a polyline profile (x = distance from the z axis, z = height; as a degree-1
-  /// B-spline through the points) about z from angle 0 to `angle` radians.
+  /// revolving a profile about z from angle 0 to `angle` radians: `count` (x, z) control points
+  /// (x = distance from the z axis, z = height) of a clamped uniform B-spline of degree
+  /// min(3, count - 1), which passes through the end points only. The parameters run over
+  /// [0, 1] x [0, 1].
   void SetToSphere(double r);
   void SetToTorus(double R, double r);
   void SetToCylinder(double r, double h);

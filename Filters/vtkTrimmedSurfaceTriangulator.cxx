@@ -336,7 +336,14 @@ bool ReadTrimmedSurface(vtkMultiBlockDataSet* blocks,
           return false;
         }
         lattice::NurbsCurveData curve;
-        curve.Basis.Degree = static_cast<int>(fd->GetArray("Degree")->GetComponent(0, 0));
+        const double degree = fd->GetArray("Degree")->GetComponent(0, 0);
+        if (!(degree >= 1.0 && degree <= 15.0))
+        {
+          error = "trim curve " + std::to_string(c) + " has degree " + std::to_string(degree) +
+            ", not an integer in [1, 15]";
+          return false;
+        }
+        curve.Basis.Degree = static_cast<int>(degree);
         curve.Basis.Knots = Values(fd->GetArray("Knots"));
         for (vtkIdType p = 0; p < pd->GetNumberOfPoints(); ++p)
         {
@@ -345,8 +352,10 @@ bool ReadTrimmedSurface(vtkMultiBlockDataSet* blocks,
           curve.Points.push_back({ x[0], x[1] });
         }
         curve.Weights = Values(pd->GetPointData()->GetArray("Weights"));
+        const double loopValue =
+          fd->GetArray("Loop") ? fd->GetArray("Loop")->GetComponent(0, 0) : 0.0;
         const int loop =
-          fd->GetArray("Loop") ? static_cast<int>(fd->GetArray("Loop")->GetComponent(0, 0)) : 0;
+          std::isfinite(loopValue) && std::abs(loopValue) < 1e9 ? static_cast<int>(loopValue) : 0;
         byLoop.emplace_back(loop, std::move(curve));
       }
       std::stable_sort(byLoop.begin(), byLoop.end(),
@@ -460,9 +469,10 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
   if (auto* n = vtkParametricNURBSSurface::SafeDownCast(function))
   {
     nurbs = n->GetCoreSurface();
-    if (!nurbs->Error().empty())
+    const std::string error = n->GetErrorMessage(); // the core's, or a mismatched net layout
+    if (!error.empty())
     {
-      vtkErrorMacro("The NURBS surface is invalid: " << nurbs->Error() << ".");
+      vtkErrorMacro("The NURBS surface is invalid: " << error << ".");
       return 0;
     }
   }
@@ -471,9 +481,10 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
   // Trim curves become polylines that follow the curve on the surface to the tolerance.
   if (!curveLoops.empty())
   {
-    const double tolerance = this->ChordalTolerance > 0.0
-      ? this->ChordalTolerance
-      : 1e-4 * SurfaceSize(surface, options.Domain);
+    // Not below 1e-10 of the surface's size: finer sampling only costs time and memory.
+    const double size = SurfaceSize(surface, options.Domain);
+    const double tolerance =
+      std::max(1e-10 * size, this->ChordalTolerance > 0.0 ? this->ChordalTolerance : 1e-4 * size);
     lattice::Diagnostics diagnostics;
     lattice::SampleCurveLoops(curveLoops, surface, options.Domain, tolerance, loops, diagnostics);
     if (!diagnostics.Ok())
@@ -508,7 +519,14 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
     options.NU = choice.NU;
     options.NV = choice.NV;
     deviationBound = choice.DeviationBound;
-    if (choice.Capped)
+    if (choice.Capped && !std::isfinite(choice.DeviationBound))
+    {
+      vtkWarningMacro("The surface's derivatives are not finite somewhere in the domain (a "
+                      "singular point), so no lattice can be bounded: capped at "
+        << choice.NU << " x " << choice.NV << " (MaximumResolution " << this->MaximumResolution
+        << "); the accuracy asked for is not guaranteed.");
+    }
+    else if (choice.Capped)
     {
       vtkWarningMacro("The accuracy asked for (ChordalTolerance "
         << this->ChordalTolerance << ", MaximumEdgeLength " << this->MaximumEdgeLength

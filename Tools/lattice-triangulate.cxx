@@ -487,6 +487,10 @@ int main(int argc, char* argv[])
     {
       return Fail("--input and --trims exclude each other: the file holds its own trims");
     }
+    if (compareVtk)
+    {
+      return Fail("--compare-vtk times --surface, not the surface of --input");
+    }
     if (!FileExists(inputPath))
     {
       return Fail("cannot open input file '" + inputPath + "'");

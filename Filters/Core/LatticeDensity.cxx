@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lattice
 {
@@ -26,7 +27,23 @@ struct Sampled
   bool Guaranteed = false;
   double MaxSu = 0.0;
   double MaxSv = 0.0;
+  double JumpU = 0.0; // of S_u across creases at fixed u (Surface::DerivativeJumps)
+  double JumpV = 0.0;
 };
+
+// Non-finite samples (singular points) count as unbounded.
+double Finite(double x)
+{
+  return std::isfinite(x) ? x : std::numeric_limits<double>::infinity();
+}
+
+// What a flat triangle within the (widened) cell may stray across a crease.
+double Kink(const Sampled& s, double hu, double hv, double snap)
+{
+  const double g = 1.0 + 2.0 * snap;
+  return (s.JumpU == 0.0 ? 0.0 : s.JumpU * g * hu / 4.0) +
+    (s.JumpV == 0.0 ? 0.0 : s.JumpV * g * hv / 4.0);
+}
 
 Sampled Sample(const Surface& surface, const Domain& d)
 {
@@ -41,6 +58,10 @@ Sampled Sample(const Surface& surface, const Domain& d)
     s.Second = Surface::SecondDerivativeGrid();
     atPoint.reserve(static_cast<std::size_t>((su + 1) * (sv + 1)));
   }
+  surface.DerivativeJumps(s.JumpU, s.JumpV);
+  s.JumpU = Finite(s.JumpU);
+  s.JumpV = Finite(s.JumpV);
+  s.Guaranteed = s.Guaranteed && s.JumpU == 0.0 && s.JumpV == 0.0;
   s.First.reserve(static_cast<std::size_t>((su + 1) * (sv + 1)));
   std::vector<double> us(static_cast<std::size_t>(su) + 1), vs(static_cast<std::size_t>(sv) + 1);
   for (int i = 0; i <= su; ++i)
@@ -55,9 +76,9 @@ Sampled Sample(const Surface& surface, const Domain& d)
       const double u = us[static_cast<std::size_t>(i)];
       double p[3], du[3], dv[3];
       SurfaceDerivatives(surface, d, u, v, p, du, dv);
-      const FirstDerivativeSample f{ du[0] * du[0] + du[1] * du[1] + du[2] * du[2],
-        dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2],
-        std::abs(du[0] * dv[0] + du[1] * dv[1] + du[2] * dv[2]) };
+      const FirstDerivativeSample f{ Finite(du[0] * du[0] + du[1] * du[1] + du[2] * du[2]),
+        Finite(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]),
+        Finite(std::abs(du[0] * dv[0] + du[1] * dv[1] + du[2] * dv[2])) };
       s.First.push_back(f);
       s.MaxSu = std::max(s.MaxSu, std::sqrt(f.Su2));
       s.MaxSv = std::max(s.MaxSv, std::sqrt(f.Sv2));
@@ -65,7 +86,7 @@ Sampled Sample(const Surface& surface, const Domain& d)
       {
         double duu[3], duv[3], dvv[3];
         SurfaceSecondDerivatives(surface, d, u, v, duu, duv, dvv);
-        atPoint.push_back({ Norm(duu), Norm(duv), Norm(dvv) });
+        atPoint.push_back({ Finite(Norm(duu)), Finite(Norm(duv)), Finite(Norm(dvv)) });
       }
     }
   }
@@ -158,6 +179,12 @@ double DeviationPerHv2(const Sampled& s, double rho, double hv, double snap)
 double LatticeBound(const Sampled& s, const Domain& d, int nu, int nv, double snap)
 {
   const auto& g = s.Second;
+  if (static_cast<double>(nu) * nv > 4e6)
+  {
+    // Cell by cell costs too much here: the bound for any cell position.
+    const double hvk = (d.v1 - d.v0) / nv, huk = (d.u1 - d.u0) / nu;
+    return DeviationPerHv2(s, huk / hvk, hvk, snap) * hvk * hvk + Kink(s, huk, hvk, snap);
+  }
   const std::size_t pu = g.U.size() - 1, pv = g.V.size() - 1;
   const double hu = (d.u1 - d.u0) / nu, hv = (d.v1 - d.v0) / nv;
   auto range = [](const std::vector<double>& b, double x0, double x1)
@@ -206,7 +233,7 @@ double LatticeBound(const Sampled& s, const Domain& d, int nu, int nv, double sn
       worst = std::max(worst, (a + c + (g2 - 1.0) * std::max(a, c)) / 8.0);
     }
   }
-  return worst;
+  return worst + Kink(s, hu, hv, snap);
 }
 
 // A-posteriori bound for the untrimmed nu x nv lattice: per triangle, the largest distance
@@ -295,6 +322,8 @@ DensityChoice ChooseDensity(
   choice.Guaranteed = s.Guaranteed;
   // Square cells in 3D where the surface is stretched most: MaxSu hu = MaxSv hv.
   double rho = s.MaxSu > 0.0 && s.MaxSv > 0.0 ? s.MaxSv / s.MaxSu : width / height;
+  if (!std::isfinite(rho) || !(rho > 0.0))
+    rho = width / height; // a singular point: no stretch to go by
   choice.CellAspect = rho;
   double hv = height; // the coarsest: one row
   if (request.MaximumEdgeLength > 0.0)
@@ -310,11 +339,18 @@ DensityChoice ChooseDensity(
     // everywhere: always within) and hv itself.
     const double tol = request.ChordalTolerance;
     const double snap = request.NodeSnapFraction;
-    auto bound = [&](double h) { return DeviationPerHv2(s, rho, h, snap) * h * h; };
+    auto bound = [&](double h)
+    { return DeviationPerHv2(s, rho, h, snap) * h * h + Kink(s, rho * h, h, snap); };
     if (bound(hv) > tol)
     {
-      const double global = DeviationPerHv2(s, rho, 1e300, snap);
-      double lo = std::min(hv, std::sqrt(tol / global)), hi = hv;
+      // Within the tolerance for sure: every M at its maximum everywhere, c h^2 + k h <= tol.
+      const double c = DeviationPerHv2(s, rho, 1e300, snap);
+      const double kink = Kink(s, rho, 1.0, snap);
+      double safe =
+        c > 0.0 ? (std::sqrt(kink * kink + 4.0 * c * tol) - kink) / (2.0 * c) : tol / kink;
+      if (!std::isfinite(safe))
+        safe = 0.0;
+      double lo = std::min(hv, safe), hi = hv;
       for (int k = 0; k < 40 && hi - lo > 1e-6 * hi; ++k)
       {
         const double mid = 0.5 * (lo + hi);
@@ -351,7 +387,7 @@ DensityChoice ChooseDensity(
       if (LatticeBound(s, domain, kuCells, k, snap) <= request.ChordalTolerance)
         return true;
       return request.Untrimmed &&
-        SampledLatticeBound(surface, domain, kuCells, k, gradient, request.ChordalTolerance, 2e6) <=
+        SampledLatticeBound(surface, domain, kuCells, k, gradient, request.ChordalTolerance, 1e6) <=
         request.ChordalTolerance;
     };
     int lo = 0, hi = nv0; // hi meets it (the bound above is no tighter)
@@ -372,7 +408,7 @@ DensityChoice ChooseDensity(
   {
     choice.DeviationBound = std::min(choice.DeviationBound,
       SampledLatticeBound(surface, domain, choice.NU, choice.NV, 1.1 * std::hypot(s.MaxSu, s.MaxSv),
-        request.ChordalTolerance, 2e6));
+        request.ChordalTolerance, 1e6));
   }
   choice.EdgeLengthBound = EdgePerHv(s, rhoChosen, snap) * hvChosen;
   return choice;

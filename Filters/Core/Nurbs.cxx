@@ -1,6 +1,7 @@
 #include "Nurbs.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -773,6 +774,50 @@ void NurbsSurface::EvaluateRow(
   double v, Span<const double> us, double* points, double* du, double* dv) const
 {
   this->EvaluateGrid(us, Span<const double>(&v, 1), points, du, dv);
+}
+
+void NurbsSurface::DerivativeJumps(double& ju, double& jv) const
+{
+  ju = jv = 0.0;
+  if (!this->Message.empty())
+    return;
+  for (int direction = 0; direction < 2; ++direction)
+  {
+    const BSplineBasis& b = direction == 0 ? this->D.U : this->D.V;
+    const BSplineBasis& other = direction == 0 ? this->D.V : this->D.U;
+    double& jump = direction == 0 ? ju : jv;
+    const int last = b.NumberOfControlPoints();
+    for (int k = b.Degree + 1; k < last;)
+    {
+      int m = 1;
+      while (k + m < last &&
+        b.Knots[static_cast<std::size_t>(k + m)] == b.Knots[static_cast<std::size_t>(k)])
+        ++m;
+      const double t = b.Knots[static_cast<std::size_t>(k)];
+      if (m >= b.Degree && t > b.First() && t < b.Last())
+      {
+        const double before = std::nextafter(t, b.First());
+        for (int s = 0; s <= 64; ++s)
+        {
+          const double w = other.First() + (other.Last() - other.First()) * s / 64.0;
+          double p[3], a[3], av[3], c[3], cv[3];
+          if (direction == 0)
+          {
+            this->Evaluate(before, w, p, a, av);
+            this->Evaluate(t, w, p, c, cv);
+          }
+          else
+          {
+            this->Evaluate(w, before, p, av, a);
+            this->Evaluate(w, t, p, cv, c);
+          }
+          jump = std::max(jump,
+            1.1 * Norm3(std::array<double, 3>{ a[0] - c[0], a[1] - c[1], a[2] - c[2] }.data()));
+        }
+      }
+      k += m;
+    }
+  }
 }
 
 } // namespace lattice

@@ -73,6 +73,9 @@ public:
     double u, double v, double duu[3], double duv[3], double dvv[3]) const override;
   /// The control-net bounds (polynomial surfaces only).
   bool SecondDerivativeBounds(SecondDerivativeGrid& out) const override;
+  /// At interior knots of multiplicity >= the degree: the largest difference between the
+  /// one-sided first derivatives, sampled at 65 points along the knot line, + 10 %.
+  void DerivativeJumps(double& ju, double& jv) const override;
   /// Eight samples per knot span.
   int SuggestedSamples(bool alongV) const override;
   bool HasFastRows() const override { return this->Message.empty(); }

@@ -11,8 +11,8 @@ namespace lattice
 /// A clamped uniform knot vector for `count` control points of degree `degree` over [0, 1].
 std::vector<double> ClampedUniformKnots(int count, int degree);
 
-/// Sphere of radius r about the origin: u in [0, 2 pi) around z, v from the south to the
-/// north pole.
+/// Sphere of radius r about the origin: u in [0, 1] once around z, v in [0, 1] from the south
+/// to the north pole (the shapes' parameters all run over [0, 1]).
 NurbsSurfaceData NurbsSphere(double r);
 /// Torus about z: major radius R, minor r; u around z, v around the tube.
 NurbsSurfaceData NurbsTorus(double R, double r);

@@ -43,6 +43,15 @@ public:
   /// their control nets, per knot span); false when it cannot, and the lattice density is then
   /// chosen from sampled derivatives.
   virtual bool SecondDerivativeBounds(SecondDerivativeGrid& /*out*/) const { return false; }
+  /// Upper bounds of the jumps of S_u across creases at fixed u (ju) and of S_v across creases
+  /// at fixed v (jv): lines where the surface is only continuous (B-spline knots of full
+  /// multiplicity, degree 1). A flat triangle across such a crease strays up to ju hu / 4 +
+  /// jv hv / 4 more; the second-derivative bounds do not see it. Zero for smooth surfaces.
+  virtual void DerivativeJumps(double& ju, double& jv) const
+  {
+    ju = 0.0;
+    jv = 0.0;
+  }
   /// How many samples per direction show the surface's variation (e.g. a few per knot span).
   virtual int SuggestedSamples(bool /*alongV*/) const { return 64; }
   /// Whether EvaluateRow is faster than Evaluate point by point (tensor-product surfaces

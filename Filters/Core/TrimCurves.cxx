@@ -46,7 +46,8 @@ struct Sampler
   // Appends the samples of (a, b], the start being already out.
   void Segment(double a, double b, const Vec2& ca, const Vec2& cb, int depth)
   {
-    if (depth >= 24 || this->Close(a, b, ca, cb))
+    // 4 x 2^16 segments per knot span at the most, whatever the tolerance.
+    if (depth >= 16 || this->Close(a, b, ca, cb))
     {
       this->Out.push_back(cb);
       return;

@@ -245,3 +245,59 @@ TEST(ChordalDeviation, DoesNotDependOnTheThreadCount)
   EXPECT_EQ(a.Mean, b.Mean);
   EXPECT_EQ(one, four);
 }
+
+TEST(LatticeDensity, CreasesAreBounded)
+{
+  // A degree-1 roof with its ridge on the interior knot 0.3: the second derivatives are 0 on
+  // both sides, so only the crease term keeps the bound honest.
+  NurbsSurfaceData roof;
+  roof.U.Degree = roof.V.Degree = 1;
+  roof.U.Knots = { 0, 0, 0.3, 1, 1 };
+  roof.V.Knots = { 0, 0, 1, 1 };
+  roof.Points = { 0, 0, 0, 0.3, 0, 0.5, 1, 0, 0, 0, 1, 0, 0.3, 1, 0.5, 1, 1, 0 };
+  const NurbsSurface surface(roof);
+  ASSERT_EQ(surface.Error(), "");
+  double ju = 0.0, jv = 0.0;
+  surface.DerivativeJumps(ju, jv);
+  EXPECT_GT(ju, 0.5 / 0.3 + 0.5 / 0.7); // the jump of S_u's z: 0.5/0.3 + 0.5/0.7
+  EXPECT_EQ(jv, 0.0);
+  for (double tolerance : { 1e-2, 1e-3 })
+  {
+    DensityRequest request;
+    request.ChordalTolerance = tolerance;
+    const DensityChoice choice = ChooseDensity(surface, surface.ParameterDomain(), request);
+    EXPECT_FALSE(choice.Guaranteed);
+    EXPECT_LE(choice.DeviationBound, tolerance);
+    const DeviationSummary measured =
+      Measure(surface, surface.ParameterDomain(), choice.NU, choice.NV);
+    EXPECT_LE(measured.Max, tolerance) << choice.NU << " x " << choice.NV;
+  }
+}
+
+TEST(LatticeDensity, SingularDerivativesCapTheLattice)
+{
+  // S = (u, v, sqrt(u)): S_u is infinite at u = 0, so no lattice can be bounded.
+  class Root : public Surface
+  {
+  public:
+    void Evaluate(double u, double v, double p[3], double du[3], double dv[3]) const override
+    {
+      p[0] = u;
+      p[1] = v;
+      p[2] = std::sqrt(u);
+      du[0] = 1;
+      du[1] = 0;
+      du[2] = 0.5 / std::sqrt(u);
+      dv[0] = 0;
+      dv[1] = 1;
+      dv[2] = 0;
+    }
+  };
+  const Root root;
+  DensityRequest request;
+  request.ChordalTolerance = 1e-3;
+  request.MaximumResolution = 500;
+  const DensityChoice choice = ChooseDensity(root, Domain{ 0, 1, 0, 1 }, request);
+  EXPECT_TRUE(choice.Capped);
+  EXPECT_FALSE(std::isfinite(choice.DeviationBound) && choice.DeviationBound <= 1e-3);
+}

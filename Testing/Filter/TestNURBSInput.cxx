@@ -143,6 +143,23 @@ TEST(NURBSInput, InvalidSurfaceIsAnError)
   EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0);
 }
 
+TEST(NURBSInput, NetLayoutNotMatchingTheKnotsIsAnError)
+{
+  // Knots for a 6 x 4 net, a 4 x 6 net: the right number of points, the wrong layout.
+  vtkNew<vtkParametricNURBSSurface> bad;
+  const double ku[] = { 0, 0, 0, 0, 0.33, 0.66, 1, 1, 1, 1 }, kv[] = { 0, 0, 0, 0, 1, 1, 1, 1 };
+  bad->SetKnotsU(10, ku);
+  bad->SetKnotsV(8, kv);
+  bad->SetNumberOfControlPoints(4, 6);
+  vtkNew<vtkTrimmedSurfaceTriangulator> f;
+  Messages m;
+  m.Watch(f);
+  f->SetParametricFunction(bad);
+  f->Update();
+  EXPECT_NE(m.All.find("need a 6 x 4 control net, not 4 x 6"), std::string::npos) << m.All;
+  EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0);
+}
+
 TEST(NURBSInput, TrimmedNurbsFileMeshesItsRegion)
 {
   vtkNew<vtkXMLMultiBlockDataReader> reader;

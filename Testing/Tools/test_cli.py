@@ -91,6 +91,7 @@ bad = [
     (("--input", os.path.join(work, "missing.vtm")), "cannot open input file"),
     (("--input", trims), "must be a .vtm"),
     (("--input", os.path.join(data, "bent-plate.vtm"), "--trims", trims), "exclude each other"),
+    (("--input", os.path.join(data, "bent-plate.vtm"), "--compare-vtk"), "not the surface of --input"),
 ]
 for args, message in bad:
     r = run(*args)
