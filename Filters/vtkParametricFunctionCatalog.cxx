@@ -28,8 +28,6 @@
 #include <cctype>
 #include <string>
 
-#include "vtkMath.h"
-
 vtkStandardNewMacro(vtkParametricFunctionCatalog);
 
 namespace
@@ -46,34 +44,13 @@ vtkParametricFunction* Make()
   return T::New();
 }
 
-// NURBS presets: exact rational shapes and a free-form patch.
-vtkParametricFunction* NurbsPatch()
-{
-  return vtkParametricNURBSSurface::New();
-}
-vtkParametricFunction* NurbsSphere()
+// NURBS presets (vtkParametricNURBSSurface::SetPreset): exact rational shapes and a free-form
+// patch.
+template<int Preset>
+vtkParametricFunction* Nurbs()
 {
   vtkParametricNURBSSurface* s = vtkParametricNURBSSurface::New();
-  s->SetToSphere(1.0);
-  return s;
-}
-vtkParametricFunction* NurbsTorus()
-{
-  vtkParametricNURBSSurface* s = vtkParametricNURBSSurface::New();
-  s->SetToTorus(1.0, 0.3);
-  return s;
-}
-vtkParametricFunction* NurbsCylinder()
-{
-  vtkParametricNURBSSurface* s = vtkParametricNURBSSurface::New();
-  s->SetToCylinder(0.5, 1.5);
-  return s;
-}
-vtkParametricFunction* NurbsVase()
-{
-  vtkParametricNURBSSurface* s = vtkParametricNURBSSurface::New();
-  const double profile[] = { 0.3, 0, 0.6, 0.3, 0.2, 0.8, 0.35, 1.2, 0.25, 1.5 };
-  s->SetToSurfaceOfRevolution(5, profile, 2 * vtkMath::Pi());
+  s->SetPreset(Preset);
   return s;
 }
 
@@ -100,11 +77,11 @@ const Entry Catalog[] = {
   { "roman", &Make<vtkParametricRoman> },
   { "superellipsoid", &Make<vtkParametricSuperEllipsoid> },
   { "supertoroid", &Make<vtkParametricSuperToroid> },
-  { "nurbs-patch", &NurbsPatch },
-  { "nurbs-sphere", &NurbsSphere },
-  { "nurbs-torus", &NurbsTorus },
-  { "nurbs-cylinder", &NurbsCylinder },
-  { "nurbs-vase", &NurbsVase },
+  { "nurbs-patch", &Nurbs<0> },
+  { "nurbs-sphere", &Nurbs<1> },
+  { "nurbs-torus", &Nurbs<2> },
+  { "nurbs-cylinder", &Nurbs<3> },
+  { "nurbs-vase", &Nurbs<4> },
 };
 }
 
