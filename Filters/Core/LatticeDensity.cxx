@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace lattice
 {
@@ -365,16 +366,32 @@ DensityChoice ChooseDensity(
   choice.Capped = nv > maxRes || nu > maxRes;
   choice.NV = static_cast<int>(std::max(1.0, std::min(nv, maxRes)));
   choice.NU = static_cast<int>(std::max(1.0, std::min(nu, maxRes)));
-  // Coarser lattices of the same aspect whose cell-by-cell bound still meets the tolerance
-  // (the bound above allows for any cell position; coarse lattices gain most).
+  // The bound of an nu x nv lattice: cell by cell, and where that misses the tolerance on an
+  // untrimmed lattice, also a-posteriori (|S(x) - S(y)| <= G |x - y| and the flat triangles'
+  // slopes too, G from the sampled first derivatives with a 10 % margin). Remembered, since the
+  // search below and the final report ask for the same lattices.
   const double snap = request.NodeSnapFraction;
+  const double gradient = 1.1 * std::hypot(s.MaxSu, s.MaxSv);
+  std::map<std::pair<int, int>, double> bounds;
+  auto bound = [&](int nuCells, int nvCells)
+  {
+    const auto known = bounds.find({ nuCells, nvCells });
+    if (known != bounds.end())
+      return known->second;
+    double b = LatticeBound(s, domain, nuCells, nvCells, snap);
+    if (request.Untrimmed && request.ChordalTolerance > 0.0 && b > request.ChordalTolerance)
+      b = std::min(b,
+        SampledLatticeBound(
+          surface, domain, nuCells, nvCells, gradient, request.ChordalTolerance, 1e6));
+    bounds[{ nuCells, nvCells }] = b;
+    return b;
+  };
+  // Coarser lattices of the same aspect whose own bound still meets the tolerance (the bound
+  // above allows for any cell position; coarse lattices gain most).
   const double cells = static_cast<double>(choice.NU) * choice.NV;
   if (request.ChordalTolerance > 0.0 && !choice.Capped && cells <= 4e6 && choice.NV > 1)
   {
     const int nu0 = choice.NU, nv0 = choice.NV;
-    // |S(x) - S(y)| <= G |x - y| and the flat triangles' slopes too, from the sampled first
-    // derivatives with a 10 % margin.
-    const double gradient = 1.1 * std::hypot(s.MaxSu, s.MaxSv);
     auto lattice = [nu0, nv0](int k)
     { return std::max(1, static_cast<int>(std::ceil(static_cast<double>(nu0) * k / nv0 - 1e-9))); };
     auto meets = [&](int k)
@@ -384,11 +401,7 @@ DensityChoice ChooseDensity(
       if (request.MaximumEdgeLength > 0.0 &&
         EdgePerHv(s, huk / hvk, snap) * hvk > request.MaximumEdgeLength)
         return false;
-      if (LatticeBound(s, domain, kuCells, k, snap) <= request.ChordalTolerance)
-        return true;
-      return request.Untrimmed &&
-        SampledLatticeBound(surface, domain, kuCells, k, gradient, request.ChordalTolerance, 1e6) <=
-        request.ChordalTolerance;
+      return bound(kuCells, k) <= request.ChordalTolerance;
     };
     int lo = 0, hi = nv0; // hi meets it (the bound above is no tighter)
     while (hi - lo > 1)
@@ -402,14 +415,7 @@ DensityChoice ChooseDensity(
   const double hu = width / choice.NU;
   const double hvChosen = height / choice.NV;
   const double rhoChosen = hu / hvChosen;
-  choice.DeviationBound = LatticeBound(s, domain, choice.NU, choice.NV, snap);
-  if (request.Untrimmed && request.ChordalTolerance > 0.0 &&
-    choice.DeviationBound > request.ChordalTolerance)
-  {
-    choice.DeviationBound = std::min(choice.DeviationBound,
-      SampledLatticeBound(surface, domain, choice.NU, choice.NV, 1.1 * std::hypot(s.MaxSu, s.MaxSv),
-        request.ChordalTolerance, 1e6));
-  }
+  choice.DeviationBound = bound(choice.NU, choice.NV);
   choice.EdgeLengthBound = EdgePerHv(s, rhoChosen, snap) * hvChosen;
   return choice;
 }
