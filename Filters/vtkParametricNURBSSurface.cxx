@@ -19,6 +19,16 @@ vtkStandardNewMacro(vtkParametricNURBSSurface);
 
 namespace
 {
+// Every value of the array, tuple by tuple.
+std::vector<double> AllValues(vtkDataArray* a)
+{
+  std::vector<double> values;
+  for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+    for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+      values.push_back(a->GetComponent(t, c));
+  return values;
+}
+
 void ToData(const lattice::NurbsSurfaceData& d, int degree[2], std::vector<double> knots[2],
   int count[2], std::vector<double>& net)
 {
@@ -191,14 +201,8 @@ bool vtkParametricNURBSSurface::SetFromControlGrid(vtkStructuredGrid* grid)
   }
   this->Degree[0] = static_cast<int>(du);
   this->Degree[1] = static_cast<int>(dv);
-  this->Knots[0].resize(static_cast<std::size_t>(ku->GetNumberOfValues()));
-  for (vtkIdType k = 0; k < ku->GetNumberOfValues(); ++k)
-    this->Knots[0][static_cast<std::size_t>(k)] = ku->GetComponent(
-      k / ku->GetNumberOfComponents(), static_cast<int>(k % ku->GetNumberOfComponents()));
-  this->Knots[1].resize(static_cast<std::size_t>(kv->GetNumberOfValues()));
-  for (vtkIdType k = 0; k < kv->GetNumberOfValues(); ++k)
-    this->Knots[1][static_cast<std::size_t>(k)] = kv->GetComponent(
-      k / kv->GetNumberOfComponents(), static_cast<int>(k % kv->GetNumberOfComponents()));
+  this->Knots[0] = AllValues(ku);
+  this->Knots[1] = AllValues(kv);
   this->Count[0] = dims[0];
   this->Count[1] = dims[1];
   const vtkIdType n = grid->GetNumberOfPoints();
