@@ -1,7 +1,7 @@
 // Triangles per second: vtkTrimmedSurfaceTriangulator against vtkParametricFunctionSource on
 // the same untrimmed torus, and the planar core alone on a trimmed domain.
 //   ./bin/LatticeBenchmarks --benchmark_filter=Torus
-#include "LatticeTriangulator.h"
+#include "TriangulateDomain.h"
 #include "vtkTrimmedSurfaceTriangulator.h"
 
 #include "Nurbs.h"
@@ -71,7 +71,7 @@ void PlanarTrimmedCore(benchmark::State& state)
     loops[0].Points.push_back({ 0.5 + 0.45 * std::cos(a), 0.5 + 0.45 * std::sin(a) });
     loops[1].Points.push_back({ 0.4 + 0.2 * std::cos(-a), 0.45 + 0.2 * std::sin(-a) });
   }
-  lattice::TriangulationOptions options;
+  lattice::MeshOptions options;
   options.NU = n;
   options.NV = n;
   lattice::PlanarMesh mesh;

@@ -19,11 +19,17 @@ foreach (class IN LISTS classes)
   list(APPEND _lt_headers "${_lt_filters}/${class}.h")
 endforeach ()
 
+# VTK data in: loops from polydata, the trimmed-NURBS multiblock format (internal).
+list(APPEND _lt_sources "${_lt_filters}/TrimInput.cxx")
+# The parameter table (plain C++) is part of the public interface: the filter's clamping set
+# macros and defaults come from it.
+list(APPEND _lt_headers "${_lt_filters}/Core/Pipeline/MeshParameters.h")
+
 vtk_module_add_module(LatticeTriangulation::Filters
   SOURCES ${_lt_sources}
   HEADERS ${_lt_headers})
 vtk_module_include(LatticeTriangulation::Filters
-  PUBLIC "$<BUILD_INTERFACE:${_lt_filters}>")
+  PUBLIC "$<BUILD_INTERFACE:${_lt_filters}>" "$<BUILD_INTERFACE:${_lt_filters}/Core/Pipeline>")
 vtk_module_link(LatticeTriangulation::Filters
   PRIVATE LatticeTriangulation::Core)
 vtk_module_compile_options(LatticeTriangulation::Filters

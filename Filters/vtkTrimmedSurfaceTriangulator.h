@@ -36,9 +36,18 @@
 #define vtkTrimmedSurfaceTriangulator_h
 
 #include "LatticeTriangulationFiltersModule.h" // export macro
+#include "MeshParameters.h"                    // defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
+#include <string> // for the stage names
+#include <vector> // for the stage names
+
 class vtkParametricFunction;
+namespace lattice
+{
+struct MeshOptions;
+struct MeshReport;
+}
 
 class LATTICETRIANGULATIONFILTERS_EXPORT vtkTrimmedSurfaceTriangulator : public vtkPolyDataAlgorithm
 {
@@ -55,7 +64,7 @@ public:
 
   ///@{
   /// Number of lattice cells along u and v (default 64 x 64). Values below 1 are an error
-  /// reported by RequestData.
+  /// reported by RequestData (unless an accuracy limit chooses the resolution).
   vtkSetVector2Macro(Resolution, int);
   vtkGetVector2Macro(Resolution, int);
   ///@}
@@ -86,7 +95,8 @@ public:
   ///@{
   /// Loop points closer than this fraction of the domain diagonal are merged, and a loop that
   /// ends that close to its start is closed there (default 1e-10; clamped to [0, 0.001]).
-  vtkSetClampMacro(LoopTolerance, double, 0.0, 0.001);
+  vtkSetClampMacro(LoopTolerance, double, lattice::parameters::LoopTolerance.Minimum,
+    lattice::parameters::LoopTolerance.Maximum);
   vtkGetMacro(LoopTolerance, double);
   ///@}
 
@@ -95,7 +105,8 @@ public:
   /// on that edge is moved onto it, where the cells around it stay valid (default 0.1; 0 turns
   /// it off; clamped to [0, 0.45]). Triangles next to a moved node may then reach past their
   /// lattice cell, along the lattice line, by up to that fraction of a cell.
-  vtkSetClampMacro(NodeSnapFraction, double, 0.0, 0.45);
+  vtkSetClampMacro(NodeSnapFraction, double, lattice::parameters::NodeSnapFraction.Minimum,
+    lattice::parameters::NodeSnapFraction.Maximum);
   vtkGetMacro(NodeSnapFraction, double);
   ///@}
 
@@ -105,9 +116,11 @@ public:
   /// in 3D; with both, the stricter wins. The resolution is then chosen per surface from
   /// bounds on its derivatives (cells close to square in 3D) and Resolution is ignored; see
   /// GetResolutionUsed(). 0 (the default) turns each off. Negative values are clamped to 0.
-  vtkSetClampMacro(ChordalTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(ChordalTolerance, double, lattice::parameters::ChordalTolerance.Minimum,
+    lattice::parameters::ChordalTolerance.Maximum);
   vtkGetMacro(ChordalTolerance, double);
-  vtkSetClampMacro(MaximumEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(MaximumEdgeLength, double, lattice::parameters::MaximumEdgeLength.Minimum,
+    lattice::parameters::MaximumEdgeLength.Maximum);
   vtkGetMacro(MaximumEdgeLength, double);
   ///@}
 
@@ -115,7 +128,8 @@ public:
   /// The most lattice cells per direction that ChordalTolerance / MaximumEdgeLength may ask
   /// for (default 16384); beyond it the resolution is capped with a warning that the request
   /// is not met.
-  vtkSetClampMacro(MaximumResolution, int, 1, 1 << 20);
+  vtkSetClampMacro(MaximumResolution, int, lattice::parameters::MaximumResolution.Minimum,
+    lattice::parameters::MaximumResolution.Maximum);
   vtkGetMacro(MaximumResolution, int);
   ///@}
 
@@ -158,11 +172,27 @@ public:
   ///@}
 
   ///@{
-  /// Threads used to evaluate the surface (0 = all hardware threads; default 1, because a
-  /// user's vtkParametricFunction need not be safe to call concurrently). The mesh does not
-  /// depend on this value.
-  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  /// Threads of the parallel stages (surface evaluation, deviation), through vtkSMPTools: at
+  /// most this many (default 0 = the SMP default, all cores), with VTK's configured backend
+  /// (STDThread where that is Sequential); 1 runs serially, which a vtkParametricFunction
+  /// subclass that is not safe to evaluate concurrently needs. The mesh does not depend on it.
+  vtkSetClampMacro(NumberOfThreads, int, lattice::parameters::NumberOfThreads.Minimum,
+    lattice::parameters::NumberOfThreads.Maximum);
   vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /// Measured on the last update when GenerateChordalDeviation is on (else 0): the largest and
+  /// the mean per-triangle chordal deviation, and the longest triangle edge in 3D.
+  vtkGetVector2Macro(MeasuredDeviation, double);
+  vtkGetMacro(MeasuredLongestEdge, double);
+  ///@}
+
+  ///@{
+  /// The stages the last update ran, in order, with their wall-clock seconds.
+  int GetNumberOfStages();
+  const char* GetStageName(int stage);
+  double GetStageSeconds(int stage);
   ///@}
 
   /// Includes the parametric function's modification time.
@@ -174,24 +204,33 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The core's options from this filter's properties, for `function`.
+  lattice::MeshOptions MakeOptions(vtkParametricFunction* function);
+  /// Reports the run's messages and keeps what the Get...Used/Measured methods return.
+  void KeepReport(const lattice::MeshReport& report);
 
   vtkParametricFunction* ParametricFunction = nullptr;
-  int Resolution[2] = { 64, 64 };
+  int Resolution[2] = { lattice::parameters::Resolution.Default,
+    lattice::parameters::Resolution.Default };
   vtkTypeBool UseFunctionDomain = 1;
   double Domain[4] = { 0.0, 1.0, 0.0, 1.0 };
   int TrimCoordinates = PARAMETRIC_TRIMS;
-  double LoopTolerance = 1e-10;
-  double NodeSnapFraction = 0.1;
-  double ChordalTolerance = 0.0;
-  double MaximumEdgeLength = 0.0;
-  int MaximumResolution = 16384;
+  double LoopTolerance = lattice::parameters::LoopTolerance.Default;
+  double NodeSnapFraction = lattice::parameters::NodeSnapFraction.Default;
+  double ChordalTolerance = lattice::parameters::ChordalTolerance.Default;
+  double MaximumEdgeLength = lattice::parameters::MaximumEdgeLength.Default;
+  int MaximumResolution = lattice::parameters::MaximumResolution.Default;
   int ResolutionUsed[2] = { 0, 0 };
+  double MeasuredDeviation[2] = { 0.0, 0.0 };
+  double MeasuredLongestEdge = 0.0;
+  std::vector<std::string> StageNames;
+  std::vector<double> StageSeconds;
   vtkTypeBool GenerateChordalDeviation = false;
   vtkTypeBool GenerateNormals = 1;
   vtkTypeBool GenerateTextureCoordinates = 1;
   vtkTypeBool GenerateMinimumAngle = 0;
   int OutputPointsPrecision = DEFAULT_PRECISION;
-  int NumberOfThreads = 1;
+  int NumberOfThreads = lattice::parameters::NumberOfThreads.Default;
 
 private:
   vtkTrimmedSurfaceTriangulator(const vtkTrimmedSurfaceTriangulator&) = delete;

@@ -10,8 +10,10 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 out="$here/build-fuzz"
 rm -rf "$out/corpus"
 mkdir -p "$out/corpus"
+includes=()
+for folder in "$here"/Filters/Core/*/; do includes+=(-I"$folder"); done
 clang++ -O1 -g -std=c++17 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-  -I"$here/Filters/Core" -I"$here/Testing/Core" "$here/Testing/Fuzz/FuzzTrimLoops.cxx" "$here"/Filters/Core/*.cxx \
+  "${includes[@]}" -I"$here/Testing/Core" "$here/Testing/Fuzz/FuzzTrimLoops.cxx" "$here"/Filters/Core/*/*.cxx \
   -o "$out/fuzz-trim-loops"
 cp -n "$here"/Testing/Fuzz/corpus/* "$out/corpus/" 2>/dev/null || true
 cd "$out"

@@ -1,22 +1,36 @@
 # The algorithm core: plain C++17, no VTK. Tested alone (Testing/Core) and linked privately
-# into the VTK module.
+# into the VTK module. One folder per concept (docs/architecture.md):
+#   Common/   plain types, the geometric predicates, tolerances, the parallel loop
+#   Loops/    trimming loops: preparation, intersections, trim curves
+#   Lattice/  the lattice and its density from accuracy
+#   Cells/    loop tracing, node snapping, cell clipping, polygon triangulation
+#   Surface/  surface evaluation, NURBS, measures of the lifted mesh
+#   Pipeline/ options and parameters, the planar stages and the whole pipeline
+set(_lt_core_folders Common Loops Lattice Cells Surface Pipeline)
 add_library(LatticeTriangulationCore STATIC
-  CellClipper.cxx
-  ChordalDeviation.cxx
-  Geometry.cxx
-  Lattice.cxx
-  LatticeDensity.cxx
-  LatticeTriangulator.cxx
-  LoopIntersections.cxx
-  Nurbs.cxx
-  NurbsShapes.cxx
-  PolygonTriangulator.cxx
-  Surface.cxx
-  TrimCurves.cxx
-  TrimLoops.cxx)
+  Common/Parallel.cxx
+  Common/Predicates.cxx
+  Loops/LoopIntersections.cxx
+  Loops/TrimCurves.cxx
+  Loops/TrimLoops.cxx
+  Lattice/Lattice.cxx
+  Lattice/LatticeDensity.cxx
+  Cells/CellClipper.cxx
+  Cells/LoopTracer.cxx
+  Cells/NodeSnapper.cxx
+  Cells/PolygonTriangulator.cxx
+  Surface/MeshMeasures.cxx
+  Surface/Nurbs.cxx
+  Surface/NurbsShapes.cxx
+  Surface/Surface.cxx
+  Pipeline/MeshOptions.cxx
+  Pipeline/MeshTrimmedSurface.cxx
+  Pipeline/TriangulateDomain.cxx)
 add_library(LatticeTriangulation::Core ALIAS LatticeTriangulationCore)
-target_include_directories(LatticeTriangulationCore PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+foreach (folder IN LISTS _lt_core_folders)
+  target_include_directories(LatticeTriangulationCore PUBLIC
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${folder}>")
+endforeach ()
 target_compile_features(LatticeTriangulationCore PUBLIC cxx_std_17)
 set_target_properties(LatticeTriangulationCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(Threads REQUIRED)

@@ -3,7 +3,7 @@
 #ifndef LatticeTriangulation_MeshChecks_h
 #define LatticeTriangulation_MeshChecks_h
 
-#include "LatticeTriangulator.h"
+#include "TriangulateDomain.h"
 
 #include <algorithm>
 #include <cmath>

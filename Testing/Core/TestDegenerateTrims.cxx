@@ -1,7 +1,8 @@
 // Trims in degenerate positions: vertices on lattice lines and nodes, edges along lattice
 // lines, tangencies, loops on the domain border. Same invariants as the generic tests.
-#include "LatticeTriangulator.h"
 #include "MeshChecks.h"
+#include "Predicates.h"
+#include "TriangulateDomain.h"
 
 #include <gtest/gtest.h>
 
@@ -46,7 +47,7 @@ int Exact = 0;
 void Check(const Domain& d, int nu, int nv, const std::vector<Loop>& loops, double area,
   const std::string& what)
 {
-  lattice::TriangulationOptions options;
+  lattice::MeshOptions options;
   options.Domain = d;
   options.NU = nu;
   options.NV = nv;
@@ -250,7 +251,7 @@ TEST(DegenerateTrims, CrossingAndOverlappingLoopsUseEvenOdd)
   for (const auto& loops : sets)
     for (const auto& res : resolutions)
     {
-      lattice::TriangulationOptions options;
+      lattice::MeshOptions options;
       options.NU = res.first;
       options.NV = res.second;
       lattice::PlanarMesh mesh;
@@ -286,7 +287,7 @@ TEST(DegenerateTrims, RandomPolygonsOnARoundedGrid)
         std::cout << "{" << std::lround(p.u * grid) << "," << std::lround(p.v * grid) << "},";
       std::cout << " / " << grid << "\n";
     }
-    lattice::TriangulationOptions options;
+    lattice::MeshOptions options;
     options.NU = nu;
     options.NV = nv;
     lattice::PlanarMesh mesh;
@@ -328,7 +329,7 @@ TEST(DegenerateTrims, RandomSelfIntersectingPolygons)
         std::cout << "{" << p.u << "," << p.v << "},";
       std::cout << "\n";
     }
-    lattice::TriangulationOptions options;
+    lattice::MeshOptions options;
     options.NU = options.NV = n;
     lattice::PlanarMesh mesh;
     lattice::Diagnostics diagnostics;
@@ -363,7 +364,7 @@ TEST(DegenerateTrims, LoopsLeavingTheDomainAreClipped)
   {
     for (int n : { 1, 3, 8 })
     {
-      lattice::TriangulationOptions options;
+      lattice::MeshOptions options;
       options.NU = options.NV = n;
       lattice::PlanarMesh mesh;
       lattice::Diagnostics diagnostics;
@@ -382,7 +383,7 @@ TEST(DegenerateTrims, LoopsLeavingTheDomainAreClipped)
     }
   }
   // Entirely outside: ignored with a warning, empty mesh.
-  lattice::TriangulationOptions options;
+  lattice::MeshOptions options;
   lattice::PlanarMesh mesh;
   lattice::Diagnostics diagnostics;
   const std::vector<Loop> outside = { Poly({ { 2, 2 }, { 3, 2 }, { 3, 3 } }) };
@@ -399,7 +400,7 @@ TEST(DegenerateTrims, NearlyClosedLoopsAreClosed)
   const Loop closed = Poly({ { 0.2, 0.2 }, { 0.8, 0.2 }, { 0.8, 0.8 }, { 0.2, 0.8 } });
   Loop open = closed;
   open.Points.push_back({ 0.2 + 1e-11, 0.2 });
-  lattice::TriangulationOptions options;
+  lattice::MeshOptions options;
   options.NU = options.NV = 5;
   lattice::PlanarMesh a, b, c;
   lattice::Diagnostics da, db, dc;
@@ -437,7 +438,7 @@ TEST(DegenerateTrims, NodeSnappingRemovesNearNodePairsAndKeepsTheMeshExact)
     const std::vector<Loop> loops = { Hull(pts) };
     for (double fraction : { 0.0, snap })
     {
-      lattice::TriangulationOptions options;
+      lattice::MeshOptions options;
       options.NU = options.NV = n;
       options.NodeSnapFraction = fraction;
       lattice::PlanarMesh mesh;

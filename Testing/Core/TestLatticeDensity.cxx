@@ -3,10 +3,10 @@
 // aspect that meets it, found by bisection on the measured deviation), and the edge-length
 // limit holds.
 #include "AccuracySurfaces.h"
-#include "ChordalDeviation.h"
 #include "LatticeDensity.h"
-#include "LatticeTriangulator.h"
+#include "MeshMeasures.h"
 #include "NurbsShapes.h"
+#include "TriangulateDomain.h"
 
 #include <gtest/gtest.h>
 
@@ -22,7 +22,7 @@ namespace
 DeviationSummary Measure(
   const Surface& s, const Domain& d, int nu, int nv, const std::vector<Loop>& loops = {})
 {
-  TriangulationOptions options;
+  MeshOptions options;
   options.Domain = d;
   options.NU = nu;
   options.NV = nv;
@@ -30,7 +30,7 @@ DeviationSummary Measure(
   Diagnostics diagnostics;
   TriangulateDomain(options, loops, mesh, diagnostics);
   EXPECT_TRUE(diagnostics.Ok());
-  return MeasureChordalDeviation(s, d, mesh, nullptr, 0);
+  return MeasureChordalDeviation(s, d, mesh, nullptr, lattice::ThreadParallelFor(0));
 }
 
 // The smallest k such that the lattice (round(k * nu / nv), k) meets the tolerance, assuming
@@ -231,7 +231,7 @@ TEST(ChordalDeviation, DoesNotDependOnTheThreadCount)
 {
   const testsurfaces::Torus torus(1.0, 0.3);
   const Domain d = torus.ParameterDomain();
-  TriangulationOptions options;
+  MeshOptions options;
   options.Domain = d;
   options.NU = 90;
   options.NV = 40;
@@ -239,8 +239,10 @@ TEST(ChordalDeviation, DoesNotDependOnTheThreadCount)
   Diagnostics diagnostics;
   TriangulateDomain(options, {}, mesh, diagnostics);
   std::vector<float> one(mesh.NumberOfTriangles()), four(mesh.NumberOfTriangles());
-  const DeviationSummary a = MeasureChordalDeviation(torus, d, mesh, one.data(), 1);
-  const DeviationSummary b = MeasureChordalDeviation(torus, d, mesh, four.data(), 4);
+  const DeviationSummary a =
+    MeasureChordalDeviation(torus, d, mesh, one.data(), lattice::ThreadParallelFor(1));
+  const DeviationSummary b =
+    MeasureChordalDeviation(torus, d, mesh, four.data(), lattice::ThreadParallelFor(4));
   EXPECT_EQ(a.Max, b.Max);
   EXPECT_EQ(a.Mean, b.Mean);
   EXPECT_EQ(one, four);

@@ -1,7 +1,7 @@
 // Core tests: the lattice triangulation of trimmed domains, checked by invariants over many
 // generated loop sets (see MeshChecks.h).
-#include "LatticeTriangulator.h"
 #include "MeshChecks.h"
+#include "TriangulateDomain.h"
 
 #include <gtest/gtest.h>
 
@@ -63,7 +63,7 @@ struct TriangulationRun
 TriangulationRun Triangulate(const Domain& d, int nu, int nv, const std::vector<Loop>& loops)
 {
   TriangulationRun run;
-  lattice::TriangulationOptions options;
+  lattice::MeshOptions options;
   options.Domain = d;
   options.NU = nu;
   options.NV = nv;
@@ -282,7 +282,7 @@ TEST(LatticeTriangulator, ZeroAreaLoopGivesEmptyMeshAndWarning)
 
 TEST(LatticeTriangulator, ProgressIsReportedAndCanAbort)
 {
-  lattice::TriangulationOptions options;
+  lattice::MeshOptions options;
   options.NU = 300;
   options.NV = 300;
   int calls = 0;
@@ -314,7 +314,7 @@ TEST(LatticeTriangulator, ThirtyTwoBitIdsGiveTheSameMesh)
   const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.41, 97, 0.1), Circle(0.35, 0.55, 0.1, 31) };
   for (const auto& l : { loops, std::vector<Loop>{} })
   {
-    lattice::TriangulationOptions options;
+    lattice::MeshOptions options;
     options.NU = 29;
     options.NV = 31;
     lattice::PlanarMesh wide;

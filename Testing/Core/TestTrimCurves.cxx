@@ -1,7 +1,8 @@
 // NURBS trim curves: sampled points lie on the curve, every sampled segment's surface image
 // stays within the tolerance of the curve's, and the sampling is not wastefully fine.
-#include "LatticeTriangulator.h"
 #include "NurbsShapes.h"
+#include "Predicates.h"
+#include "TriangulateDomain.h"
 #include "TrimCurves.h"
 
 #include <gtest/gtest.h>
@@ -125,7 +126,7 @@ TEST(TrimCurves, ChainOfCurvesMakesOneLoopAndMeshesTheDisk)
   SampleCurveLoops(loops, plane, d, 1e-6, out, diagnostics);
   ASSERT_TRUE(diagnostics.Ok());
   ASSERT_EQ(out.size(), 2u);
-  TriangulationOptions options;
+  MeshOptions options;
   options.NU = options.NV = 16;
   PlanarMesh mesh;
   TriangulateDomain(options, out, mesh, diagnostics);

@@ -7,7 +7,7 @@
 // corpus is missing. Rings with fewer than 3 distinct points (steiner's
 // single-point holes, issue107) are refused with an error naming the ring, as documented; that
 // counts as the expected result.
-#include "LatticeTriangulator.h"
+#include "TriangulateDomain.h"
 #include "MeshChecks.h"
 
 #include <nlohmann/json.hpp>
@@ -95,7 +95,7 @@ int main(int argc, char* argv[])
     const double area = meshchecks::EvenOddArea(f.Loops);
     for (int n : { 1, 7, 64, 300 })
     {
-      lattice::TriangulationOptions options;
+      lattice::MeshOptions options;
       options.Domain = { u0, u1 > u0 ? u1 : u0 + 1, v0, v1 > v0 ? v1 : v0 + 1 };
       options.NU = options.NV = n;
       lattice::PlanarMesh mesh;

@@ -3,8 +3,9 @@
 // lines, shared points, overlaps and crossings are frequent). The run must not crash, hang or
 // trip a sanitizer, and the mesh must be sane: valid ids, positive-area counter-clockwise
 // triangles whose total area is the loops' even-odd area (computed independently, by slabs).
-#include "LatticeTriangulator.h"
 #include "MeshChecks.h"
+#include "Predicates.h"
+#include "TriangulateDomain.h"
 
 #include <cmath>
 #include <cstdint>
@@ -18,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     return 0;
   }
-  lattice::TriangulationOptions options;
+  lattice::MeshOptions options;
   options.NU = 1 + data[0] % 24;
   options.NV = 1 + data[1] % 24;
   const int grid = 1 + data[2] % 32; // coordinates are multiples of 1/grid

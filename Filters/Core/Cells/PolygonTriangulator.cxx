@@ -1,89 +1,20 @@
 #include "PolygonTriangulator.h"
 
+#include "Predicates.h"
+#include "Tolerances.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <cstdio>
+#include <cstdlib>
 
 namespace lattice
 {
 
 namespace
 {
-// Orientation of (a, b, c) with the exact sign: the floating-point Orient() when its error
-// bound shows the sign is right, else the sign of the exact value (Shewchuk's orient2d
-// filter, then an exact sum of the six products split by fma). Twice the signed area,
-// approximately; exactly 0 only for exactly collinear points. Used where a wrong sign a few
-// ulps from a line would join or bridge at the wrong corner or flip into a fold.
-double RobustOrient(const Vec2& a, const Vec2& b, const Vec2& c)
-{
-  const double left = (a.u - c.u) * (b.v - c.v);
-  const double right = (a.v - c.v) * (b.u - c.u);
-  const double det = left - right;
-  const double eps = std::numeric_limits<double>::epsilon() * 0.5;
-  const double bound = (3.0 + 16.0 * eps) * eps * (std::abs(left) + std::abs(right));
-  if (det > bound || -det > bound)
-  {
-    return det;
-  }
-  // det = a.u b.v - a.u c.v - a.v b.u + a.v c.u + b.u c.v - b.v c.u, each product split into
-  // its rounded value and error, summed exactly into a non-overlapping expansion (Shewchuk's
-  // Grow-Expansion) whose largest component has the sign of the sum.
-  const double factors[6][2] = { { a.u, b.v }, { -a.u, c.v }, { -a.v, b.u }, { a.v, c.u },
-    { b.u, c.v }, { -b.v, c.u } };
-  double expansion[12];
-  int size = 0;
-  auto grow = [&expansion, &size](double x)
-  {
-    double q = x;
-    for (int i = 0; i < size; ++i)
-    {
-      const double sum = q + expansion[i];
-      const double bVirtual = sum - q;
-      const double aVirtual = sum - bVirtual;
-      const double error = (q - aVirtual) + (expansion[i] - bVirtual);
-      expansion[i] = error;
-      q = sum;
-    }
-    expansion[size++] = q;
-  };
-  for (const auto& f : factors)
-  {
-    const double product = f[0] * f[1];
-    grow(std::fma(f[0], f[1], -product));
-    grow(product);
-  }
-  for (int i = size - 1; i >= 0; --i)
-  {
-    if (expansion[i] != 0.0)
-    {
-      return expansion[i];
-    }
-  }
-  return 0.0;
-}
-
-// Side of c from the line (a, b), conservatively: +1 or -1 only where Orient(a, b, c) has that
-// sign even after moving each coordinate by a few ulps, 0 (collinear) where it might not. Cell
-// polygon vertices are mostly grid or lattice points whose collinear triples come out a few
-// ulps off a line in doubles; the ear test treats them as collinear, as they are meant to be,
-// instead of clipping an ear across a vertex that lies on its diagonal or a sliver too thin to
-// write (either way the clipping later runs out of proper ears).
-int Side(const Vec2& a, const Vec2& b, const Vec2& c)
-{
-  const double left = (a.u - c.u) * (b.v - c.v);
-  const double right = (a.v - c.v) * (b.u - c.u);
-  const double det = left - right;
-  const double eps = std::numeric_limits<double>::epsilon() * 0.5;
-  const double size = std::max(
-    { std::abs(a.u), std::abs(a.v), std::abs(b.u), std::abs(b.v), std::abs(c.u), std::abs(c.v) });
-  const double span = std::max({ std::abs(a.u - c.u), std::abs(a.v - c.v), std::abs(b.u - c.u),
-    std::abs(b.v - c.v), std::abs(a.u - b.u), std::abs(a.v - b.v) });
-  const double tolerance =
-    16.0 * eps * size * span + 4.0 * eps * (std::abs(left) + std::abs(right));
-  return det > tolerance ? 1 : (det < -tolerance ? -1 : 0);
-}
-
 // Inclusive test, exact: p inside or on the boundary of the counter-clockwise triangle (a, b, c).
 bool InTriangle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p)
 {
@@ -261,7 +192,7 @@ bool PolygonTriangulator::IsEar(int ear) const
   const Vec2& c = this->Nodes[static_cast<std::size_t>(b.Next)].P;
   // Convex beyond rounding (then also exactly, and in Orient() when written); a corner that
   // is flat up to rounding waits until clipping a neighbour opens it.
-  if (Side(a, b.P, c) <= 0)
+  if (ConservativeSide(a, b.P, c) <= 0)
   {
     return false;
   }
@@ -294,7 +225,7 @@ bool PolygonTriangulator::IsEar(int ear) const
       }
     }
     // Inside or on the triangle, or within rounding of it.
-    if (!atCorner && Side(a, b.P, q.P) >= 0 && Side(b.P, c, q.P) >= 0 && Side(c, a, q.P) >= 0)
+    if (!atCorner && ConservativeSide(a, b.P, q.P) >= 0 && ConservativeSide(b.P, c, q.P) >= 0 && ConservativeSide(c, a, q.P) >= 0)
     {
       return false;
     }
@@ -315,11 +246,6 @@ Ring Cleaned(const Ring& ring)
   while (clean.size() > 1 && clean.back().P == clean.front().P)
     clean.pop_back();
   return clean;
-}
-
-bool PointLess(const Vec2& a, const Vec2& b)
-{
-  return a.u < b.u || (a.u == b.u && a.v < b.v);
 }
 
 // Whether any point is visited twice by the (cleaned) rings: then they touch themselves or
@@ -382,7 +308,7 @@ bool SameDirection(const End& x, const End& y)
 {
   const Vec2& o = x.At;
   const double dot = (x.Other.u - o.u) * (y.Other.u - o.u) + (x.Other.v - o.v) * (y.Other.v - o.v);
-  return dot > 0.0 && Side(o, x.Other, y.Other) == 0;
+  return dot > 0.0 && ConservativeSide(o, x.Other, y.Other) == 0;
 }
 
 // Orders the ends at one point, sorted counter-clockwise, so that arriving and leaving ones
@@ -539,31 +465,6 @@ void FaceWalks(const std::vector<Ring>& rings, std::vector<Ring>& walks)
   }
 }
 
-double RingArea(const Ring& ring)
-{
-  double twice = 0.0;
-  for (std::size_t i = 1; i + 1 < ring.size(); ++i)
-  {
-    twice += Orient(ring[0].P, ring[i].P, ring[i + 1].P);
-  }
-  return 0.5 * twice;
-}
-
-bool RingContains(const Ring& ring, const Vec2& p)
-{
-  bool inside = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
-  {
-    const Vec2& a = ring[j].P;
-    const Vec2& b = ring[i].P;
-    if ((a.v > p.v) != (b.v > p.v) && p.u < a.u + (p.v - a.v) * (b.u - a.u) / (b.v - a.v))
-    {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
 // Whether `hole` lies inside `outer`, decided at a point of the hole not on the outer ring:
 // one of its vertices not shared with it, or else (a hole whose vertices all lie on the outer
 // ring, e.g. a triangle with an edge on a cell side) a point just inside its lowest corner.
@@ -578,7 +479,7 @@ bool HoleInside(const Ring& outer, const Ring& hole)
     }
     if (!shared)
     {
-      return RingContains(outer, v.P);
+      return PointInPolygon(v.P, outer);
     }
   }
   if (hole.size() < 3)
@@ -594,7 +495,7 @@ bool HoleInside(const Ring& outer, const Ring& hole)
   // The lowest vertex is a convex corner: a point near it inside the corner's triangle.
   const Vec2 inside{ b.u + 0.01 * ((a.u - b.u) + (c.u - b.u)),
     b.v + 0.01 * ((a.v - b.v) + (c.v - b.v)) };
-  return RingContains(outer, inside);
+  return PointInPolygon(inside, outer);
 }
 }
 
@@ -621,7 +522,7 @@ std::size_t PolygonTriangulator::TriangulateFaces(
     Ring walk = WithoutSpikes(face);
     if (walk.size() < 3)
       continue;
-    const double area = RingArea(walk);
+    const double area = SignedArea(walk);
     if (area > 0.0)
       outers.push_back(std::move(walk));
     else if (area < 0.0)
@@ -632,7 +533,7 @@ std::size_t PolygonTriangulator::TriangulateFaces(
   std::vector<std::vector<Ring>> mine(outers.size());
   std::vector<double> areas(outers.size());
   for (std::size_t o = 0; o < outers.size(); ++o)
-    areas[o] = RingArea(outers[o]);
+    areas[o] = SignedArea(outers[o]);
   for (Ring& h : inner)
   {
     std::size_t best = outers.size();
@@ -648,18 +549,43 @@ std::size_t PolygonTriangulator::TriangulateFaces(
   return written;
 }
 
+static void PtDumpRing(std::FILE* f, const Ring& r)
+{
+  const std::uint64_t n = r.size();
+  std::fwrite(&n, 8, 1, f);
+  for (const RingVertex& v : r)
+  {
+    std::fwrite(&v.Id, 8, 1, f);
+    std::fwrite(&v.P.u, 8, 1, f);
+    std::fwrite(&v.P.v, 8, 1, f);
+  }
+}
 std::size_t PolygonTriangulator::Triangulate(
+  const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
+{
+  static std::FILE* dump = std::getenv("PT_DUMP") ? std::fopen(std::getenv("PT_DUMP"), "ab") : nullptr;
+  if (dump)
+  {
+    PtDumpRing(dump, outer);
+    const std::uint64_t h = holes.size();
+    std::fwrite(&h, 8, 1, dump);
+    for (const Ring& r : holes)
+      PtDumpRing(dump, r);
+  }
+  return this->TriangulateImpl(outer, holes, triangles);
+}
+std::size_t PolygonTriangulator::TriangulateImpl(
   const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
 {
   // Rings touching themselves or each other are split into the boundaries of their faces
   // first (TriangulateFaces); the result is checked against the polygon's area, overlaps and
   // gaps, and tried once more another way where that fails (rings that are not weakly simple).
-  double expected = RingArea(outer);
+  double expected = SignedArea(outer);
   double scale = std::abs(expected);
   for (const Ring& h : holes)
   {
-    expected += RingArea(h);
-    scale += std::abs(RingArea(h));
+    expected += SignedArea(h);
+    scale += std::abs(SignedArea(h));
   }
   const std::size_t first = triangles.size();
   auto covered = [&triangles, first, this]()
@@ -730,7 +656,7 @@ std::size_t PolygonTriangulator::Triangulate(
   if (!pinched)
     return written;
   const double firstError = error();
-  if (firstError <= 1e-9 * scale)
+  if (firstError <= tolerance::PolygonAreaCheck * scale)
     return written;
   // Rings that cross themselves or each other at a shared point keep their own pairing of
   // the edges there, and a hole may then touch its face: try bridging such holes instead of
@@ -831,7 +757,7 @@ void PolygonTriangulator::ImproveByFlips(const Ring& outer, const std::vector<Ri
       continue; // not convex (or too nearly flat to tell in floating point): the edge stays
     const double before = std::min(MinAngle(pa, pb, pc), MinAngle(pb, pa, pd));
     const double after = std::min(MinAngle(pa, pd, pc), MinAngle(pd, pb, pc));
-    if (!(after > before + 1e-9))
+    if (!(after > before + tolerance::FlipAngleMargin))
       continue;
     for (const auto& gone : { std::make_pair(a, b), std::make_pair(b, c), std::make_pair(c, a),
            std::make_pair(b, a), std::make_pair(a, d), std::make_pair(d, b) })
@@ -878,7 +804,7 @@ std::size_t PolygonTriangulator::TriangulateSimple(
       {
         const Vec2& q = this->Nodes[static_cast<std::size_t>(p)].P;
         const Vec2& l = this->Nodes[static_cast<std::size_t>(leftmost)].P;
-        if (q.u < l.u || (q.u == l.u && q.v < l.v))
+        if (PointLess(q, l))
         {
           leftmost = p;
         }
@@ -890,7 +816,7 @@ std::size_t PolygonTriangulator::TriangulateSimple(
       {
         const Vec2& pa = this->Nodes[static_cast<std::size_t>(a)].P;
         const Vec2& pb = this->Nodes[static_cast<std::size_t>(b)].P;
-        return pa.u < pb.u || (pa.u == pb.u && pa.v < pb.v);
+        return PointLess(pa, pb);
       });
     // A hole touching the boundary built so far is joined where it touches (a bridge of
     // zero length), and such holes go first: bridging one elsewhere would leave the polygon
@@ -978,7 +904,7 @@ std::size_t PolygonTriangulator::TriangulateSimple(
     const bool isEar = !repeated && this->IsEar(ear);
     const bool forceConvex = sinceLastClip > 2 * remaining && area > 0.0;
     const bool clip = repeated || isEar || forceConvex ||
-      (sinceLastClip > remaining && Side(a, n.P, c) == 0) || sinceLastClip > 3 * remaining;
+      (sinceLastClip > remaining && ConservativeSide(a, n.P, c) == 0) || sinceLastClip > 3 * remaining;
     if (clip)
     {
       // A forced sliver whose area is positive but below the rounding of Orient() is clipped

@@ -7,10 +7,10 @@
 #ifndef LatticeTriangulation_TrimLoops_h
 #define LatticeTriangulation_TrimLoops_h
 
+#include "Diagnostics.h"
 #include "Geometry.h"
 #include "Lattice.h"
 
-#include <string>
 #include <vector>
 
 namespace lattice
@@ -21,14 +21,6 @@ namespace lattice
 struct Loop
 {
   std::vector<Vec2> Points;
-};
-
-/// Errors make the whole input unusable; warnings describe input that was dropped or changed.
-struct Diagnostics
-{
-  std::vector<std::string> Errors;
-  std::vector<std::string> Warnings;
-  bool Ok() const { return this->Errors.empty(); }
 };
 
 /// Validates and cleans `input` into `prepared` (region on the left of every loop).

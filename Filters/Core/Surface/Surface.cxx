@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 namespace lattice
@@ -187,41 +186,39 @@ void AssembleRange(const Surface& surface, Span<const Vec2> points, const Domain
 
 }
 
-template<typename Real>
-void AssembleSurfacePoints(const Surface& surface, Span<const Vec2> points, const Domain& domain,
-  const SurfacePointBuffers<Real>& out, int threads)
+double SurfaceSize(const Surface& surface, const Domain& d)
 {
-  const std::size_t n = points.size();
-  unsigned count =
-    threads > 0 ? static_cast<unsigned>(threads) : std::thread::hardware_concurrency();
-  if (count == 0 || !surface.IsThreadSafe())
-  {
-    count = 1;
-  }
-  const std::size_t minimumPerThread = 4096;
-  count = static_cast<unsigned>(std::min<std::size_t>(count, n / minimumPerThread + 1));
-  if (count <= 1)
-  {
-    AssembleRange(surface, points, domain, out, 0, n);
-    return;
-  }
-  std::vector<std::thread> pool;
-  const std::size_t chunk = (n + count - 1) / count;
-  for (unsigned t = 0; t < count; ++t)
-  {
-    const std::size_t begin = std::min(n, t * chunk);
-    const std::size_t end = std::min(n, begin + chunk);
-    pool.emplace_back([&, begin, end] { AssembleRange(surface, points, domain, out, begin, end); });
-  }
-  for (std::thread& th : pool)
-  {
-    th.join();
-  }
+  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+  for (int j = 0; j <= 16; ++j)
+    for (int i = 0; i <= 16; ++i)
+    {
+      double p[3], du[3], dv[3];
+      SurfaceDerivatives(
+        surface, d, d.u0 + (d.u1 - d.u0) * i / 16.0, d.v0 + (d.v1 - d.v0) * j / 16.0, p, du, dv);
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = std::min(lo[c], p[c]);
+        hi[c] = std::max(hi[c], p[c]);
+      }
+    }
+  const double size = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+    (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  return size > 0.0 && std::isfinite(size) ? size : 1.0;
 }
 
-template void AssembleSurfacePoints<float>(
-  const Surface&, Span<const Vec2>, const Domain&, const SurfacePointBuffers<float>&, int);
-template void AssembleSurfacePoints<double>(
-  const Surface&, Span<const Vec2>, const Domain&, const SurfacePointBuffers<double>&, int);
+template<typename Real>
+void AssembleSurfacePoints(const Surface& surface, Span<const Vec2> points, const Domain& domain,
+  const SurfacePointBuffers<Real>& out, const ParallelFor& parallel)
+{
+  const ParallelFor serial;
+  RunParallel(surface.IsThreadSafe() ? parallel : serial, points.size(), 4096,
+    [&](std::size_t begin, std::size_t end)
+    { AssembleRange(surface, points, domain, out, begin, end); });
+}
+
+template void AssembleSurfacePoints<float>(const Surface&, Span<const Vec2>, const Domain&,
+  const SurfacePointBuffers<float>&, const ParallelFor&);
+template void AssembleSurfacePoints<double>(const Surface&, Span<const Vec2>, const Domain&,
+  const SurfacePointBuffers<double>&, const ParallelFor&);
 
 } // namespace lattice

@@ -1,5 +1,7 @@
 #include "LoopIntersections.h"
 
+#include "Predicates.h"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -31,11 +33,6 @@ std::vector<Segment> Segments(Span<const Loop> loops)
     }
   }
   return segments;
-}
-
-bool Less(const Vec2& a, const Vec2& b)
-{
-  return a.u < b.u || (a.u == b.u && a.v < b.v);
 }
 
 // Pairs of segments whose bounding boxes share a cell of a uniform grid over all segments:
@@ -111,15 +108,6 @@ struct SplitPoint
   Vec2 P;
 };
 
-// Orient(a, b, x), or 0 when x is within `tolerance` of the line through a and b: points that
-// are on a line only up to rounding (1/3 in doubles) count as on it, so that a loop folding
-// back along itself is seen as overlapping rather than as two segments a rounding error apart.
-double OrientWithin(const Vec2& a, const Vec2& b, const Vec2& x, double tolerance)
-{
-  const double o = Orient(a, b, x);
-  return std::abs(o) <= tolerance * std::hypot(b.u - a.u, b.v - a.v) ? 0.0 : o;
-}
-
 // Records where segments p and q meet (other than at shared end points). Returns whether they
 // meet at all in a way that needs the even-odd treatment.
 bool Meet(const Segment& p, const Segment& q, double tolerance, std::vector<SplitPoint>* splitP,
@@ -158,11 +146,11 @@ bool Meet(const Segment& p, const Segment& q, double tolerance, std::vector<Spli
     // the smaller segment first), so that the same two segments, in either direction or
     // repeated in another loop, give the very same point and their pieces can cancel.
     Vec2 p0 = a, p1 = b, q0 = c, q1 = d;
-    if (Less(p1, p0))
+    if (PointLess(p1, p0))
       std::swap(p0, p1);
-    if (Less(q1, q0))
+    if (PointLess(q1, q0))
       std::swap(q0, q1);
-    if (Less(q0, p0) || (q0 == p0 && Less(q1, p1)))
+    if (PointLess(q0, p0) || (q0 == p0 && PointLess(q1, p1)))
     {
       std::swap(p0, q0);
       std::swap(p1, q1);
@@ -227,7 +215,7 @@ std::vector<Vec2> ClusterPoints(
   for (std::size_t i = 0; i < n; ++i)
     order[i] = i;
   std::sort(order.begin(), order.end(),
-    [&points](std::size_t x, std::size_t y) { return Less(points[x], points[y]); });
+    [&points](std::size_t x, std::size_t y) { return PointLess(points[x], points[y]); });
   for (std::size_t a = 0; a < n; ++a)
   {
     const Vec2& p = points[order[a]];
@@ -243,7 +231,7 @@ std::vector<Vec2> ClusterPoints(
     const bool vx = x < firstComputed, vy = y < firstComputed;
     if (vx != vy)
       return vx;
-    return Less(points[x], points[y]);
+    return PointLess(points[x], points[y]);
   };
   std::vector<std::size_t> best(n, static_cast<std::size_t>(-1));
   for (std::size_t i = 0; i < n; ++i)
@@ -375,7 +363,7 @@ std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
     {
       if (to != from)
       {
-        pieces.push_back(Less(from, to) ? Piece{ from, to } : Piece{ to, from });
+        pieces.push_back(PointLess(from, to) ? Piece{ from, to } : Piece{ to, from });
         from = to;
       }
     };
@@ -384,7 +372,7 @@ std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
     add(snapped[endIndex]);
   }
   auto pieceLess = [](const Piece& x, const Piece& y)
-  { return Less(x.Lo, y.Lo) || (x.Lo == y.Lo && Less(x.Hi, y.Hi)); };
+  { return PointLess(x.Lo, y.Lo) || (x.Lo == y.Lo && PointLess(x.Hi, y.Hi)); };
   std::sort(pieces.begin(), pieces.end(), pieceLess);
   // Pieces covered an even number of times separate nothing under the even-odd rule.
   std::vector<Edge> edges;
@@ -459,7 +447,7 @@ std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
     [](const Incidence& x, const Incidence& y)
     {
       if (x.V != y.V)
-        return Less(x.V, y.V);
+        return PointLess(x.V, y.V);
       return x.Angle < y.Angle;
     });
   std::vector<std::size_t> next(edges.size(), static_cast<std::size_t>(-1));

@@ -1,5 +1,6 @@
-// Plain 2D geometry shared by every stage of the lattice triangulation: points in the (u,v)
-// parameter domain, a minimal span, and the orientation predicate.
+// Plain 2D types shared by every stage of the lattice triangulation: points in the (u,v)
+// parameter domain, polygon vertices with their mesh ids, and a minimal span. The predicates
+// over them are in Predicates.h.
 #ifndef LatticeTriangulation_Geometry_h
 #define LatticeTriangulation_Geometry_h
 
@@ -68,19 +69,6 @@ private:
   T* Data = nullptr;
   std::size_t Size = 0;
 };
-
-/// Twice the signed area of triangle (a, b, c): > 0 when counter-clockwise.
-inline double Orient(const Vec2& a, const Vec2& b, const Vec2& c)
-{
-  return (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
-}
-
-/// Signed area of a closed polygon (shoelace); positive when counter-clockwise.
-double SignedArea(Span<const Vec2> polygon);
-
-/// Even-odd point-in-polygon with the half-open rule (a point on an upward edge counts as
-/// left of it), so that a point is never counted inside two polygons that share an edge.
-bool PointInPolygon(const Vec2& p, Span<const Vec2> polygon);
 
 } // namespace lattice
 

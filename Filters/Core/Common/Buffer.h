@@ -19,6 +19,7 @@ class Buffer
   static_assert(std::is_trivially_copyable<T>::value, "Buffer holds plain values only");
 
 public:
+  using value_type = T;
   Buffer() = default;
   Buffer(const Buffer& other) { this->Append(other.Data, other.Size); }
   Buffer(Buffer&& other) noexcept { this->Swap(other); }

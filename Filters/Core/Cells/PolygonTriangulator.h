@@ -31,6 +31,8 @@ public:
     const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles);
 
 private:
+  std::size_t TriangulateImpl(
+    const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles);
   struct Node
   {
     std::int64_t Id;

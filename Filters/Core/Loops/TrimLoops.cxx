@@ -1,6 +1,8 @@
 #include "TrimLoops.h"
 
 #include "LoopIntersections.h"
+#include "Predicates.h"
+#include "Tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +20,7 @@ std::string LoopName(std::size_t index)
 }
 
 // Number of loop edges (over all loops, except `skipLoop`'s edge `skipEdge`) crossed by the ray
-// from `p` towards +u, with the half-open rule on the edges' v-range.
+// from `p` towards +u (RayCrossesEdge).
 std::size_t RayCrossings(
   const Vec2& p, Span<const Loop> loops, std::size_t skipLoop, std::size_t skipEdge)
 {
@@ -29,19 +31,9 @@ std::size_t RayCrossings(
     const std::size_t n = pts.size();
     for (std::size_t i = 0; i < n; ++i)
     {
-      if (l == skipLoop && i == skipEdge)
+      if (!(l == skipLoop && i == skipEdge) && RayCrossesEdge(p, pts[i], pts[(i + 1) % n]))
       {
-        continue;
-      }
-      const Vec2& a = pts[i];
-      const Vec2& b = pts[(i + 1) % n];
-      if ((a.v > p.v) != (b.v > p.v))
-      {
-        const double x = a.u + (p.v - a.v) * (b.u - a.u) / (b.v - a.v);
-        if (x > p.u)
-        {
-          ++crossings;
-        }
+        ++crossings;
       }
     }
   }
@@ -188,11 +180,9 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
 
   // Loops that cross, overlap or touch are re-formed into the even-odd region's boundary.
   // Vertices this close to a segment count as on it: the merge distance, but at least the
-  // rounding level at which the cell clipper makes computed points one (for the coarsest cell).
-  const double roundingLevel = 2e-12 * std::max(domain.u1 - domain.u0, domain.v1 - domain.v0) +
-    2e-14 *
-      std::max(
-        { std::abs(domain.u0), std::abs(domain.u1), std::abs(domain.v0), std::abs(domain.v1) });
+  // rounding level at which the lattice stages make computed points one.
+  const double roundingLevel =
+    tolerance::DomainRounding(domain.u0, domain.u1, domain.v0, domain.v1);
   const double onSegment = std::max(merge, roundingLevel);
   if (LoopsIntersect(prepared, onSegment))
   {

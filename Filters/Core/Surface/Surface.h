@@ -4,7 +4,7 @@
 #define LatticeTriangulation_Surface_h
 
 #include "Lattice.h"
-#include "LatticeTriangulator.h"
+#include "Parallel.h"
 
 #include <vector>
 
@@ -74,6 +74,10 @@ void SurfaceDerivatives(const Surface& s, const Domain& domain, double u, double
 void SurfaceSecondDerivatives(const Surface& s, const Domain& domain, double u, double v,
   double duu[3], double duv[3], double dvv[3]);
 
+/// Diagonal of the bounding box of the surface sampled on a 17 x 17 grid over `domain` (1 when
+/// that is zero or not finite): the scale for tolerances relative to the surface's size.
+double SurfaceSize(const Surface& s, const Domain& domain);
+
 /// S(u,v) = (u, v, 0): shows the planar result itself.
 class PlaneSurface : public Surface
 {
@@ -93,16 +97,16 @@ struct SurfacePointBuffers
 
 /// Maps every (u,v) point through `surface`. Normals are S_u x S_v normalised; where that
 /// vanishes (poles, cone apexes) the normal of a point nudged towards the domain centre is
-/// used. Runs on `threads` threads (0 = all hardware threads) when the surface allows it;
-/// the result does not depend on the thread count.
+/// used. Runs through `parallel` when the surface is thread-safe; the result does not depend on
+/// the thread count.
 template<typename Real>
 void AssembleSurfacePoints(const Surface& surface, Span<const Vec2> points, const Domain& domain,
-  const SurfacePointBuffers<Real>& out, int threads);
+  const SurfacePointBuffers<Real>& out, const ParallelFor& parallel);
 
-extern template void AssembleSurfacePoints<float>(
-  const Surface&, Span<const Vec2>, const Domain&, const SurfacePointBuffers<float>&, int);
-extern template void AssembleSurfacePoints<double>(
-  const Surface&, Span<const Vec2>, const Domain&, const SurfacePointBuffers<double>&, int);
+extern template void AssembleSurfacePoints<float>(const Surface&, Span<const Vec2>, const Domain&,
+  const SurfacePointBuffers<float>&, const ParallelFor&);
+extern template void AssembleSurfacePoints<double>(const Surface&, Span<const Vec2>, const Domain&,
+  const SurfacePointBuffers<double>&, const ParallelFor&);
 
 } // namespace lattice
 

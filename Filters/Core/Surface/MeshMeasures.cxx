@@ -1,8 +1,7 @@
-#include "ChordalDeviation.h"
+#include "MeshMeasures.h"
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 namespace lattice
@@ -63,32 +62,14 @@ void MeasureRange(const Surface& surface, const Domain& domain, const BasicPlana
 
 template<typename Index>
 DeviationSummary MeasureChordalDeviation(const Surface& surface, const Domain& domain,
-  const BasicPlanarMesh<Index>& mesh, float* perTriangle, int threads)
+  const BasicPlanarMesh<Index>& mesh, float* perTriangle, const ParallelFor& parallel)
 {
   const std::size_t n = mesh.NumberOfTriangles();
   std::vector<double> deviation(n), edge(n);
-  unsigned count =
-    threads > 0 ? static_cast<unsigned>(threads) : std::thread::hardware_concurrency();
-  if (count == 0 || !surface.IsThreadSafe())
-    count = 1;
-  count = static_cast<unsigned>(std::min<std::size_t>(count, n / 1024 + 1));
-  if (count <= 1)
-  {
-    MeasureRange(surface, domain, mesh, 0, n, deviation.data(), edge.data());
-  }
-  else
-  {
-    std::vector<std::thread> pool;
-    const std::size_t chunk = (n + count - 1) / count;
-    for (unsigned k = 0; k < count; ++k)
-    {
-      const std::size_t begin = std::min(n, k * chunk), end = std::min(n, begin + chunk);
-      pool.emplace_back([&, begin, end]
-        { MeasureRange(surface, domain, mesh, begin, end, deviation.data(), edge.data()); });
-    }
-    for (std::thread& th : pool)
-      th.join();
-  }
+  const ParallelFor serial;
+  RunParallel(surface.IsThreadSafe() ? parallel : serial, n, 1024,
+    [&](std::size_t begin, std::size_t end)
+    { MeasureRange(surface, domain, mesh, begin, end, deviation.data(), edge.data()); });
   // Summed in triangle order, so that the mean does not depend on the thread count.
   DeviationSummary summary;
   summary.Triangles = n;
@@ -106,8 +87,42 @@ DeviationSummary MeasureChordalDeviation(const Surface& surface, const Domain& d
 }
 
 template DeviationSummary MeasureChordalDeviation<std::int32_t>(
-  const Surface&, const Domain&, const BasicPlanarMesh<std::int32_t>&, float*, int);
+  const Surface&, const Domain&, const BasicPlanarMesh<std::int32_t>&, float*, const ParallelFor&);
 template DeviationSummary MeasureChordalDeviation<std::int64_t>(
-  const Surface&, const Domain&, const BasicPlanarMesh<std::int64_t>&, float*, int);
+  const Surface&, const Domain&, const BasicPlanarMesh<std::int64_t>&, float*, const ParallelFor&);
+
+template<typename Real, typename Index>
+void MeasureMinimumAngles(const Real* points, const Index* triangles, std::size_t count, float* out)
+{
+  const double toDegrees = 180.0 / 3.14159265358979323846;
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c)
+        p[k][c] =
+          static_cast<double>(points[3 * static_cast<std::size_t>(triangles[3 * t + k]) + c]);
+    double smallest = 180.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double* a = p[k];
+      const double* b = p[(k + 1) % 3];
+      const double* c = p[(k + 2) % 3];
+      const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      const double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2],
+                   cz = e1[0] * e2[1] - e1[1] * e2[0];
+      const double dot = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+      smallest =
+        std::min(smallest, std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot) * toDegrees);
+    }
+    out[t] = static_cast<float>(smallest);
+  }
+}
+
+template void MeasureMinimumAngles(const float*, const std::int32_t*, std::size_t, float*);
+template void MeasureMinimumAngles(const float*, const std::int64_t*, std::size_t, float*);
+template void MeasureMinimumAngles(const double*, const std::int32_t*, std::size_t, float*);
+template void MeasureMinimumAngles(const double*, const std::int64_t*, std::size_t, float*);
 
 } // namespace lattice

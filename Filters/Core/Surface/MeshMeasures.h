@@ -1,9 +1,10 @@
-// Measured accuracy of a mesh lifted through S(u,v): how far each flat triangle strays from
-// the surface, and how long its edges are in 3D.
+// Measures of a mesh lifted through S(u,v): how far each flat triangle strays from the
+// surface, how long its edges are in 3D, and each triangle's smallest angle.
 #ifndef LatticeTriangulation_ChordalDeviation_h
 #define LatticeTriangulation_ChordalDeviation_h
 
-#include "LatticeTriangulator.h"
+#include "Parallel.h"
+#include "PlanarMesh.h"
 #include "Surface.h"
 
 namespace lattice
@@ -20,16 +21,22 @@ struct DeviationSummary
 /// For each triangle: the largest distance between the flat triangle through the surface
 /// points of its corners and the surface at the same (u,v), sampled at the 12 non-corner points
 /// of the order-4 barycentric lattice (edge quarter points and midpoints, three interior
-/// points). Writes it to perTriangle (may be null). The result does not depend on `threads`
-/// (0 = all hardware threads).
+/// points). Writes it to perTriangle (may be null). Runs through `parallel`; the result does not
+/// depend on the thread count.
 template<typename Index>
 DeviationSummary MeasureChordalDeviation(const Surface& surface, const Domain& domain,
-  const BasicPlanarMesh<Index>& mesh, float* perTriangle, int threads);
+  const BasicPlanarMesh<Index>& mesh, float* perTriangle, const ParallelFor& parallel);
 
 extern template DeviationSummary MeasureChordalDeviation<std::int32_t>(
-  const Surface&, const Domain&, const BasicPlanarMesh<std::int32_t>&, float*, int);
+  const Surface&, const Domain&, const BasicPlanarMesh<std::int32_t>&, float*, const ParallelFor&);
 extern template DeviationSummary MeasureChordalDeviation<std::int64_t>(
-  const Surface&, const Domain&, const BasicPlanarMesh<std::int64_t>&, float*, int);
+  const Surface&, const Domain&, const BasicPlanarMesh<std::int64_t>&, float*, const ParallelFor&);
+
+/// Smallest angle, in degrees, of each of the `count` triangles (3 point ids each) over the 3D
+/// points `points` (3 coordinates each), written to `out`.
+template<typename Real, typename Index>
+void MeasureMinimumAngles(
+  const Real* points, const Index* triangles, std::size_t count, float* out);
 
 } // namespace lattice
 

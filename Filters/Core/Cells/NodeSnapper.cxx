@@ -1,0 +1,216 @@
+#include "NodeSnapper.h"
+
+#include "CellClipper.h"
+#include "Predicates.h"
+#include "Tolerances.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lattice
+{
+
+std::int64_t NodeAliases::Of(std::int64_t node) const
+{
+  if (this->Moves.empty())
+  {
+    return node;
+  }
+  auto it = std::lower_bound(
+    this->Moves.begin(), this->Moves.end(), std::pair<std::int64_t, std::int64_t>(node, -1));
+  return it != this->Moves.end() && it->first == node ? it->second : node;
+}
+
+bool NodeAliases::MovedCorner(std::int64_t cell) const
+{
+  return std::binary_search(
+    this->CellsWithMovedCorners.begin(), this->CellsWithMovedCorners.end(), cell);
+}
+
+void NodeAliases::Move(std::int64_t node, std::int64_t to)
+{
+  auto at = std::lower_bound(
+    this->Moves.begin(), this->Moves.end(), std::pair<std::int64_t, std::int64_t>(node, -1));
+  this->Moves.insert(at, { node, to });
+}
+
+void NodeAliases::Undo(std::int64_t node)
+{
+  auto at = std::lower_bound(
+    this->Moves.begin(), this->Moves.end(), std::pair<std::int64_t, std::int64_t>(node, -1));
+  if (at != this->Moves.end() && at->first == node)
+  {
+    this->Moves.erase(at);
+  }
+}
+
+void NodeAliases::MarkCellsAround(const Lattice& grid, int i, int j)
+{
+  for (int cj = j - 1; cj <= j; ++cj)
+    for (int ci = i - 1; ci <= i; ++ci)
+      if (ci >= 0 && cj >= 0 && ci < grid.NU() && cj < grid.NV())
+        this->CellsWithMovedCorners.push_back(grid.CellIndex(ci, cj));
+}
+
+void NodeAliases::FinishCells()
+{
+  std::vector<std::int64_t>& cells = this->CellsWithMovedCorners;
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+}
+
+namespace
+{
+
+// A lattice node and the trim point on one of its edges it might move to.
+struct Candidate
+{
+  std::int64_t Node;
+  double Distance;
+  std::int64_t Id;
+  bool operator<(const Candidate& o) const
+  {
+    return Node != o.Node ? Node < o.Node
+                          : (Distance != o.Distance ? Distance < o.Distance : Id < o.Id);
+  }
+};
+
+// Every (node, edge point) pair closer than `fraction` of the edge, nearest first per node.
+std::vector<Candidate> Candidates(const TracedLoops& traced, double fraction)
+{
+  const Lattice& grid = traced.Grid();
+  std::vector<Candidate> candidates;
+  for (const EdgePoint& e : traced.AllEdgePoints())
+  {
+    const bool vertical = (e.Edge & 1) == 0;
+    const std::int64_t packed = e.Edge >> 1;
+    const int line = static_cast<int>(packed >> 32);
+    const int index = static_cast<int>(static_cast<std::uint32_t>(packed & 0xffffffff));
+    const double lo = vertical ? grid.V(index) : grid.U(index);
+    const double hi = vertical ? grid.V(index + 1) : grid.U(index + 1);
+    const double toLo = e.T - lo, toHi = hi - e.T;
+    if (!(std::min(toLo, toHi) < fraction * (hi - lo)))
+    {
+      continue;
+    }
+    const int end = toLo <= toHi ? index : index + 1;
+    candidates.push_back({ vertical ? grid.NodeIndex(line, end) : grid.NodeIndex(end, line),
+      std::min(toLo, toHi), e.Id });
+  }
+  std::sort(candidates.begin(), candidates.end());
+  return candidates;
+}
+
+// Whether the polygons of cell (i, j), clipped with the current node moves, are simple (no two
+// edges meet except at shared end points) with outer rings of positive area; `area` is their
+// area. A cell no loop passes through is inside or outside as a whole, like its lower left
+// node; an outside one stays empty.
+bool CellStaysSimple(const TracedLoops& traced, CellClipper& clipper, int i, int j, double& area)
+{
+  area = 0.0;
+  const Span<const Chain> chains = traced.ChainsInCell(traced.Grid().CellIndex(i, j));
+  const bool inside = !chains.empty() || traced.NodeInside(i, j);
+  if (!inside)
+  {
+    return true;
+  }
+  CellPolygons polygons;
+  clipper.Clip(i, j, chains, inside, polygons);
+  std::vector<std::pair<Vec2, Vec2>> edges;
+  auto addEdges = [&edges](const Ring& ring)
+  {
+    for (std::size_t k = 0; k < ring.size(); ++k)
+    {
+      const Vec2& p = ring[k].P;
+      const Vec2& q = ring[(k + 1) % ring.size()].P;
+      if (p != q)
+        edges.emplace_back(p, q);
+    }
+  };
+  for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
+  {
+    const double outerArea = SignedArea(polygons.Outers[o]);
+    if (outerArea < 0.0)
+    {
+      return false;
+    }
+    area += outerArea;
+    addEdges(polygons.Outers[o]);
+    for (const Ring& h : polygons.Holes[o])
+    {
+      area += SignedArea(h);
+      addEdges(h);
+    }
+  }
+  for (std::size_t x = 0; x < edges.size(); ++x)
+    for (std::size_t y = x + 1; y < edges.size(); ++y)
+      if (SegmentsMeet(edges[x].first, edges[x].second, edges[y].first, edges[y].second))
+        return false;
+  return true;
+}
+
+} // namespace
+
+NodeAliases SnapNodes(const TracedLoops& traced, double fraction)
+{
+  NodeAliases aliases;
+  if (!(fraction > 0.0) || traced.AllEdgePoints().empty())
+  {
+    return aliases;
+  }
+  const Lattice& grid = traced.Grid();
+  std::vector<std::int64_t> onLoop;
+  for (std::int64_t id : traced.AllChainPoints())
+  {
+    if (id < grid.NumberOfNodes())
+    {
+      onLoop.push_back(id);
+    }
+  }
+  std::sort(onLoop.begin(), onLoop.end());
+  const std::vector<Candidate> candidates = Candidates(traced, fraction);
+  CellClipper clipper(traced, aliases); // sees the moves as they are tried
+  const int stride = grid.NU() + 1;
+  const double cellArea = grid.CellWidth() * grid.CellHeight();
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+  {
+    const Candidate& c = candidates[k];
+    if ((k > 0 && candidates[k - 1].Node == c.Node) ||
+      std::binary_search(onLoop.begin(), onLoop.end(), c.Node))
+    {
+      continue;
+    }
+    // Try the move; keep it only if the four cells around the node stay simple and cover the
+    // same area together (a corner moved across a trim would cover some of it twice).
+    const int ni = static_cast<int>(c.Node % stride);
+    const int nj = static_cast<int>(c.Node / stride);
+    auto fourCells = [&](double& total)
+    {
+      total = 0.0;
+      for (int cj = nj - 1; cj <= nj; ++cj)
+        for (int ci = ni - 1; ci <= ni; ++ci)
+          if (ci >= 0 && cj >= 0 && ci < grid.NU() && cj < grid.NV())
+          {
+            double a = 0.0;
+            if (!CellStaysSimple(traced, clipper, ci, cj, a))
+              return false;
+            total += a;
+          }
+      return true;
+    };
+    double before = 0.0, after = 0.0;
+    const bool wasSimple = fourCells(before);
+    aliases.Move(c.Node, c.Id);
+    if (!(wasSimple && fourCells(after) &&
+          std::abs(after - before) <= tolerance::SnapAreaCheck * cellArea))
+    {
+      aliases.Undo(c.Node);
+      continue;
+    }
+    aliases.MarkCellsAround(grid, ni, nj);
+  }
+  aliases.FinishCells();
+  return aliases;
+}
+
+} // namespace lattice

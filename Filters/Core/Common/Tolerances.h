@@ -1,0 +1,50 @@
+// Every tolerance of the core in one place: the rounding level of computed (u,v) coordinates,
+// at which points count as on a lattice line, on a segment or as one point, and the relative
+// tolerances of the area checks.
+#ifndef LatticeTriangulation_Tolerances_h
+#define LatticeTriangulation_Tolerances_h
+
+#include <algorithm>
+#include <cmath>
+
+namespace lattice
+{
+namespace tolerance
+{
+
+/// Rounding level of coordinates computed on a lattice whose cells are `cellSize` wide over
+/// the range [lo, hi] of one parameter: relative to the cell size and to the coordinates'
+/// magnitude (interpolated crossings are off by a few ulps of the latter). Points this close
+/// to a lattice line count as on it, crossings this close to a node or a vertex are it.
+inline double LatticeRounding(double cellSize, double lo, double hi)
+{
+  return 1e-12 * cellSize + 1e-14 * (std::abs(lo) + std::abs(hi));
+}
+
+/// An upper bound of LatticeRounding over every lattice on the domain [u0, u1] x [v0, v1], in
+/// both directions, with a factor 2 to spare (the coarsest cell is the domain itself). Loop
+/// preparation takes vertices this close to a segment as on it, so that what it leaves apart
+/// the lattice stages do not make one.
+inline double DomainRounding(double u0, double u1, double v0, double v1)
+{
+  return 2.0 *
+    (1e-12 * std::max(u1 - u0, v1 - v0) +
+      1e-14 * std::max({ std::abs(u0), std::abs(u1), std::abs(v0), std::abs(v1) }));
+}
+
+/// A triangulated cell polygon is accepted when its triangles' area is within this fraction
+/// of the polygon's (the sum of its rings' absolute areas).
+constexpr double PolygonAreaCheck = 1e-9;
+
+/// A node move (node snapping) is kept when the four cells around the node cover the same
+/// area to this fraction of a cell's area.
+constexpr double SnapAreaCheck = 1e-9;
+
+/// An edge flip must raise the smaller of the two triangles' smallest angles by this many
+/// radians, so that flipping ends despite rounding.
+constexpr double FlipAngleMargin = 1e-9;
+
+} // namespace tolerance
+} // namespace lattice
+
+#endif

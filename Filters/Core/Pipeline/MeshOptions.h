@@ -1,0 +1,60 @@
+// The options of one meshing run, with the defaults and ranges of MeshParameters.h, and their
+// validation. One struct for every entry point: the filter, the CLI and the tests fill it.
+#ifndef LatticeTriangulation_MeshOptions_h
+#define LatticeTriangulation_MeshOptions_h
+
+#include "Diagnostics.h"
+#include "Lattice.h"
+#include "MeshParameters.h"
+#include "Parallel.h"
+
+#include <cstdint>
+#include <functional>
+
+namespace lattice
+{
+
+struct MeshOptions
+{
+  lattice::Domain Domain;
+  /// Lattice cells along u and v, used when neither accuracy limit is set.
+  int NU = parameters::Resolution.Default;
+  int NV = parameters::Resolution.Default;
+  /// Accuracy limits (0 = off): the lattice is then chosen so that the mesh stays within
+  /// ChordalTolerance of the surface and no edge is longer than MaximumEdgeLength in 3D,
+  /// with at most MaximumResolution cells per direction.
+  double ChordalTolerance = parameters::ChordalTolerance.Default;
+  double MaximumEdgeLength = parameters::MaximumEdgeLength.Default;
+  int MaximumResolution = parameters::MaximumResolution.Default;
+  /// Loop points closer than this fraction of the domain diagonal are merged (and a loop
+  /// ending that close to its start is closed there).
+  double LoopTolerance = parameters::LoopTolerance.Default;
+  /// Lattice nodes closer than this fraction of a cell edge to a trim point on that edge are
+  /// moved onto it where that keeps the cell polygons simple, so that no sliver is made
+  /// between them (0 turns it off).
+  double NodeSnapFraction = parameters::NodeSnapFraction.Default;
+  /// Refuse (with the estimate in the error) when the mesh would need more memory than this;
+  /// 0 means "physical memory of this machine".
+  std::uint64_t MemoryLimitBytes = 0;
+
+  /// Output: points in float instead of double; the optional attributes.
+  bool SinglePrecisionPoints = false;
+  bool Normals = true;
+  bool TextureCoordinates = true;
+  bool ChordalDeviation = false; // per-triangle measured deviation, and its summary
+  bool MinimumAngle = false;     // per-triangle smallest angle in 3D, degrees
+
+  /// The parallel loop of the parallel stages (empty = serial).
+  lattice::ParallelFor ParallelFor;
+  /// Called with the fraction done in [0, 1]; returning false aborts the run.
+  std::function<bool(double)> Progress;
+
+  /// Whether every value is in its range (parameters::*) and the domain is finite and not
+  /// empty (NU x NV only when no accuracy limit is set); says what is wrong in `diagnostics`
+  /// when not.
+  bool Validate(Diagnostics& diagnostics) const;
+};
+
+} // namespace lattice
+
+#endif

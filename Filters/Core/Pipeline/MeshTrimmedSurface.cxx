@@ -1,0 +1,244 @@
+#include "MeshTrimmedSurface.h"
+
+#include "TriangulateDomain.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace lattice
+{
+
+namespace
+{
+
+// Times the stages of one run into the report.
+class StageClock
+{
+public:
+  explicit StageClock(MeshReport& report)
+    : Report(report)
+    , Start(std::chrono::steady_clock::now())
+  {
+  }
+  void Done(const char* stage)
+  {
+    const auto now = std::chrono::steady_clock::now();
+    this->Report.StageSeconds.emplace_back(
+      stage, std::chrono::duration<double>(now - this->Start).count());
+    this->Start = now;
+  }
+
+private:
+  MeshReport& Report;
+  std::chrono::steady_clock::time_point Start;
+};
+
+// The options' progress callback, reporting [from, to] for a stage that reports [0, 1].
+std::function<bool(double)> ProgressBetween(const MeshOptions& options, double from, double to)
+{
+  if (!options.Progress)
+  {
+    return {};
+  }
+  return [&options, from, to](double f) { return options.Progress(from + (to - from) * f); };
+}
+
+void CappedWarning(const MeshOptions& options, const DensityChoice& choice, Diagnostics& messages)
+{
+  std::ostringstream msg;
+  if (!std::isfinite(choice.DeviationBound))
+  {
+    msg << "The surface's derivatives are not finite somewhere in the domain (a singular "
+           "point), so no lattice can be bounded: capped at "
+        << choice.NU << " x " << choice.NV << " (MaximumResolution " << options.MaximumResolution
+        << "); the accuracy asked for is not guaranteed.";
+  }
+  else
+  {
+    msg << "The accuracy asked for (ChordalTolerance " << options.ChordalTolerance
+        << ", MaximumEdgeLength " << options.MaximumEdgeLength
+        << ") needs more than MaximumResolution = " << options.MaximumResolution
+        << " cells per direction: capped at " << choice.NU << " x " << choice.NV
+        << ", where the deviation bound is " << choice.DeviationBound
+        << " and the edge-length bound " << choice.EdgeLengthBound << ".";
+  }
+  messages.Warnings.push_back(msg.str());
+}
+
+template<typename Index>
+bool MeshWithIndex(const Surface& surface, const std::vector<Loop>& loops,
+  const MeshOptions& options, SurfaceMesh& mesh, MeshReport& report, StageClock& clock)
+{
+  MeshOptions lattice = options;
+  lattice.NU = report.NU;
+  lattice.NV = report.NV;
+  lattice.Progress = ProgressBetween(options, 0.0, 0.7);
+  BasicPlanarMesh<Index>& planar = mesh.Planar.emplace<BasicPlanarMesh<Index>>();
+  TriangulateDomain(lattice, loops, planar, report.Messages);
+  clock.Done("triangulate domain");
+  if (!report.Messages.Ok())
+  {
+    planar.Clear();
+    return false;
+  }
+  if (options.ChordalDeviation)
+  {
+    // Measured on the (u,v) mesh, from the surface itself.
+    mesh.ChordalDeviation.resize(planar.NumberOfTriangles());
+    report.Deviation = MeasureChordalDeviation(
+      surface, options.Domain, planar, mesh.ChordalDeviation.data(), options.ParallelFor);
+    report.DeviationMeasured = true;
+    clock.Done("measure chordal deviation");
+  }
+  EvaluateSurface(surface, planar, options, mesh);
+  clock.Done("evaluate surface");
+  if (options.Progress)
+  {
+    options.Progress(0.9);
+  }
+  if (options.MinimumAngle)
+  {
+    mesh.MinimumAngle.resize(planar.NumberOfTriangles());
+    std::visit(
+      [&](const auto& points)
+      {
+        MeasureMinimumAngles(points.data(), planar.Triangles.data(), planar.NumberOfTriangles(),
+          mesh.MinimumAngle.data());
+      },
+      mesh.Points);
+    clock.Done("measure angles");
+  }
+  return true;
+}
+
+} // namespace
+
+std::size_t SurfaceMesh::NumberOfTriangles() const
+{
+  return std::visit([](const auto& planar) { return planar.NumberOfTriangles(); }, this->Planar);
+}
+
+std::size_t SurfaceMesh::NumberOfPoints() const
+{
+  return std::visit([](const auto& planar) { return planar.Points.size(); }, this->Planar);
+}
+
+double MeshReport::Seconds(const std::string& stage) const
+{
+  double total = 0.0;
+  for (const auto& s : this->StageSeconds)
+  {
+    total += stage.empty() || s.first == stage ? s.second : 0.0;
+  }
+  return total;
+}
+
+bool SampleTrimCurves(const Surface& surface, const std::vector<CurveLoop>& curveLoops,
+  const MeshOptions& options, std::vector<Loop>& loops, Diagnostics& diagnostics)
+{
+  if (curveLoops.empty())
+  {
+    return true;
+  }
+  // Not below 1e-10 of the surface's size: finer sampling only costs time and memory.
+  const double size = SurfaceSize(surface, options.Domain);
+  const double tolerance =
+    std::max(1e-10 * size, options.ChordalTolerance > 0.0 ? options.ChordalTolerance : 1e-4 * size);
+  SampleCurveLoops(curveLoops, surface, options.Domain, tolerance, loops, diagnostics);
+  return diagnostics.Ok();
+}
+
+void ChooseLattice(
+  const Surface& surface, const MeshOptions& options, bool trimmed, MeshReport& report)
+{
+  report.NU = options.NU;
+  report.NV = options.NV;
+  report.LatticeChosen = options.ChordalTolerance > 0.0 || options.MaximumEdgeLength > 0.0;
+  if (!report.LatticeChosen)
+  {
+    return;
+  }
+  DensityRequest request;
+  request.ChordalTolerance = options.ChordalTolerance;
+  request.MaximumEdgeLength = options.MaximumEdgeLength;
+  // Without trims no node is snapped, and the bound need not allow for it.
+  request.NodeSnapFraction = trimmed ? options.NodeSnapFraction : 0.0;
+  request.Untrimmed = !trimmed;
+  request.MaximumResolution = options.MaximumResolution;
+  report.Density = ChooseDensity(surface, options.Domain, request);
+  report.NU = report.Density.NU;
+  report.NV = report.Density.NV;
+  if (report.Density.Capped)
+  {
+    CappedWarning(options, report.Density, report.Messages);
+  }
+}
+
+template<typename Index>
+void EvaluateSurface(const Surface& surface, const BasicPlanarMesh<Index>& planar,
+  const MeshOptions& options, SurfaceMesh& mesh)
+{
+  const std::size_t n = planar.Points.size();
+  const Span<const Vec2> uv(planar.Points.data(), n);
+  if (options.Normals)
+    mesh.Normals.resize(3 * n);
+  if (options.TextureCoordinates)
+    mesh.TCoords.resize(2 * n);
+  auto assemble = [&](auto& points)
+  {
+    using Real = typename std::decay_t<decltype(points)>::value_type;
+    points.resize(3 * n);
+    SurfacePointBuffers<Real> out;
+    out.Points = points.data();
+    out.Normals = options.Normals ? mesh.Normals.data() : nullptr;
+    out.TCoords = options.TextureCoordinates ? mesh.TCoords.data() : nullptr;
+    AssembleSurfacePoints(surface, uv, options.Domain, out, options.ParallelFor);
+  };
+  if (options.SinglePrecisionPoints)
+    assemble(mesh.Points.emplace<Buffer<float>>());
+  else
+    assemble(mesh.Points.emplace<Buffer<double>>());
+}
+
+bool MeshTrimmedSurface(const Surface& surface, const TrimInput& trims, const MeshOptions& options,
+  SurfaceMesh& mesh, MeshReport& report)
+{
+  mesh = SurfaceMesh();
+  report = MeshReport();
+  StageClock clock(report);
+  if (!options.Validate(report.Messages))
+  {
+    return false;
+  }
+  std::vector<Loop> loops = trims.Loops;
+  if (!SampleTrimCurves(surface, trims.CurveLoops, options, loops, report.Messages))
+  {
+    return false;
+  }
+  clock.Done("sample trim curves");
+  ChooseLattice(surface, options, !loops.empty(), report);
+  clock.Done("choose lattice");
+  // 32-bit ids and cell indices where they fit: half the memory, and faster.
+  const bool ok = FitsInt32(report.NU, report.NV, loops)
+    ? MeshWithIndex<std::int32_t>(surface, loops, options, mesh, report, clock)
+    : MeshWithIndex<std::int64_t>(surface, loops, options, mesh, report, clock);
+  if (!ok)
+  {
+    mesh = SurfaceMesh();
+    return false;
+  }
+  if (options.Progress)
+  {
+    options.Progress(1.0);
+  }
+  return true;
+}
+
+template void EvaluateSurface(
+  const Surface&, const BasicPlanarMesh<std::int32_t>&, const MeshOptions&, SurfaceMesh&);
+template void EvaluateSurface(
+  const Surface&, const BasicPlanarMesh<std::int64_t>&, const MeshOptions&, SurfaceMesh&);
+
+} // namespace lattice
