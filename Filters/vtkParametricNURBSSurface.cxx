@@ -58,7 +58,7 @@ vtkParametricNURBSSurface::vtkParametricNURBSSurface()
   this->TwistV = 0;
   this->ClockwiseOrdering = 0;
   this->DerivativesAvailable = 1;
-  this->SetToBicubicPatch();
+  this->SetPreset(0);
 }
 
 vtkParametricNURBSSurface::~vtkParametricNURBSSurface() = default;
@@ -69,6 +69,7 @@ void vtkParametricNURBSSurface::SetDegreeU(int degree)
   if (degree != this->Degree[0])
   {
     this->Degree[0] = degree;
+    this->Preset = -1;
     this->UpdateRange();
     this->Modified();
   }
@@ -80,6 +81,7 @@ void vtkParametricNURBSSurface::SetDegreeV(int degree)
   if (degree != this->Degree[1])
   {
     this->Degree[1] = degree;
+    this->Preset = -1;
     this->UpdateRange();
     this->Modified();
   }
@@ -88,6 +90,7 @@ void vtkParametricNURBSSurface::SetDegreeV(int degree)
 void vtkParametricNURBSSurface::SetKnotsU(int count, const double* knots)
 {
   this->ImportError.clear();
+  this->Preset = -1;
   this->Knots[0].assign(knots, knots + std::max(0, count));
   this->UpdateRange();
   this->Modified();
@@ -96,6 +99,7 @@ void vtkParametricNURBSSurface::SetKnotsU(int count, const double* knots)
 void vtkParametricNURBSSurface::SetKnotsV(int count, const double* knots)
 {
   this->ImportError.clear();
+  this->Preset = -1;
   this->Knots[1].assign(knots, knots + std::max(0, count));
   this->UpdateRange();
   this->Modified();
@@ -116,6 +120,7 @@ double vtkParametricNURBSSurface::GetKnotV(int k) const
 void vtkParametricNURBSSurface::SetNumberOfControlPoints(int nu, int nv)
 {
   this->ImportError.clear();
+  this->Preset = -1;
   this->Count[0] = std::max(0, nu);
   this->Count[1] = std::max(0, nv);
   const std::size_t n =
@@ -142,6 +147,7 @@ void vtkParametricNURBSSurface::SetControlPoint(
   p[1] = y;
   p[2] = z;
   p[3] = weight;
+  this->Preset = -1;
   this->Modified();
 }
 
@@ -218,6 +224,7 @@ bool vtkParametricNURBSSurface::SetFromControlGrid(vtkStructuredGrid* grid)
     q[3] = weights ? weights->GetComponent(k, 0) : 1.0;
   }
   this->ImportError.clear();
+  this->Preset = -1;
   this->UpdateRange();
   this->Modified();
   return std::string(this->GetErrorMessage()).empty();
@@ -226,6 +233,7 @@ bool vtkParametricNURBSSurface::SetFromControlGrid(vtkStructuredGrid* grid)
 void vtkParametricNURBSSurface::SetToSphere(double r)
 {
   this->ImportError.clear();
+  this->Preset = -1;
   ToData(lattice::NurbsSphere(r), this->Degree, this->Knots, this->Count, this->Net);
   this->JoinU = 1;
   this->JoinV = 0;
@@ -236,6 +244,7 @@ void vtkParametricNURBSSurface::SetToSphere(double r)
 void vtkParametricNURBSSurface::SetToTorus(double R, double r)
 {
   this->ImportError.clear();
+  this->Preset = -1;
   ToData(lattice::NurbsTorus(R, r), this->Degree, this->Knots, this->Count, this->Net);
   this->JoinU = 1;
   this->JoinV = 1;
@@ -246,6 +255,7 @@ void vtkParametricNURBSSurface::SetToTorus(double R, double r)
 void vtkParametricNURBSSurface::SetToCylinder(double r, double h)
 {
   this->ImportError.clear();
+  this->Preset = -1;
   ToData(lattice::NurbsCylinder(r, h), this->Degree, this->Knots, this->Count, this->Net);
   this->JoinU = 1;
   this->JoinV = 0;
@@ -256,6 +266,7 @@ void vtkParametricNURBSSurface::SetToCylinder(double r, double h)
 void vtkParametricNURBSSurface::SetToSurfaceOfRevolution(int count, const double* xz, double angle)
 {
   this->ImportError.clear();
+  this->Preset = -1;
   std::vector<double> profile(xz, xz + 2 * std::max(0, count));
   ToData(
     lattice::NurbsRevolution(profile, angle), this->Degree, this->Knots, this->Count, this->Net);
@@ -268,6 +279,7 @@ void vtkParametricNURBSSurface::SetToSurfaceOfRevolution(int count, const double
 void vtkParametricNURBSSurface::SetToBicubicPatch()
 {
   this->ImportError.clear();
+  this->Preset = -1;
   ToData(lattice::NurbsBicubicPatch(), this->Degree, this->Knots, this->Count, this->Net);
   this->JoinU = 0;
   this->JoinV = 0;
@@ -277,8 +289,8 @@ void vtkParametricNURBSSurface::SetToBicubicPatch()
 
 void vtkParametricNURBSSurface::SetPreset(int preset)
 {
-  this->Preset = std::max(0, std::min(4, preset));
-  switch (this->Preset)
+  preset = std::max(0, std::min(4, preset));
+  switch (preset)
   {
     case 1:
       this->SetToSphere(1.0);
@@ -298,6 +310,7 @@ void vtkParametricNURBSSurface::SetPreset(int preset)
     default:
       this->SetToBicubicPatch();
   }
+  this->Preset = preset; // the SetTo... calls made it -1
 }
 
 void vtkParametricNURBSSurface::UpdateRange()

@@ -99,7 +99,7 @@ public:
   void SetToBicubicPatch();
   /// One of the presets with fixed sizes (for the ParaView plugin): 0 bicubic patch, 1 sphere
   /// r = 1, 2 torus R = 1, r = 0.3, 3 cylinder r = 0.5, h = 1.5, 4 a revolved B-spline vase.
-  /// Clamped to [0, 4].
+  /// Clamped to [0, 4]. GetPreset() is -1 once the definition is changed any other way.
   void SetPreset(int preset);
   int GetPreset() const { return this->Preset; }
   ///@}

@@ -505,7 +505,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumResolution" command="SetMaximumResolution"
                          number_of_elements="1" default_values="16384" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1"/>
+        <IntRangeDomain name="range" min="1" max="1048576"/>
         <Documentation>Most lattice cells per direction the accuracy limits may ask for.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ResolutionUsed" command="GetResolutionUsed" information_only="1"
@@ -574,9 +574,10 @@
         </EnumerationDomain>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
-                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Threads evaluating the surface (0 = all cores).</Documentation>
+        <Documentation>Threads of the parallel stages, through VTK's SMP tools (0 = all cores;
+        1 = serial). The mesh does not depend on it.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Lattice Triangulation"/>

@@ -1,16 +1,19 @@
 // lattice-triangulate: triangulate a trimmed parametric surface from the command line.
+//
+// main() reads as the job: parse the options (one table, which also prints the usage) ->
+// make the surface -> set up the filter -> read the trims or the trimmed NURBS file -> mesh ->
+// print statistics -> compare with VTK -> write the mesh -> render it.
+#include "MeshParameters.h"
 #include "vtkParametricFunctionCatalog.h"
 #include "vtkTrimmedSurfaceTriangulator.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
-#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkOBJWriter.h"
@@ -18,7 +21,6 @@
 #include "vtkPNGWriter.h"
 #include "vtkParametricFunction.h"
 #include "vtkParametricFunctionSource.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataReader.h"
@@ -38,51 +40,16 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace
 {
 
-const char* const Usage = R"(usage: lattice-triangulate [options]
-
-Triangulates a trimmed parametric surface S(u,v) on a uniform (u,v) lattice.
-
-  --surface NAME        surface (default torus); one of:
-                        %NAMES%
-  --input FILE.vtm      a trimmed NURBS surface file (README, "Trimmed NURBS files"): its
-                        surface replaces --surface, its trims replace --trims
-  --trims FILE          trimming loops: polylines/polygons in a .vtp or .vtk polydata file,
-                        (x, y) = (u, v); the region is even-odd over all loops (default:
-                        no trims, the whole domain)
-  --normalized-trims    trim coordinates are in [0,1] x [0,1], mapped onto the domain
-  --domain U0 U1 V0 V1  (u,v) domain (default: the surface's own); loops leaving it are clipped
-  --loop-tolerance T    merge loop points closer than T times the domain diagonal and close
-                        nearly closed loops (default 1e-10)
-  --resolution NU NV    lattice cells along u and v (default 64 64)
-  --tolerance EPS       choose the lattice so that the mesh is within EPS of the surface
-                        (chordal deviation; overrides --resolution)
-  --max-edge-length L   choose the lattice so that no triangle edge is longer than L in 3D
-                        (with --tolerance too, the stricter wins)
-  --deviation           measure each triangle's chordal deviation (cell array
-                        ChordalDeviation; with --stats, its max and mean are printed)
-  --node-snap F         move lattice nodes closer than F cells to a trim point on their edges
-                        onto it, against slivers (default 0.1, 0 = off, at most 0.45)
-  --threads N           threads evaluating the surface (default 0 = all cores)
-  --single-precision    write float points (default double)
-  -o, --output FILE     write the mesh: .vtp, .stl, .ply or .obj (by extension)
-  --screenshot FILE     render the mesh to a PNG (needs an X display: use xvfb-run -a)
-  --stats               print the resolution used, triangle and point counts, time, triangles
-                        per second and the minimum-angle distribution (degrees, measured on
-                        the output); with --tolerance, --max-edge-length or --deviation also
-                        the measured chordal deviation (max, mean) and longest edge
-  --compare-vtk         also time vtkParametricFunctionSource (untrimmed, same surface and
-                        resolution) and print both rates, for side-by-side benchmarks
-  -h, --help            this text
-
-Errors go to stderr and give a non-zero exit status.
-)";
+namespace parameters = lattice::parameters;
 
 int Fail(const std::string& message)
 {
@@ -235,411 +202,500 @@ int Screenshot(vtkPolyData* mesh, const std::string& path)
   return 0;
 }
 
+// Everything the command line sets.
+struct Settings
+{
+  std::string SurfaceName = "torus";
+  std::string TrimsPath;
+  std::string InputPath;
+  std::string OutputPath;
+  std::string ScreenshotPath;
+  bool Normalized = false;
+  bool HaveDomain = false;
+  double Domain[4] = { 0, 1, 0, 1 };
+  int Resolution[2] = { parameters::Resolution.Default, parameters::Resolution.Default };
+  int Threads = parameters::NumberOfThreads.Default;
+  double LoopTolerance = parameters::LoopTolerance.Default;
+  double NodeSnap = parameters::NodeSnapFraction.Default;
+  double Tolerance = 0.0;
+  double MaxEdge = 0.0;
+  int MaxResolution = parameters::MaximumResolution.Default;
+  bool SinglePrecision = false;
+  bool Stats = false;
+  bool CompareVtk = false;
+  bool Deviation = false;
+  bool Help = false;
+  bool AccuracyDriven() const { return this->Tolerance > 0.0 || this->MaxEdge > 0.0; }
+};
+
+std::string Number(double x)
+{
+  std::ostringstream s;
+  s << x;
+  return s.str();
 }
+
+// A value in [lo, hi], or the error naming the option and the range.
+int ReadReal(
+  const std::string& flag, const std::string& text, const lattice::RealParameter& p, double& out)
+{
+  if (!ParseDouble(text.c_str(), out) || !(out >= p.Minimum && out <= p.Maximum))
+  {
+    return Fail(flag + " needs a number in [" + Number(p.Minimum) + ", " + Number(p.Maximum) +
+      "], got '" + text + "'");
+  }
+  return 0;
+}
+
+int ReadPositive(const std::string& flag, const std::string& text, double& out)
+{
+  if (!ParseDouble(text.c_str(), out) || !(out > 0.0) || !std::isfinite(out))
+  {
+    return Fail(flag + " needs a positive number, got '" + text + "'");
+  }
+  return 0;
+}
+
+// One command-line option: its flags, the names of its values, its help line(s) and what it
+// sets. The usage text is printed from the table, so it cannot drift from the parser.
+struct Option
+{
+  std::vector<std::string> Flags;
+  std::string Values;
+  std::string Help;
+  std::function<int(Settings&, const std::vector<std::string>&)> Set;
+};
+
+std::size_t CountValues(const Option& o)
+{
+  return o.Values.empty()
+    ? 0
+    : static_cast<std::size_t>(std::count(o.Values.begin(), o.Values.end(), ' ') + 1);
+}
+
+const std::vector<Option>& Options()
+{
+  using Values = std::vector<std::string>;
+  static const std::vector<Option> options = {
+    { { "--surface" }, "NAME",
+      "surface (default torus); one of:\n" + std::string(vtkParametricFunctionCatalog::GetNames()),
+      [](Settings& s, const Values& v)
+      {
+        s.SurfaceName = v[0];
+        return 0;
+      } },
+    { { "--input" }, "FILE.vtm",
+      "a trimmed NURBS surface file (README, \"Trimmed NURBS files\"): its surface replaces "
+      "--surface, its trims replace --trims",
+      [](Settings& s, const Values& v)
+      {
+        s.InputPath = v[0];
+        return 0;
+      } },
+    { { "--trims" }, "FILE",
+      "trimming loops: polylines/polygons in a .vtp or .vtk polydata file, (x, y) = (u, v); the "
+      "region is even-odd over all loops (default: no trims, the whole domain)",
+      [](Settings& s, const Values& v)
+      {
+        s.TrimsPath = v[0];
+        return 0;
+      } },
+    { { "--normalized-trims" }, "", "trim coordinates are in [0,1] x [0,1], mapped onto the domain",
+      [](Settings& s, const Values&)
+      {
+        s.Normalized = true;
+        return 0;
+      } },
+    { { "--domain" }, "U0 U1 V0 V1",
+      "(u,v) domain (default: the surface's own); loops leaving it are clipped",
+      [](Settings& s, const Values& v)
+      {
+        for (int k = 0; k < 4; ++k)
+          if (!ParseDouble(v[static_cast<std::size_t>(k)].c_str(), s.Domain[k]))
+            return Fail("--domain needs 4 numbers, got '" + v[static_cast<std::size_t>(k)] + "'");
+        s.HaveDomain = true;
+        return 0;
+      } },
+    { { "--loop-tolerance" }, "T",
+      "merge loop points closer than T times the domain diagonal and close nearly closed loops "
+      "(default " +
+        Number(parameters::LoopTolerance.Default) + ", at most " +
+        Number(parameters::LoopTolerance.Maximum) + ")",
+      [](Settings& s, const Values& v)
+      { return ReadReal("--loop-tolerance", v[0], parameters::LoopTolerance, s.LoopTolerance); } },
+    { { "--resolution" }, "NU NV",
+      "lattice cells along u and v (default " + Number(parameters::Resolution.Default) + " " +
+        Number(parameters::Resolution.Default) + ")",
+      [](Settings& s, const Values& v)
+      {
+        for (int k = 0; k < 2; ++k)
+          if (!ParseInt(v[static_cast<std::size_t>(k)].c_str(), s.Resolution[k]))
+            return Fail(
+              "--resolution needs 2 integers, got '" + v[static_cast<std::size_t>(k)] + "'");
+        return 0;
+      } },
+    { { "--tolerance" }, "EPS",
+      "choose the lattice so that the mesh is within EPS of the surface (chordal deviation; "
+      "overrides --resolution)",
+      [](Settings& s, const Values& v) { return ReadPositive("--tolerance", v[0], s.Tolerance); } },
+    { { "--max-edge-length" }, "L",
+      "choose the lattice so that no triangle edge is longer than L in 3D (with --tolerance "
+      "too, the stricter wins)",
+      [](Settings& s, const Values& v)
+      { return ReadPositive("--max-edge-length", v[0], s.MaxEdge); } },
+    { { "--max-resolution" }, "N",
+      "at most N cells per direction for --tolerance/--max-edge-length (default " +
+        Number(parameters::MaximumResolution.Default) + ")",
+      [](Settings& s, const Values& v)
+      {
+        if (!ParseInt(v[0].c_str(), s.MaxResolution) ||
+          s.MaxResolution < parameters::MaximumResolution.Minimum ||
+          s.MaxResolution > parameters::MaximumResolution.Maximum)
+          return Fail("--max-resolution needs an integer in [" +
+            Number(parameters::MaximumResolution.Minimum) + ", " +
+            Number(parameters::MaximumResolution.Maximum) + "], got '" + v[0] + "'");
+        return 0;
+      } },
+    { { "--deviation" }, "",
+      "measure each triangle's chordal deviation (cell array ChordalDeviation; with --stats, "
+      "its max and mean are printed)",
+      [](Settings& s, const Values&)
+      {
+        s.Deviation = true;
+        return 0;
+      } },
+    { { "--node-snap" }, "F",
+      "move lattice nodes closer than F cells to a trim point on their edges onto it, against "
+      "slivers (default " +
+        Number(parameters::NodeSnapFraction.Default) + ", 0 = off, at most " +
+        Number(parameters::NodeSnapFraction.Maximum) + ")",
+      [](Settings& s, const Values& v)
+      { return ReadReal("--node-snap", v[0], parameters::NodeSnapFraction, s.NodeSnap); } },
+    { { "--threads" }, "N",
+      "threads of the parallel stages (default " + Number(parameters::NumberOfThreads.Default) +
+        " = all cores, 1 = serial); the mesh does not depend on it",
+      [](Settings& s, const Values& v)
+      {
+        if (!ParseInt(v[0].c_str(), s.Threads) || s.Threads < parameters::NumberOfThreads.Minimum ||
+          s.Threads > parameters::NumberOfThreads.Maximum)
+          return Fail("--threads needs an integer in [0, " +
+            Number(parameters::NumberOfThreads.Maximum) + "], got '" + v[0] + "'");
+        return 0;
+      } },
+    { { "--single-precision" }, "", "write float points (default double)",
+      [](Settings& s, const Values&)
+      {
+        s.SinglePrecision = true;
+        return 0;
+      } },
+    { { "-o", "--output" }, "FILE", "write the mesh: .vtp, .stl, .ply or .obj (by extension)",
+      [](Settings& s, const Values& v)
+      {
+        s.OutputPath = v[0];
+        return 0;
+      } },
+    { { "--screenshot" }, "FILE", "render the mesh to a PNG (needs an X display: use xvfb-run -a)",
+      [](Settings& s, const Values& v)
+      {
+        s.ScreenshotPath = v[0];
+        return 0;
+      } },
+    { { "--stats" }, "",
+      "print the resolution used, triangle and point counts, time, triangles per second, the "
+      "time of each pipeline stage and the minimum-angle distribution (degrees, measured on the "
+      "output); with --tolerance, --max-edge-length or --deviation also the measured chordal "
+      "deviation (max, mean) and longest edge",
+      [](Settings& s, const Values&)
+      {
+        s.Stats = true;
+        return 0;
+      } },
+    { { "--compare-vtk" }, "",
+      "also time vtkParametricFunctionSource (untrimmed, same surface and resolution) and print "
+      "both rates, for side-by-side benchmarks",
+      [](Settings& s, const Values&)
+      {
+        s.CompareVtk = true;
+        return 0;
+      } },
+    { { "-h", "--help" }, "", "this text",
+      [](Settings& s, const Values&)
+      {
+        s.Help = true;
+        return 0;
+      } },
+  };
+  return options;
+}
+
+// The usage text, from the option table: flags and values in a column, help wrapped beside.
+std::string Usage()
+{
+  std::ostringstream out;
+  out << "usage: lattice-triangulate [options]\n\n"
+         "Triangulates a trimmed parametric surface S(u,v) on a uniform (u,v) lattice.\n\n";
+  for (const Option& o : Options())
+  {
+    std::string head = "  ";
+    for (std::size_t k = 0; k < o.Flags.size(); ++k)
+      head += (k ? ", " : "") + o.Flags[k];
+    if (!o.Values.empty())
+      head += " " + o.Values;
+    std::istringstream words(o.Help);
+    std::string line = head.size() < 24 ? head + std::string(24 - head.size(), ' ')
+                                        : head + "\n" + std::string(24, ' ');
+    std::string word;
+    std::size_t column = line.size() - line.rfind('\n') - 1;
+    bool first = true;
+    while (words >> word)
+    {
+      if (!first && column + 1 + word.size() > 94)
+      {
+        line += "\n" + std::string(24, ' ');
+        column = 24;
+      }
+      else if (!first)
+      {
+        line += ' ';
+        ++column;
+      }
+      line += word;
+      column += word.size();
+      first = false;
+    }
+    out << line << "\n";
+  }
+  out << "\nErrors go to stderr and give a non-zero exit status.\n";
+  return out.str();
+}
+
+// Reads the command line into `s`; returns an exit status when it must stop (errors: 2).
+int ParseArguments(int argc, char* argv[], Settings& s)
+{
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    const Option* option = nullptr;
+    for (const Option& o : Options())
+      if (std::find(o.Flags.begin(), o.Flags.end(), args[i]) != o.Flags.end())
+        option = &o;
+    if (!option)
+      return Fail("unknown option '" + args[i] + "'; see --help");
+    const std::size_t count = CountValues(*option);
+    if (count > 0 && i + count >= args.size())
+      return Fail(args[i] + " needs " + std::to_string(count) + " value(s); see --help");
+    const std::vector<std::string> values(args.begin() + static_cast<std::ptrdiff_t>(i + 1),
+      args.begin() + static_cast<std::ptrdiff_t>(i + 1 + count));
+    if (int rc = option->Set(s, values))
+      return rc;
+    i += count;
+  }
+  if (s.Help)
+    return 0;
+  if (!s.OutputPath.empty())
+  {
+    const std::string ext = Extension(s.OutputPath);
+    if (ext != "vtp" && ext != "stl" && ext != "ply" && ext != "obj")
+      return Fail(
+        "cannot write '" + s.OutputPath + "': the extension must be .vtp, .stl, .ply or .obj");
+  }
+  if (!s.InputPath.empty() && !s.TrimsPath.empty())
+    return Fail("--input and --trims exclude each other: the file holds its own trims");
+  if (!s.InputPath.empty() && s.CompareVtk)
+    return Fail("--compare-vtk times --surface, not the surface of --input");
+  return 0;
+}
+
+void Configure(vtkTrimmedSurfaceTriangulator* t, vtkParametricFunction* surface, const Settings& s)
+{
+  t->SetParametricFunction(surface);
+  t->SetResolution(s.Resolution);
+  t->SetNumberOfThreads(s.Threads);
+  t->SetLoopTolerance(s.LoopTolerance);
+  t->SetNodeSnapFraction(s.NodeSnap);
+  t->SetOutputPointsPrecision(
+    s.SinglePrecision ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
+  if (s.HaveDomain)
+  {
+    t->UseFunctionDomainOff();
+    t->SetDomain(const_cast<double*>(s.Domain));
+  }
+  if (s.Normalized)
+    t->SetTrimCoordinatesToNormalized();
+  t->SetGenerateMinimumAngle(s.Stats);
+  t->SetChordalTolerance(s.Tolerance);
+  t->SetMaximumEdgeLength(s.MaxEdge);
+  t->SetMaximumResolution(s.MaxResolution);
+  t->SetGenerateChordalDeviation(s.Deviation || (s.Stats && s.AccuracyDriven()));
+}
+
+// The polydata of a .vtp/.vtk trims file, or the multiblock of a .vtm trimmed NURBS file.
+int ReadInput(const Settings& s, ErrorCollector& errors, vtkSmartPointer<vtkDataObject>& input)
+{
+  const bool nurbs = !s.InputPath.empty();
+  const std::string& path = nurbs ? s.InputPath : s.TrimsPath;
+  if (path.empty())
+    return 0;
+  const std::string what = nurbs ? "input file" : "trims file";
+  if (!FileExists(path))
+    return Fail("cannot open " + what + " '" + path + "'");
+  const std::string ext = Extension(path);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (nurbs && ext == "vtm")
+  {
+    auto r = vtkSmartPointer<vtkXMLMultiBlockDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (!nurbs && ext == "vtp")
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (!nurbs && ext == "vtk")
+  {
+    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else
+  {
+    return Fail(nurbs ? "input file '" + path + "' must be a .vtm trimmed NURBS file"
+                      : "trims file '" + path + "' must be .vtp or .vtk polydata");
+  }
+  errors.Watch(reader);
+  reader->Update();
+  vtkDataObject* read = reader->GetOutputDataObject(0);
+  const bool right = nurbs ? vtkMultiBlockDataSet::SafeDownCast(read) != nullptr
+                           : vtkPolyData::SafeDownCast(read) != nullptr;
+  if (errors.Count > 0 || !right)
+    return Fail("could not read " + what + " '" + path + "'");
+  input = vtkSmartPointer<vtkDataObject>::Take(read->NewInstance());
+  input->ShallowCopy(read);
+  return 0;
+}
+
+void PrintAngles(vtkDataArray* angles)
+{
+  std::vector<float> a(static_cast<std::size_t>(angles->GetNumberOfTuples()));
+  for (vtkIdType t = 0; t < angles->GetNumberOfTuples(); ++t)
+    a[static_cast<std::size_t>(t)] = static_cast<float>(angles->GetTuple1(t));
+  std::sort(a.begin(), a.end());
+  if (a.empty())
+    return;
+  const std::size_t under10 =
+    static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), 10.0f) - a.begin());
+  std::cout << "min angle (deg)    min " << a.front() << ", 1st percentile " << a[a.size() / 100]
+            << ", median " << a[a.size() / 2] << ", under 10: "
+            << 100.0 * static_cast<double>(under10) / static_cast<double>(a.size()) << " %\n";
+}
+
+void PrintStats(vtkTrimmedSurfaceTriangulator* t, const Settings& s, double seconds)
+{
+  vtkPolyData* mesh = t->GetOutput();
+  const double triangles = static_cast<double>(mesh->GetNumberOfCells());
+  std::cout << "surface            " << (s.InputPath.empty() ? s.SurfaceName : s.InputPath) << "\n"
+            << "resolution         " << t->GetResolutionUsed()[0] << " x "
+            << t->GetResolutionUsed()[1] << (s.AccuracyDriven() ? " (chosen)" : "") << "\n"
+            << "triangles          " << mesh->GetNumberOfCells() << "\n"
+            << "points             " << mesh->GetNumberOfPoints() << "\n"
+            << "time (s)           " << seconds << "\n"
+            << "triangles/s        " << (seconds > 0 ? triangles / seconds : 0.0) << "\n";
+  for (int k = 0; k < t->GetNumberOfStages(); ++k)
+    std::cout << "  stage            " << t->GetStageName(k) << ": " << t->GetStageSeconds(k)
+              << " s\n";
+  if (s.Tolerance > 0.0)
+    std::cout << "tolerance          " << s.Tolerance << "\n";
+  if (s.MaxEdge > 0.0)
+    std::cout << "max edge length    " << s.MaxEdge << " (asked)\n";
+  if (vtkDataArray* bound = mesh->GetFieldData()->GetArray("ChordalDeviationBound"))
+    std::cout << "deviation bound    " << bound->GetTuple1(0) << "\n";
+  if (t->GetGenerateChordalDeviation())
+    std::cout << "deviation          max " << t->GetMeasuredDeviation()[0] << ", mean "
+              << t->GetMeasuredDeviation()[1] << " (measured, 12 samples per triangle)\n"
+              << "longest edge       " << t->GetMeasuredLongestEdge() << "\n";
+  if (vtkDataArray* angles = mesh->GetCellData()->GetArray("MinimumAngle"))
+    PrintAngles(angles);
+}
+
+void CompareWithVtk(vtkParametricFunction* surface, vtkTrimmedSurfaceTriangulator* t,
+  const Settings& s, double seconds)
+{
+  // Same surface, same number of cells; normals on, points in the same precision.
+  vtkNew<vtkParametricFunctionSource> reference;
+  reference->SetParametricFunction(surface);
+  reference->SetUResolution(t->GetResolutionUsed()[0]);
+  reference->SetVResolution(t->GetResolutionUsed()[1]);
+  reference->SetOutputPointsPrecision(
+    s.SinglePrecision ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
+  const auto start = std::chrono::steady_clock::now();
+  reference->Update();
+  const double refSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double refTriangles = static_cast<double>(reference->GetOutput()->GetNumberOfCells());
+  const double ours = static_cast<double>(t->GetOutput()->GetNumberOfCells()) / seconds;
+  const double theirs = refTriangles / refSeconds;
+  std::cout << "vtkParametricFunctionSource triangles   "
+            << reference->GetOutput()->GetNumberOfCells() << "\n"
+            << "vtkParametricFunctionSource time (s)    " << refSeconds << "\n"
+            << "vtkParametricFunctionSource triangles/s " << theirs << "\n"
+            << "speed ratio (ours / VTK)                " << ours / theirs << "\n";
+}
+
+// Meshing time without the deviation measurement, which only --stats and --deviation ask for.
+double MeshingSeconds(vtkTrimmedSurfaceTriangulator* t, double updateSeconds)
+{
+  for (int k = 0; k < t->GetNumberOfStages(); ++k)
+    if (std::string(t->GetStageName(k)) == "measure chordal deviation")
+      updateSeconds -= t->GetStageSeconds(k);
+  return updateSeconds;
+}
+
+} // namespace
 
 int main(int argc, char* argv[])
 {
-  std::string surfaceName = "torus";
-  std::string trimsPath;
-  std::string inputPath;
-  std::string outputPath;
-  std::string screenshotPath;
-  bool normalized = false;
-  bool haveDomain = false;
-  double domain[4] = { 0, 1, 0, 1 };
-  int resolution[2] = { 64, 64 };
-  int threads = 0;
-  double loopTolerance = 1e-10;
-  double nodeSnap = 0.1;
-  bool single = false;
-  bool stats = false;
-  bool compareVtk = false;
-  double tolerance = 0.0;
-  double maxEdge = 0.0;
-  bool deviation = false;
-
-  std::vector<std::string> args(argv + 1, argv + argc);
-  for (std::size_t i = 0; i < args.size(); ++i)
+  Settings settings;
+  if (int rc = ParseArguments(argc, argv, settings))
+    return rc;
+  if (settings.Help)
   {
-    const std::string& a = args[i];
-    auto missing = [&](std::size_t count)
-    {
-      if (i + count >= args.size())
-      {
-        return Fail(a + " needs " + std::to_string(count) + " value(s); see --help");
-      }
-      return 0;
-    };
-    if (a == "-h" || a == "--help")
-    {
-      std::string text = Usage;
-      text.replace(text.find("%NAMES%"), 7, vtkParametricFunctionCatalog::GetNames());
-      std::cout << text;
-      return 0;
-    }
-    else if (a == "--surface")
-    {
-      if (int rc = missing(1))
-        return rc;
-      surfaceName = args[++i];
-    }
-    else if (a == "--input")
-    {
-      if (int rc = missing(1))
-        return rc;
-      inputPath = args[++i];
-    }
-    else if (a == "--trims")
-    {
-      if (int rc = missing(1))
-        return rc;
-      trimsPath = args[++i];
-    }
-    else if (a == "--normalized-trims")
-    {
-      normalized = true;
-    }
-    else if (a == "--domain")
-    {
-      if (int rc = missing(4))
-        return rc;
-      for (int k = 0; k < 4; ++k)
-      {
-        if (!ParseDouble(args[i + 1 + static_cast<std::size_t>(k)].c_str(), domain[k]))
-        {
-          return Fail(
-            "--domain needs 4 numbers, got '" + args[i + 1 + static_cast<std::size_t>(k)] + "'");
-        }
-      }
-      i += 4;
-      haveDomain = true;
-    }
-    else if (a == "--resolution")
-    {
-      if (int rc = missing(2))
-        return rc;
-      for (int k = 0; k < 2; ++k)
-      {
-        if (!ParseInt(args[i + 1 + static_cast<std::size_t>(k)].c_str(), resolution[k]))
-        {
-          return Fail("--resolution needs 2 integers, got '" +
-            args[i + 1 + static_cast<std::size_t>(k)] + "'");
-        }
-      }
-      i += 2;
-    }
-    else if (a == "--tolerance" || a == "--max-edge-length")
-    {
-      if (int rc = missing(1))
-        return rc;
-      double value = 0.0;
-      if (!ParseDouble(args[++i].c_str(), value) || !(value > 0.0) || !std::isfinite(value))
-      {
-        return Fail(a + " needs a positive number, got '" + args[i] + "'");
-      }
-      (a == "--tolerance" ? tolerance : maxEdge) = value;
-    }
-    else if (a == "--deviation")
-    {
-      deviation = true;
-    }
-    else if (a == "--loop-tolerance")
-    {
-      if (int rc = missing(1))
-        return rc;
-      if (!ParseDouble(args[++i].c_str(), loopTolerance) ||
-        !(loopTolerance >= 0.0 && loopTolerance <= 0.001))
-      {
-        return Fail("--loop-tolerance needs a number in [0, 0.001], got '" + args[i] + "'");
-      }
-    }
-    else if (a == "--node-snap")
-    {
-      if (int rc = missing(1))
-        return rc;
-      if (!ParseDouble(args[++i].c_str(), nodeSnap) || !(nodeSnap >= 0.0 && nodeSnap <= 0.45))
-      {
-        return Fail("--node-snap needs a number in [0, 0.45], got '" + args[i] + "'");
-      }
-    }
-    else if (a == "--threads")
-    {
-      if (int rc = missing(1))
-        return rc;
-      if (!ParseInt(args[++i].c_str(), threads) || threads < 0)
-      {
-        return Fail("--threads needs a non-negative integer, got '" + args[i] + "'");
-      }
-    }
-    else if (a == "--single-precision")
-    {
-      single = true;
-    }
-    else if (a == "-o" || a == "--output")
-    {
-      if (int rc = missing(1))
-        return rc;
-      outputPath = args[++i];
-    }
-    else if (a == "--screenshot")
-    {
-      if (int rc = missing(1))
-        return rc;
-      screenshotPath = args[++i];
-    }
-    else if (a == "--stats")
-    {
-      stats = true;
-    }
-    else if (a == "--compare-vtk")
-    {
-      compareVtk = true;
-    }
-    else
-    {
-      return Fail("unknown option '" + a + "'; see --help");
-    }
+    std::cout << Usage();
+    return 0;
   }
-  if (!outputPath.empty())
-  {
-    const std::string ext = Extension(outputPath);
-    if (ext != "vtp" && ext != "stl" && ext != "ply" && ext != "obj")
-    {
-      return Fail(
-        "cannot write '" + outputPath + "': the extension must be .vtp, .stl, .ply or .obj");
-    }
-  }
-
   vtkSmartPointer<vtkParametricFunction> surface = vtkSmartPointer<vtkParametricFunction>::Take(
-    vtkParametricFunctionCatalog::CreateFunction(surfaceName.c_str()));
+    vtkParametricFunctionCatalog::CreateFunction(settings.SurfaceName.c_str()));
   if (!surface)
-  {
-    return Fail(
-      "unknown surface '" + surfaceName + "'; known: " + vtkParametricFunctionCatalog::GetNames());
-  }
+    return Fail("unknown surface '" + settings.SurfaceName +
+      "'; known: " + vtkParametricFunctionCatalog::GetNames());
 
   ErrorCollector errors;
   vtkNew<vtkTrimmedSurfaceTriangulator> triangulator;
   errors.Watch(triangulator);
-  triangulator->SetParametricFunction(surface);
-  triangulator->SetResolution(resolution);
-  triangulator->SetNumberOfThreads(threads);
-  triangulator->SetLoopTolerance(loopTolerance);
-  triangulator->SetNodeSnapFraction(nodeSnap);
-  triangulator->SetOutputPointsPrecision(
-    single ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
-  if (haveDomain)
-  {
-    triangulator->UseFunctionDomainOff();
-    triangulator->SetDomain(domain);
-  }
-  if (normalized)
-  {
-    triangulator->SetTrimCoordinatesToNormalized();
-  }
-  triangulator->SetGenerateMinimumAngle(stats);
-  triangulator->SetChordalTolerance(tolerance);
-  triangulator->SetMaximumEdgeLength(maxEdge);
-
-  if (!trimsPath.empty())
-  {
-    if (!FileExists(trimsPath))
-    {
-      return Fail("cannot open trims file '" + trimsPath + "'");
-    }
-    const std::string ext = Extension(trimsPath);
-    vtkSmartPointer<vtkAlgorithm> reader;
-    if (ext == "vtp")
-    {
-      auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-      r->SetFileName(trimsPath.c_str());
-      reader = r;
-    }
-    else if (ext == "vtk")
-    {
-      auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-      r->SetFileName(trimsPath.c_str());
-      reader = r;
-    }
-    else
-    {
-      return Fail("trims file '" + trimsPath + "' must be .vtp or .vtk polydata");
-    }
-    errors.Watch(reader);
-    reader->Update();
-    if (errors.Count > 0)
-    {
-      return Fail("could not read trims file '" + trimsPath + "'");
-    }
-    vtkPolyData* read = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-    if (!read)
-    {
-      return Fail("trims file '" + trimsPath + "' does not hold polydata");
-    }
-    vtkNew<vtkPolyData> trims;
-    trims->ShallowCopy(read);
-    triangulator->SetInputData(trims);
-  }
-
-  if (!inputPath.empty())
-  {
-    if (!trimsPath.empty())
-    {
-      return Fail("--input and --trims exclude each other: the file holds its own trims");
-    }
-    if (compareVtk)
-    {
-      return Fail("--compare-vtk times --surface, not the surface of --input");
-    }
-    if (!FileExists(inputPath))
-    {
-      return Fail("cannot open input file '" + inputPath + "'");
-    }
-    if (Extension(inputPath) != "vtm")
-    {
-      return Fail("input file '" + inputPath + "' must be a .vtm trimmed NURBS file");
-    }
-    vtkNew<vtkXMLMultiBlockDataReader> reader;
-    errors.Watch(reader);
-    reader->SetFileName(inputPath.c_str());
-    reader->Update();
-    auto* blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
-    if (errors.Count > 0 || !blocks)
-    {
-      return Fail("could not read input file '" + inputPath + "'");
-    }
-    vtkNew<vtkMultiBlockDataSet> copy;
-    copy->ShallowCopy(blocks);
-    triangulator->SetInputData(copy);
-    surfaceName = inputPath;
-  }
+  Configure(triangulator, surface, settings);
+  vtkSmartPointer<vtkDataObject> input;
+  if (int rc = ReadInput(settings, errors, input))
+    return rc;
+  if (input)
+    triangulator->SetInputData(input);
 
   const auto start = std::chrono::steady_clock::now();
   triangulator->Update();
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (errors.Count > 0)
-  {
     return 1;
-  }
-  resolution[0] = triangulator->GetResolutionUsed()[0];
-  resolution[1] = triangulator->GetResolutionUsed()[1];
-  // Measuring costs about 15 surface evaluations per triangle: a second pass, kept out of the
-  // time above.
-  const bool measure = deviation || (stats && (tolerance > 0.0 || maxEdge > 0.0));
-  if (measure)
-  {
-    triangulator->GenerateChordalDeviationOn();
-    triangulator->Update();
-    if (errors.Count > 0)
-    {
-      return 1;
-    }
-  }
-  vtkPolyData* mesh = triangulator->GetOutput();
-  if (stats)
-  {
-    const double triangles = static_cast<double>(mesh->GetNumberOfCells());
-    std::cout << "surface            " << surfaceName << "\n"
-              << "resolution         " << resolution[0] << " x " << resolution[1]
-              << (tolerance > 0.0 || maxEdge > 0.0 ? " (chosen)" : "") << "\n"
-              << "triangles          " << mesh->GetNumberOfCells() << "\n"
-              << "points             " << mesh->GetNumberOfPoints() << "\n"
-              << "time (s)           " << seconds << "\n"
-              << "triangles/s        " << (seconds > 0 ? triangles / seconds : 0.0) << "\n";
-    if (tolerance > 0.0)
-    {
-      std::cout << "tolerance          " << tolerance << "\n";
-    }
-    if (maxEdge > 0.0)
-    {
-      std::cout << "max edge length    " << maxEdge << " (asked)\n";
-    }
-    if (vtkDataArray* bound = mesh->GetFieldData()->GetArray("ChordalDeviationBound"))
-    {
-      std::cout << "deviation bound    " << bound->GetTuple1(0) << "\n";
-    }
-    if (vtkDataArray* d = mesh->GetCellData()->GetArray("ChordalDeviation"))
-    {
-      double maxDeviation = 0.0, sum = 0.0;
-      for (vtkIdType t = 0; t < d->GetNumberOfTuples(); ++t)
-      {
-        maxDeviation = std::max(maxDeviation, d->GetTuple1(t));
-        sum += d->GetTuple1(t);
-      }
-      double longest = 0.0;
-      vtkCellArray* polys = mesh->GetPolys();
-      vtkIdType npts = 0;
-      const vtkIdType* ids = nullptr;
-      for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
-      {
-        for (vtkIdType k = 0; k < npts; ++k)
-        {
-          double a[3], b[3];
-          mesh->GetPoint(ids[k], a);
-          mesh->GetPoint(ids[(k + 1) % npts], b);
-          longest = std::max(longest, std::sqrt(vtkMath::Distance2BetweenPoints(a, b)));
-        }
-      }
-      std::cout << "deviation          max " << maxDeviation << ", mean "
-                << (d->GetNumberOfTuples() > 0 ? sum / static_cast<double>(d->GetNumberOfTuples())
-                                               : 0.0)
-                << " (measured, 12 samples per triangle)\n"
-                << "longest edge       " << longest << "\n";
-    }
-    if (vtkDataArray* angles = mesh->GetCellData()->GetArray("MinimumAngle"))
-    {
-      std::vector<float> a(static_cast<std::size_t>(angles->GetNumberOfTuples()));
-      for (vtkIdType t = 0; t < angles->GetNumberOfTuples(); ++t)
-      {
-        a[static_cast<std::size_t>(t)] = static_cast<float>(angles->GetTuple1(t));
-      }
-      std::sort(a.begin(), a.end());
-      if (!a.empty())
-      {
-        const std::size_t under10 =
-          static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), 10.0f) - a.begin());
-        std::cout << "min angle (deg)    min " << a.front() << ", 1st percentile "
-                  << a[a.size() / 100] << ", median " << a[a.size() / 2] << ", under 10: "
-                  << 100.0 * static_cast<double>(under10) / static_cast<double>(a.size()) << " %\n";
-      }
-    }
-  }
-  if (compareVtk)
-  {
-    // Same surface, same number of cells; normals on, points in the same precision.
-    vtkNew<vtkParametricFunctionSource> reference;
-    reference->SetParametricFunction(surface);
-    reference->SetUResolution(resolution[0]);
-    reference->SetVResolution(resolution[1]);
-    reference->SetOutputPointsPrecision(
-      single ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
-    const auto refStart = std::chrono::steady_clock::now();
-    reference->Update();
-    const double refSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - refStart).count();
-    const double refTriangles = static_cast<double>(reference->GetOutput()->GetNumberOfCells());
-    const double ours = static_cast<double>(mesh->GetNumberOfCells()) / seconds;
-    const double theirs = refTriangles / refSeconds;
-    std::cout << "vtkParametricFunctionSource triangles   "
-              << reference->GetOutput()->GetNumberOfCells() << "\n"
-              << "vtkParametricFunctionSource time (s)    " << refSeconds << "\n"
-              << "vtkParametricFunctionSource triangles/s " << theirs << "\n"
-              << "speed ratio (ours / VTK)                " << ours / theirs << "\n";
-  }
-  if (!outputPath.empty())
-  {
-    if (int rc = WriteMesh(mesh, outputPath, errors))
-    {
+  const double seconds = MeshingSeconds(
+    triangulator, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+
+  if (settings.Stats)
+    PrintStats(triangulator, settings, seconds);
+  if (settings.CompareVtk)
+    CompareWithVtk(surface, triangulator, settings, seconds);
+  if (!settings.OutputPath.empty())
+    if (int rc = WriteMesh(triangulator->GetOutput(), settings.OutputPath, errors))
       return rc;
-    }
-  }
-  if (!screenshotPath.empty())
-  {
-    if (int rc = Screenshot(mesh, screenshotPath))
-    {
+  if (!settings.ScreenshotPath.empty())
+    if (int rc = Screenshot(triangulator->GetOutput(), settings.ScreenshotPath))
       return rc;
-    }
-  }
   return 0;
 }

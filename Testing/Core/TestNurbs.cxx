@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -447,39 +446,6 @@ TEST(NurbsSurface, GridMatchesPointwise)
     // The grid shares Evaluate's summation order, so it is expected to be bitwise equal.
     EXPECT_EQ(exact, 9 * n);
   }
-}
-
-TEST(NurbsSurface, GridTiming)
-{
-  std::mt19937 rng(5);
-  const NurbsSurfaceData d = RandomSurface(rng, 3, 3, true, false, 0);
-  const NurbsSurface surf(d);
-  const int N = 400;
-  std::vector<double> us(N), vs(N);
-  const lattice::Domain dom = surf.ParameterDomain();
-  for (int i = 0; i < N; ++i)
-  {
-    us[static_cast<std::size_t>(i)] = dom.u0 + (dom.u1 - dom.u0) * i / (N - 1);
-    vs[static_cast<std::size_t>(i)] = dom.v0 + (dom.v1 - dom.v0) * i / (N - 1);
-  }
-  std::vector<double> P(3 * N * N), Du(3 * N * N), Dv(3 * N * N);
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  surf.EvaluateGrid(us, vs, P.data(), Du.data(), Dv.data());
-  const auto t1 = Clock::now();
-  double check = 0.0;
-  for (int j = 0; j < N; ++j)
-    for (int i = 0; i < N; ++i)
-    {
-      double p[3], du[3], dv[3];
-      surf.Evaluate(us[static_cast<std::size_t>(i)], vs[static_cast<std::size_t>(j)], p, du, dv);
-      check += p[0] + du[1] + dv[2];
-    }
-  const auto t2 = Clock::now();
-  const double g = std::chrono::duration<double>(t1 - t0).count();
-  const double e = std::chrono::duration<double>(t2 - t1).count();
-  std::printf(
-    "bicubic %dx%d: grid %.4f s, per point %.4f s, ratio %.1f (%g)\n", N, N, g, e, e / g, check);
 }
 
 TEST(NurbsCurve, MatchesReference)

@@ -231,3 +231,22 @@ TEST(NURBSInput, BadFileBlocksAreErrors)
     EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0);
   }
 }
+
+TEST(NURBSInput, PresetIsForgottenWhenTheDefinitionChanges)
+{
+  vtkNew<vtkParametricNURBSSurface> s;
+  EXPECT_EQ(s->GetPreset(), 0); // the bicubic patch
+  s->SetPreset(2);
+  EXPECT_EQ(s->GetPreset(), 2);
+  s->SetToSphere(3.0);
+  EXPECT_EQ(s->GetPreset(), -1);
+  s->SetPreset(9);
+  EXPECT_EQ(s->GetPreset(), 4); // clamped
+  double p[4];
+  s->GetControlPoint(0, 0, p);
+  s->SetControlPoint(0, 0, p[0], p[1], p[2] + 0.1, p[3]);
+  EXPECT_EQ(s->GetPreset(), -1);
+  s->SetPreset(1);
+  s->SetDegreeU(2);
+  EXPECT_EQ(s->GetPreset(), -1);
+}

@@ -420,14 +420,4 @@ DensityChoice ChooseDensity(
   return choice;
 }
 
-void DensityBounds(const Surface& surface, const Domain& domain, int nu, int nv,
-  double nodeSnapFraction, double& deviationBound, double& edgeLengthBound)
-{
-  const Sampled s = Sample(surface, domain);
-  const double hu = (domain.u1 - domain.u0) / std::max(1, nu);
-  const double hv = (domain.v1 - domain.v0) / std::max(1, nv);
-  deviationBound = LatticeBound(s, domain, std::max(1, nu), std::max(1, nv), nodeSnapFraction);
-  edgeLengthBound = EdgePerHv(s, hu / hv, nodeSnapFraction) * hv;
-}
-
 } // namespace lattice

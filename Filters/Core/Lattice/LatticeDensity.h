@@ -53,10 +53,6 @@ struct DensityChoice
 DensityChoice ChooseDensity(
   const Surface& surface, const Domain& domain, const DensityRequest& request);
 
-/// The deviation and edge-length bounds (as in DensityChoice) of an NU x NV lattice.
-void DensityBounds(const Surface& surface, const Domain& domain, int nu, int nv,
-  double nodeSnapFraction, double& deviationBound, double& edgeLengthBound);
-
 } // namespace lattice
 
 #endif
