@@ -82,6 +82,69 @@ std::vector<double> Values(vtkDataArray* a)
   return v;
 }
 
+// Trim curve c: a vtkPolyData of control points (x, y) = (u, v), point array Weights, field
+// data Knots, Degree and Loop (the loop it belongs to).
+bool ReadTrimCurve(
+  vtkDataObject* block, unsigned int c, NurbsCurveData& curve, int& loop, std::string& error)
+{
+  auto* pd = vtkPolyData::SafeDownCast(block);
+  vtkFieldData* fd = pd ? pd->GetFieldData() : nullptr;
+  if (!pd || !pd->GetPoints() || !fd || !fd->GetArray("Knots") || !fd->GetArray("Degree"))
+  {
+    error = "trim curve " + std::to_string(c) +
+      " must be a vtkPolyData with control points and field data Knots and Degree";
+    return false;
+  }
+  const double degree = fd->GetArray("Degree")->GetComponent(0, 0);
+  if (!(degree >= 1.0 && degree <= 15.0))
+  {
+    error = "trim curve " + std::to_string(c) + " has degree " + std::to_string(degree) +
+      ", not an integer in [1, 15]";
+    return false;
+  }
+  curve.Basis.Degree = static_cast<int>(degree);
+  curve.Basis.Knots = Values(fd->GetArray("Knots"));
+  for (vtkIdType p = 0; p < pd->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    pd->GetPoint(p, x);
+    curve.Points.push_back({ x[0], x[1] });
+  }
+  curve.Weights = Values(pd->GetPointData()->GetArray("Weights"));
+  const double loopValue = fd->GetArray("Loop") ? fd->GetArray("Loop")->GetComponent(0, 0) : 0.0;
+  loop = std::isfinite(loopValue) && std::abs(loopValue) < 1e9 ? static_cast<int>(loopValue) : 0;
+  return true;
+}
+
+// The TrimCurves block: curves with the same Loop number chain into one loop, in block order.
+bool ReadTrimCurves(vtkDataObject* block, std::vector<CurveLoop>& curveLoops, std::string& error)
+{
+  auto* curves = vtkMultiBlockDataSet::SafeDownCast(block);
+  if (!curves)
+  {
+    error = "block TrimCurves must be a multiblock of one vtkPolyData per curve";
+    return false;
+  }
+  std::vector<std::pair<int, NurbsCurveData>> byLoop;
+  for (unsigned int c = 0; c < curves->GetNumberOfBlocks(); ++c)
+  {
+    NurbsCurveData curve;
+    int loop = 0;
+    if (!ReadTrimCurve(curves->GetBlock(c), c, curve, loop, error))
+      return false;
+    byLoop.emplace_back(loop, std::move(curve));
+  }
+  std::stable_sort(
+    byLoop.begin(), byLoop.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t c = 0; c < byLoop.size(); ++c)
+  {
+    if (c == 0 || byLoop[c].first != byLoop[c - 1].first)
+      curveLoops.emplace_back();
+    curveLoops.back().Curves.push_back(byLoop[c].second);
+  }
+  return true;
+}
+
 } // namespace
 
 bool ReadTrimmedSurfaceBlocks(vtkMultiBlockDataSet* blocks,
@@ -117,56 +180,9 @@ bool ReadTrimmedSurfaceBlocks(vtkMultiBlockDataSet* blocks,
         return false;
       }
     }
-    else if (name == "TrimCurves")
+    else if (name == "TrimCurves" && !ReadTrimCurves(block, curveLoops, error))
     {
-      auto* curves = vtkMultiBlockDataSet::SafeDownCast(block);
-      if (!curves)
-      {
-        error = "block TrimCurves must be a multiblock of one vtkPolyData per curve";
-        return false;
-      }
-      std::vector<std::pair<int, NurbsCurveData>> byLoop;
-      for (unsigned int c = 0; c < curves->GetNumberOfBlocks(); ++c)
-      {
-        auto* pd = vtkPolyData::SafeDownCast(curves->GetBlock(c));
-        vtkFieldData* fd = pd ? pd->GetFieldData() : nullptr;
-        if (!pd || !pd->GetPoints() || !fd || !fd->GetArray("Knots") || !fd->GetArray("Degree"))
-        {
-          error = "trim curve " + std::to_string(c) +
-            " must be a vtkPolyData with control points and field data Knots and Degree";
-          return false;
-        }
-        NurbsCurveData curve;
-        const double degree = fd->GetArray("Degree")->GetComponent(0, 0);
-        if (!(degree >= 1.0 && degree <= 15.0))
-        {
-          error = "trim curve " + std::to_string(c) + " has degree " + std::to_string(degree) +
-            ", not an integer in [1, 15]";
-          return false;
-        }
-        curve.Basis.Degree = static_cast<int>(degree);
-        curve.Basis.Knots = Values(fd->GetArray("Knots"));
-        for (vtkIdType p = 0; p < pd->GetNumberOfPoints(); ++p)
-        {
-          double x[3];
-          pd->GetPoint(p, x);
-          curve.Points.push_back({ x[0], x[1] });
-        }
-        curve.Weights = Values(pd->GetPointData()->GetArray("Weights"));
-        const double loopValue =
-          fd->GetArray("Loop") ? fd->GetArray("Loop")->GetComponent(0, 0) : 0.0;
-        const int loop =
-          std::isfinite(loopValue) && std::abs(loopValue) < 1e9 ? static_cast<int>(loopValue) : 0;
-        byLoop.emplace_back(loop, std::move(curve));
-      }
-      std::stable_sort(byLoop.begin(), byLoop.end(),
-        [](const auto& a, const auto& b) { return a.first < b.first; });
-      for (std::size_t c = 0; c < byLoop.size(); ++c)
-      {
-        if (c == 0 || byLoop[c].first != byLoop[c - 1].first)
-          curveLoops.emplace_back();
-        curveLoops.back().Curves.push_back(byLoop[c].second);
-      }
+      return false;
     }
   }
   return true;

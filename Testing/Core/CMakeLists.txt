@@ -1,4 +1,4 @@
-add_executable(CoreTests TestLatticeTriangulator.cxx TestPolygonTriangulator.cxx
+add_executable(CoreTests TestLatticeTriangulator.cxx TestPolygonTriangulator.cxx TestPipeline.cxx
   TestDegenerateTrims.cxx TestLatticeDensity.cxx TestTrimCurves.cxx TestNurbs.cxx)
 target_link_libraries(CoreTests PRIVATE LatticeTriangulation::Core GTest::gtest_main)
 target_compile_options(CoreTests PRIVATE ${LT_WARNING_FLAGS})

@@ -161,30 +161,25 @@ struct Report
   }
 };
 
-/// Checks: area == expectedArea (relative 1e-12); triangles CCW with positive area, inside
-/// their LatticeCell, centroid in the region; the boundary edges lie on the loops and their
-/// total length equals the loops' perimeter; every loop vertex is a mesh vertex; edges are
-/// manifold and consistently oriented; uncut cells give 2 triangles (inside) or 0 (outside).
-/// With `overlapping`, loops may overlap along segments, which then cancel: the boundary may
-/// be shorter than the loops' total length (but never longer). `snapFraction` is the node
-/// snapping the mesh was made with: a triangle may reach that fraction of a cell past its cell,
-/// along a lattice line, where a node was moved onto a trim point.
-inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& d, int nu, int nv,
-  const std::vector<lattice::Loop>& loops, double expectedArea, bool overlapping = false,
-  double snapFraction = 0.1)
+// What the triangle pass collects for the later checks.
+struct Edges
 {
-  Report r;
+  std::map<std::pair<std::int64_t, std::int64_t>, int> Directed; // use count per directed edge
+  std::vector<int> PerCell;                                      // triangles per lattice cell
+};
+
+// Per triangle: valid ids, counter-clockwise with positive area, inside its lattice cell (up to
+// node snapping), centroid in the region, no directed edge twice; then the total area.
+inline void CheckTriangles(const lattice::PlanarMesh& mesh, const lattice::Domain& d, int nu,
+  int nv, const std::vector<lattice::Loop>& loops, double expectedArea, bool overlapping,
+  double snapFraction, Edges& edges, Report& r)
+{
   const double du = (d.u1 - d.u0) / nu, dv = (d.v1 - d.v0) / nv;
-  const double scale = std::max(d.u1 - d.u0, d.v1 - d.v0);
-  const double tol = 1e-12 * scale;
+  const double tol = 1e-12 * std::max(d.u1 - d.u0, d.v1 - d.v0);
   const std::size_t nt = mesh.NumberOfTriangles();
-  if (mesh.Triangles.size() != 3 * nt)
-  {
-    r.Fail("Triangles and TriangleCells sizes disagree");
-    return r;
-  }
-  std::map<std::pair<std::int64_t, std::int64_t>, int> directed;
-  std::vector<int> perCell(static_cast<std::size_t>(nu) * nv, 0);
+  std::map<std::pair<std::int64_t, std::int64_t>, int>& directed = edges.Directed;
+  std::vector<int>& perCell = edges.PerCell;
+  perCell.assign(static_cast<std::size_t>(nu) * nv, 0);
   // Neumaier-compensated sum: a plain sum over 10^5 triangles loses ~1e-12 by itself.
   double area = 0.0, compensation = 0.0;
   r.MinTriangleArea = 1e300;
@@ -271,8 +266,15 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
       << std::abs(area - expectedArea) / std::abs(expectedArea) << ")";
     r.Fail(s.str());
   }
+}
 
-  // Boundary: directed edges without their reverse.
+// The boundary (directed edges without their reverse) lies on the loops and is as long as they
+// are (with overlapping loops: no longer).
+inline void CheckBoundary(const lattice::PlanarMesh& mesh, const lattice::Domain& d,
+  const std::vector<lattice::Loop>& loops, bool overlapping, const Edges& edges, Report& r)
+{
+  const double scale = std::max(d.u1 - d.u0, d.v1 - d.v0);
+  const std::map<std::pair<std::int64_t, std::int64_t>, int>& directed = edges.Directed;
   double boundaryLength = 0.0;
   for (const auto& e : directed)
   {
@@ -325,8 +327,14 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
     s << "boundary length " << boundaryLength << " != trim perimeter " << perimeter;
     r.Fail(s.str());
   }
+}
 
-  // Every loop vertex is a mesh vertex.
+// Every loop vertex is a mesh vertex (up to rounding; folded-back tips and vertices on
+// cancelled overlaps excepted).
+inline void CheckLoopVertices(const lattice::PlanarMesh& mesh, const lattice::Domain& d,
+  const std::vector<lattice::Loop>& loops, bool overlapping, Report& r)
+{
+  const double scale = std::max(d.u1 - d.u0, d.v1 - d.v0);
   std::map<std::pair<double, double>, int> vertexSet;
   for (const Vec2& p : mesh.Points)
     vertexSet[{ p.u, p.v }] = 1;
@@ -373,8 +381,15 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
       }
     }
   }
+}
 
-  // Uncut cells: 2 triangles inside, none outside.
+// Cells no loop touches: 2 triangles inside the region, none outside.
+inline void CheckUncutCells(const lattice::Domain& d, int nu, int nv,
+  const std::vector<lattice::Loop>& loops, const Edges& edges, Report& r)
+{
+  const double du = (d.u1 - d.u0) / nu, dv = (d.v1 - d.v0) / nv;
+  const double tol = 1e-12 * std::max(d.u1 - d.u0, d.v1 - d.v0);
+  const std::vector<int>& perCell = edges.PerCell;
   for (int j = 0; j < nv; ++j)
   {
     for (int i = 0; i < nu; ++i)
@@ -404,6 +419,31 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
       }
     }
   }
+}
+
+/// Checks: area == expectedArea (relative 1e-12); triangles CCW with positive area, inside
+/// their LatticeCell, centroid in the region; the boundary edges lie on the loops and their
+/// total length equals the loops' perimeter; every loop vertex is a mesh vertex; edges are
+/// manifold and consistently oriented; uncut cells give 2 triangles (inside) or 0 (outside).
+/// With `overlapping`, loops may overlap along segments, which then cancel: the boundary may
+/// be shorter than the loops' total length (but never longer). `snapFraction` is the node
+/// snapping the mesh was made with: a triangle may reach that fraction of a cell past its cell,
+/// along a lattice line, where a node was moved onto a trim point.
+inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& d, int nu, int nv,
+  const std::vector<lattice::Loop>& loops, double expectedArea, bool overlapping = false,
+  double snapFraction = 0.1)
+{
+  Report r;
+  if (mesh.Triangles.size() != 3 * mesh.NumberOfTriangles())
+  {
+    r.Fail("Triangles and TriangleCells sizes disagree");
+    return r;
+  }
+  Edges edges;
+  CheckTriangles(mesh, d, nu, nv, loops, expectedArea, overlapping, snapFraction, edges, r);
+  CheckBoundary(mesh, d, loops, overlapping, edges, r);
+  CheckLoopVertices(mesh, d, loops, overlapping, r);
+  CheckUncutCells(d, nu, nv, loops, edges, r);
   return r;
 }
 

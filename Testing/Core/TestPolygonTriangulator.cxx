@@ -793,3 +793,288 @@ TEST(PolygonTriangulator, RandomNestedPinches)
   EXPECT_GT(pinchedSingles, 500);
   EXPECT_GT(withHoles, 300) << singles << " single rings, " << pinchedSingles << " pinched";
 }
+
+namespace
+{
+// One Triangulate call with a strategy, on rings of ids into `pts`, and what it did.
+struct StrategyRun
+{
+  lattice::Buffer<std::int64_t> Out;
+  std::size_t Count = 0;
+  lattice::TriangulationStats Stats;
+};
+
+StrategyRun RunStrategy(const std::vector<Vec2>& pts, const std::vector<std::int64_t>& outer,
+  const std::vector<std::vector<std::int64_t>>& holes,
+  const lattice::TriangulationStrategy& strategy = {})
+{
+  auto ring = [&pts](const std::vector<std::int64_t>& ids)
+  {
+    lattice::Ring r;
+    for (std::int64_t id : ids)
+      r.push_back({ id, pts[static_cast<std::size_t>(id)] });
+    return r;
+  };
+  std::vector<lattice::Ring> holeRings;
+  for (const auto& h : holes)
+    holeRings.push_back(ring(h));
+  lattice::PolygonTriangulator tri;
+  StrategyRun run;
+  run.Count = tri.Triangulate(ring(outer), holeRings, run.Out, strategy);
+  run.Stats = tri.LastStats();
+  return run;
+}
+
+// The signed area of the rings (holes clockwise): what the triangles must cover.
+double RingsArea(const std::vector<Vec2>& pts, const std::vector<std::vector<std::int64_t>>& rings)
+{
+  double area = 0.0;
+  for (const auto& ring : rings)
+  {
+    std::vector<Vec2> p;
+    for (auto id : ring)
+      p.push_back(pts[static_cast<std::size_t>(id)]);
+    area += meshchecks::Shoelace(p);
+  }
+  return area;
+}
+
+// CheckCover without the tests that need simple rings (boundary edges the rings' own,
+// centroids inside by even-odd): triangles counter-clockwise, no directed edge twice, area
+// that of the rings.
+std::string CheckTriangles(const std::vector<Vec2>& pts, const StrategyRun& run, double expected)
+{
+  std::vector<std::pair<std::int64_t, std::int64_t>> own; // every edge passes as the rings'
+  for (std::size_t k = 0; k + 2 < run.Out.size(); k += 3)
+    for (std::size_t e = 0; e < 3; ++e)
+      own.emplace_back(run.Out[k + e], run.Out[k + (e + 1) % 3]);
+  return CheckCover(pts, run.Out, run.Count, own, expected, [](const Vec2&) { return true; });
+}
+
+std::size_t Removed(const lattice::TriangulationStats& stats)
+{
+  std::size_t total = 0;
+  for (std::size_t n : stats.Rungs.Removed)
+    total += n;
+  return total;
+}
+
+using lattice::EarRung;
+using lattice::HolePlacement;
+}
+
+// The ear ladder, rung by rung. On weakly simple rings (all the pipeline produces) only
+// ProperEar and, for degenerate leftovers, FlatAfterLap are reached: over the polygons of the
+// earcut fixtures, the fuzz corpus and the other core tests, RepeatedVertex, ForcedConvex,
+// AnyAfterThreeLaps and the joins of touching holes never act (a hole touching its face at a
+// point is merged into the face's boundary walk first). They exist for rings that cross
+// themselves or each other, so they are tested on such rings (found by a search over small
+// grid polygons), with the strategy parameter showing that the rung is what does the work.
+
+// A convex polygon: every vertex goes as a proper ear, no fallback, no retry.
+TEST(PolygonTriangulator, EarLadderConvexPolygonUsesProperEarsOnly)
+{
+  std::vector<Vec2> pts;
+  for (int k = 0; k < 12; ++k)
+    pts.push_back({ std::cos(k * 0.5235987755982988), std::sin(k * 0.5235987755982988) });
+  const auto outer = Range(0, 12);
+  const StrategyRun run = RunStrategy(pts, outer, {});
+  EXPECT_EQ(CheckCover(pts, run.Out, run.Count, RingEdges(outer), RingsArea(pts, { outer }),
+              [&](const Vec2& q) { return InsideRings(pts, { outer }, q); }),
+    "");
+  EXPECT_EQ(run.Count, 10u);
+  EXPECT_EQ(run.Stats.Rungs[EarRung::ProperEar], 10u);
+  EXPECT_EQ(Removed(run.Stats), 10u);
+  EXPECT_EQ(run.Stats.PlacementsTried, 1u);
+}
+
+// Repeated consecutive input vertices are dropped when the ring is linked, before the ladder:
+// RepeatedVertex is for the copies of a point that joining a hole puts next to each other.
+TEST(PolygonTriangulator, EarLadderRepeatedInputVerticesAreDroppedFirst)
+{
+  const std::vector<Vec2> pts = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  const StrategyRun run = RunStrategy(pts, { 0, 1, 1, 2, 3, 3, 0 }, {});
+  EXPECT_EQ(CheckCover(pts, run.Out, run.Count, RingEdges({ 0, 1, 2, 3 }), 1.0,
+              [](const Vec2&) { return true; }),
+    "");
+  EXPECT_EQ(run.Stats.Rungs[EarRung::ProperEar], 2u);
+  EXPECT_EQ(run.Stats.Rungs[EarRung::RepeatedVertex], 0u);
+}
+
+// A zero-width spike up from (2, 2) to (2, 4) and back to (2, 3) on the same line: the spike
+// encloses nothing and is never an ear; after a lap without a clip it is dropped, without a
+// triangle. Capped at ProperEar the triangles are the same but the spike is left over.
+TEST(PolygonTriangulator, EarLadderFlatAfterLapDropsCollinearSpike)
+{
+  const std::vector<Vec2> pts = { { 0, 0 }, { 4, 0 }, { 4, 2 }, { 2, 2 }, { 2, 4 }, { 2, 3 },
+    { 0, 2 } };
+  const auto outer = Range(0, 7);
+  const double expected = RingsArea(pts, { outer });
+  EXPECT_EQ(expected, 9.0);
+  const StrategyRun run = RunStrategy(pts, outer, {});
+  EXPECT_EQ(CheckTriangles(pts, run, expected), "");
+  EXPECT_GT(run.Stats.Rungs[EarRung::FlatAfterLap], 0u);
+  EXPECT_EQ(Removed(run.Stats), outer.size() - 2);
+  EXPECT_EQ(run.Stats.Rungs[EarRung::ForcedConvex] + run.Stats.Rungs[EarRung::AnyAfterThreeLaps] +
+      run.Stats.Rungs[EarRung::RepeatedVertex],
+    0u);
+  lattice::TriangulationStrategy earsOnly;
+  earsOnly.LastRung = EarRung::ProperEar;
+  const StrategyRun capped = RunStrategy(pts, outer, {}, earsOnly);
+  EXPECT_EQ(std::vector<std::int64_t>(capped.Out.begin(), capped.Out.end()),
+    std::vector<std::int64_t>(run.Out.begin(), run.Out.end()));
+  EXPECT_LT(Removed(capped.Stats), outer.size() - 2);
+}
+
+// Three points on one line up to rounding (from the earcut fixtures): no corner is convex
+// beyond rounding, so there is no ear; the sliver is dropped after a lap, without a triangle
+// that would read as flat or clockwise.
+TEST(PolygonTriangulator, EarLadderFlatAfterLapDropsSliver)
+{
+  const std::vector<Vec2> pts = { { 0.66666666666666663, 0.5 },
+    { 0.69696969696969691, 0.48484848484848486 }, { 0.75, 0.45833333333333331 } };
+  const StrategyRun run = RunStrategy(pts, { 0, 1, 2, 2 }, {});
+  EXPECT_EQ(run.Count, 0u);
+  EXPECT_EQ(run.Stats.Rungs[EarRung::FlatAfterLap], 1u);
+  EXPECT_EQ(Removed(run.Stats), 1u);
+}
+
+// A ring winding twice around its first vertex (2, 2), crossing itself: a fan of four
+// triangles over one and a half turns. Every corner's triangle has another vertex on its
+// boundary, so there is no proper ear; after two laps the convex corner (4, 4) is clipped
+// anyway, which opens the rest to ears, and the fan covers the ring's signed area (twice where
+// it winds twice). Without ForcedConvex nothing at all is written.
+TEST(PolygonTriangulator, EarLadderForcedConvexOpensRingWindingTwice)
+{
+  const std::vector<Vec2> pts = { { 2, 2 }, { 4, 4 }, { 1, 3 }, { 2, 0 }, { 3, 3 }, { 0, 4 } };
+  const auto outer = Range(0, 6);
+  const double expected = RingsArea(pts, { outer });
+  EXPECT_EQ(expected, 6.0);
+  const StrategyRun run = RunStrategy(pts, outer, {});
+  EXPECT_EQ(CheckCover(pts, run.Out, run.Count, RingEdges(outer), expected,
+              [](const Vec2&) { return true; }),
+    "");
+  EXPECT_EQ(run.Count, 4u);
+  EXPECT_EQ(run.Stats.Rungs[EarRung::ForcedConvex], 1u);
+  EXPECT_EQ(run.Stats.Rungs[EarRung::ProperEar], 3u);
+  lattice::TriangulationStrategy upToFlat;
+  upToFlat.LastRung = EarRung::FlatAfterLap;
+  const StrategyRun capped = RunStrategy(pts, outer, {}, upToFlat);
+  EXPECT_EQ(capped.Count, 0u);
+  EXPECT_EQ(Removed(capped.Stats), 0u);
+}
+
+// An outer ring given clockwise encloses nothing the clipper can cover: no corner is convex or
+// flat, and only the last rung, dropping a vertex after three laps, ends the loop. Nothing is
+// written (any triangle would be clockwise); capped below it, the loop gives up instead.
+TEST(PolygonTriangulator, EarLadderAnyAfterThreeLapsEndsClockwiseRing)
+{
+  const std::vector<Vec2> pts = { { 0, 0 }, { 1, 3 }, { 3, 1 } };
+  const StrategyRun run = RunStrategy(pts, { 0, 1, 2 }, {});
+  EXPECT_EQ(run.Count, 0u);
+  EXPECT_EQ(run.Stats.Rungs[EarRung::AnyAfterThreeLaps], 1u);
+  EXPECT_EQ(Removed(run.Stats), 1u);
+  lattice::TriangulationStrategy upToConvex;
+  upToConvex.LastRung = EarRung::ForcedConvex;
+  const StrategyRun capped = RunStrategy(pts, { 0, 1, 2 }, {}, upToConvex);
+  EXPECT_EQ(capped.Count, 0u);
+  EXPECT_EQ(Removed(capped.Stats), 0u);
+}
+
+// A hole touching the outer ring at its corner (0, 0): the face's boundary walk takes it in,
+// so nothing is left to join or bridge, and the first placement passes the check.
+TEST(PolygonTriangulator, HolePlacementTouchingHoleNeedsNoRetry)
+{
+  const std::vector<Vec2> pts = { { 0, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 }, { 1, 3 }, { 3, 3 },
+    { 3, 1 } };
+  const std::vector<std::int64_t> outer = { 0, 1, 2, 3 }, hole = { 0, 4, 5, 6 };
+  const double expected = RingsArea(pts, { outer, hole });
+  EXPECT_EQ(expected, 10.0);
+  auto edges = RingEdges(outer);
+  for (const auto& e : RingEdges(hole))
+    edges.push_back(e);
+  const StrategyRun run = RunStrategy(pts, outer, { hole });
+  EXPECT_EQ(CheckCover(pts, run.Out, run.Count, edges, expected,
+              [&](const Vec2& q) {
+                return InsideRings(pts, { outer, hole }, q);
+              }),
+    "");
+  EXPECT_EQ(run.Stats.PlacementsTried, 1u);
+  EXPECT_EQ(run.Stats.Placement, HolePlacement::JoinWhereTouching);
+  EXPECT_EQ(run.Stats.JoinedHoles + run.Stats.BridgedHoles, 0u);
+  EXPECT_EQ(run.Stats.Rungs[EarRung::ProperEar], run.Count);
+}
+
+// A hole crossing itself and leaving the outer triangle through its corner (3, 3): at that
+// point the rings keep their own pairing, the hole stays a hole touching the boundary, and it
+// is joined there. The two copies of (3, 3) then meet and go as RepeatedVertex. The result
+// passes the check at once; bridging the hole instead would cover the wrong area.
+TEST(PolygonTriangulator, HolePlacementJoinWhereTouchingCrossingHole)
+{
+  const std::vector<Vec2> pts = { { 0, 4 }, { 2, 0 }, { 3, 3 }, { 1, 3 }, { 3, 4 }, { 2, 2 } };
+  const std::vector<std::int64_t> outer = { 0, 1, 2 }, hole = { 3, 2, 4, 5 };
+  const double expected = RingsArea(pts, { outer, hole });
+  EXPECT_EQ(expected, 4.5);
+  auto edges = RingEdges(outer);
+  for (const auto& e : RingEdges(hole))
+    edges.push_back(e);
+  const StrategyRun run = RunStrategy(pts, outer, { hole });
+  EXPECT_EQ(
+    CheckCover(pts, run.Out, run.Count, edges, expected, [](const Vec2&) { return true; }), "");
+  EXPECT_EQ(run.Stats.PlacementsTried, 1u);
+  EXPECT_EQ(run.Stats.Placement, HolePlacement::JoinWhereTouching);
+  EXPECT_EQ(run.Stats.JoinedHoles, 1u);
+  EXPECT_GT(run.Stats.Rungs[EarRung::RepeatedVertex], 0u);
+  lattice::TriangulationStrategy bridgeOnly;
+  bridgeOnly.Holes = { HolePlacement::BridgeAlways };
+  const StrategyRun bridged = RunStrategy(pts, outer, { hole }, bridgeOnly);
+  EXPECT_EQ(bridged.Stats.BridgedHoles, 1u);
+  EXPECT_NE(CheckTriangles(pts, bridged, expected), "");
+}
+
+// A hole crossing itself, touching the outer ring at its corner (0, 4) and running along its
+// top edge: joined there, the result fails the check (too much area); bridged, it passes, so
+// the default strategy tries both and keeps the bridged one, which takes ForcedConvex and
+// FlatAfterLap too.
+TEST(PolygonTriangulator, HolePlacementBridgeAlwaysWinsForCrossingRings)
+{
+  const std::vector<Vec2> pts = { { 4, 1 }, { 3, 4 }, { 0, 4 }, { 0, 0 }, { 2, 3 }, { 1, 1 },
+    { 1, 4 } };
+  const std::vector<std::int64_t> outer = { 0, 1, 2, 3 }, hole = { 2, 4, 5, 6 };
+  const double expected = RingsArea(pts, { outer, hole });
+  EXPECT_EQ(expected, 11.5);
+  auto edges = RingEdges(outer);
+  for (const auto& e : RingEdges(hole))
+    edges.push_back(e);
+  const StrategyRun run = RunStrategy(pts, outer, { hole });
+  EXPECT_EQ(
+    CheckCover(pts, run.Out, run.Count, edges, expected, [](const Vec2&) { return true; }), "");
+  EXPECT_EQ(run.Stats.PlacementsTried, 2u);
+  EXPECT_EQ(run.Stats.Placement, HolePlacement::BridgeAlways);
+  EXPECT_EQ(run.Stats.BridgedHoles, 1u);
+  EXPECT_GT(run.Stats.Rungs[EarRung::ForcedConvex], 0u);
+  EXPECT_GT(run.Stats.Rungs[EarRung::FlatAfterLap], 0u);
+  lattice::TriangulationStrategy joinOnly;
+  joinOnly.Holes = { HolePlacement::JoinWhereTouching };
+  const StrategyRun joined = RunStrategy(pts, outer, { hole }, joinOnly);
+  EXPECT_EQ(joined.Stats.JoinedHoles, 1u);
+  EXPECT_NE(CheckTriangles(pts, joined, expected), "");
+  // The strategy list in the other order stops at the bridged result, which passes.
+  lattice::TriangulationStrategy bridgeFirst;
+  bridgeFirst.Holes = { HolePlacement::BridgeAlways, HolePlacement::JoinWhereTouching };
+  const StrategyRun first = RunStrategy(pts, outer, { hole }, bridgeFirst);
+  EXPECT_EQ(first.Stats.PlacementsTried, 1u);
+  EXPECT_EQ(std::vector<std::int64_t>(first.Out.begin(), first.Out.end()),
+    std::vector<std::int64_t>(run.Out.begin(), run.Out.end()));
+  // The default overload is the default strategy.
+  lattice::PolygonTriangulator tri;
+  lattice::Buffer<std::int64_t> out;
+  lattice::Ring outerRing, holeRing;
+  for (auto id : outer)
+    outerRing.push_back({ id, pts[static_cast<std::size_t>(id)] });
+  for (auto id : hole)
+    holeRing.push_back({ id, pts[static_cast<std::size_t>(id)] });
+  EXPECT_EQ(tri.Triangulate(outerRing, { holeRing }, out), run.Count);
+  EXPECT_EQ(std::vector<std::int64_t>(out.begin(), out.end()),
+    std::vector<std::int64_t>(run.Out.begin(), run.Out.end()));
+}

@@ -7,10 +7,9 @@
 // corpus is missing. Rings with fewer than 3 distinct points (steiner's
 // single-point holes, issue107) are refused with an error naming the ring, as documented; that
 // counts as the expected result.
-#include "TriangulateDomain.h"
+#include "EarcutFixtures.h"
 #include "MeshChecks.h"
-
-#include <nlohmann/json.hpp>
+#include "TriangulateDomain.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,46 +21,6 @@
 namespace fs = std::filesystem;
 using lattice::Loop;
 using lattice::Vec2;
-
-namespace
-{
-struct Fixture
-{
-  std::string Name;
-  std::vector<Loop> Loops;
-};
-
-std::vector<Fixture> LoadFixtures(const char* dir)
-{
-  std::vector<Fixture> fixtures;
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir))
-  {
-    if (entry.path().extension() == ".json" && entry.path().filename() != "expected.json")
-    {
-      files.push_back(entry.path());
-    }
-  }
-  std::sort(files.begin(), files.end());
-  for (const fs::path& file : files)
-  {
-    std::ifstream in(file);
-    const nlohmann::json rings = nlohmann::json::parse(in);
-    Fixture f{ file.stem().string(), {} };
-    for (const auto& ring : rings)
-    {
-      Loop loop;
-      for (const auto& p : ring)
-      {
-        loop.Points.push_back({ p[0].get<double>(), p[1].get<double>() });
-      }
-      f.Loops.push_back(std::move(loop));
-    }
-    fixtures.push_back(std::move(f));
-  }
-  return fixtures;
-}
-}
 
 int main(int argc, char* argv[])
 {
@@ -76,27 +35,18 @@ int main(int argc, char* argv[])
     return 77;
   }
   const int minExact = argc == 3 ? std::atoi(argv[2]) : 0;
-  const std::vector<Fixture> fixtures = LoadFixtures(argv[1]);
+  const std::vector<earcut::Fixture> fixtures = earcut::LoadFixtures(argv[1]);
   int cases = 0, exact = 0;
   std::vector<double> angles; // minimum angle of every triangle at 64 x 64, exact cases only
   double worst = 180.0;
   std::string worstName;
-  for (const Fixture& f : fixtures)
+  for (const earcut::Fixture& f : fixtures)
   {
-    double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
-    for (const Loop& l : f.Loops)
-      for (const Vec2& p : l.Points)
-      {
-        u0 = std::min(u0, p.u);
-        u1 = std::max(u1, p.u);
-        v0 = std::min(v0, p.v);
-        v1 = std::max(v1, p.v);
-      }
     const double area = meshchecks::EvenOddArea(f.Loops);
     for (int n : { 1, 7, 64, 300 })
     {
       lattice::MeshOptions options;
-      options.Domain = { u0, u1 > u0 ? u1 : u0 + 1, v0, v1 > v0 ? v1 : v0 + 1 };
+      options.Domain = f.Box();
       options.NU = options.NV = n;
       lattice::PlanarMesh mesh;
       lattice::Diagnostics d;

@@ -25,7 +25,7 @@
 #include "vtkXMLMultiBlockDataReader.h"
 #include "vtkXMLPolyDataReader.h"
 
-#include <nlohmann/json.hpp>
+#include "EarcutFixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -256,44 +256,25 @@ void NurbsPresets()
 void EarcutFixtures()
 {
   const fs::path dir = fs::path(LT_DATA_DIR) / ".." / ".." / "shared" / "corpus" / "earcut";
-  if (!fs::is_directory(dir))
+  for (const earcut::Fixture& fixture : earcut::LoadFixtures(dir))
   {
-    return;
-  }
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().extension() == ".json" && entry.path().filename() != "expected.json")
-      files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  for (const fs::path& file : files)
-  {
-    std::ifstream in(file);
-    const nlohmann::json rings = nlohmann::json::parse(in);
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     vtkNew<vtkCellArray> lines;
-    double box[4] = { 1e300, -1e300, 1e300, -1e300 };
-    for (const auto& ring : rings)
+    for (const lattice::Loop& ring : fixture.Loops)
     {
-      lines->InsertNextCell(static_cast<vtkIdType>(ring.size()));
-      for (const auto& p : ring)
-      {
-        const double u = p[0].get<double>(), v = p[1].get<double>();
-        lines->InsertCellPoint(points->InsertNextPoint(u, v, 0.0));
-        box[0] = std::min(box[0], u);
-        box[1] = std::max(box[1], u);
-        box[2] = std::min(box[2], v);
-        box[3] = std::max(box[3], v);
-      }
+      lines->InsertNextCell(static_cast<vtkIdType>(ring.Points.size()));
+      for (const lattice::Vec2& p : ring.Points)
+        lines->InsertCellPoint(points->InsertNextPoint(p.u, p.v, 0.0));
     }
-    box[1] = box[1] > box[0] ? box[1] : box[0] + 1;
-    box[3] = box[3] > box[2] ? box[3] : box[2] + 1;
+    const lattice::Domain d = fixture.Box();
+    double box[4] = { d.u0, d.u1, d.v0, d.v1 };
     vtkNew<vtkPolyData> trims;
     trims->SetPoints(points);
     trims->SetLines(lines);
     for (int n : { 1, 7, 64, 300 })
     {
-      Run("earcut/" + file.stem().string() + "/" + std::to_string(n),
+      Run("earcut/" + fixture.Name + "/" + std::to_string(n),
         [&](vtkTrimmedSurfaceTriangulator* f)
         {
           vtkNew<vtkParametricPlane> plane;
@@ -306,7 +287,6 @@ void EarcutFixtures()
     }
   }
 }
-
 }
 
 TEST(MeshFingerprints, UnchangedByRefactoring)

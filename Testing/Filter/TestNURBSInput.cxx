@@ -247,6 +247,8 @@ TEST(NURBSInput, PresetIsForgottenWhenTheDefinitionChanges)
   s->SetControlPoint(0, 0, p[0], p[1], p[2] + 0.1, p[3]);
   EXPECT_EQ(s->GetPreset(), -1);
   s->SetPreset(1);
-  s->SetDegreeU(2);
+  s->SetDegreeU(s->GetDegreeU()); // no change: still the preset
+  EXPECT_EQ(s->GetPreset(), 1);
+  s->SetDegreeU(s->GetDegreeU() + 1);
   EXPECT_EQ(s->GetPreset(), -1);
 }

@@ -82,6 +82,11 @@ for name, flag in cli.items():
     check(m is not None and same(m.group(1), table[name][0]),
           "README CLI %s default %s, table %s" % (flag, m.group(1) if m else None, table[name][0]))
 
+# Every CLI option is in the README's table, and every README row is an option.
+flags = set(re.findall(r"^  (-[-\w]+(?:, --[-\w]+)?)", usage, re.M))
+readme_flags = set(re.findall(r"^\| `(-[-\w]+(?:, --[-\w]+)?)[^`]*` \|", readme, re.M))
+check(flags == readme_flags, "CLI options vs README table: %s" % sorted(flags ^ readme_flags))
+
 # Surfaces: the catalog's names (CLI usage) against the plugin's proxies and list, and the
 # README's --surface row.
 m = re.search(r"one of: (.*?) --input", usage_flat)

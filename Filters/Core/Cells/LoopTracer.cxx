@@ -159,6 +159,10 @@ private:
   void RegisterEdgePoint(bool vertical, int line, int index, double t, std::int64_t id);
   void AssignVertexIds(const std::vector<Vec2>& pts);
   void TraceSegment(const std::vector<Vec2>& pts, std::size_t k);
+  // The crossings of segment (a, b), from cell (c, r) to cell (cb, rb), in order along it.
+  void SortCrossings(const Vec2& a, const Vec2& b, int c, int r, int cb, int rb);
+  // Where crossing x of segment (a, b) is, walking from cell (c, r).
+  Vec2 CrossingPoint(const Crossing& x, const Vec2& a, const Vec2& b, int c, int r) const;
   void SplitIntoChains();
 
   const Lattice& Grid;
@@ -229,18 +233,9 @@ void LoopTracer::AssignVertexIds(const std::vector<Vec2>& pts)
   }
 }
 
-void LoopTracer::TraceSegment(const std::vector<Vec2>& pts, std::size_t k)
+void LoopTracer::SortCrossings(const Vec2& a, const Vec2& b, int c, int r, int cb, int rb)
 {
   const Lattice& grid = this->Grid;
-  const std::size_t n = pts.size();
-  const Vec2& a = pts[k];
-  const Vec2& b = pts[(k + 1) % n];
-  int c = this->ColumnOf(a.u);
-  int r = this->RowOf(a.v);
-  const int cb = this->ColumnOf(b.u);
-  const int rb = this->RowOf(b.v);
-  this->Points.push_back({ this->VertexIds[k], grid.CellIndex(c, r), -1, 0.0 });
-
   this->Crossings.clear();
   const double du = b.u - a.u;
   const double dv = b.v - a.v;
@@ -261,52 +256,72 @@ void LoopTracer::TraceSegment(const std::vector<Vec2>& pts, std::size_t k)
         return x.Vertical == (du > 0.0);
       return false;
     });
+}
+
+Vec2 LoopTracer::CrossingPoint(const Crossing& x, const Vec2& a, const Vec2& b, int c, int r) const
+{
+  const Lattice& grid = this->Grid;
+  // Clamped to the edge the walk is on, so the point lies on the cell boundary the topology
+  // says it does. A crossing within rounding of a lattice node is that node: the segment
+  // passes through it, and the vertical and horizontal crossings there must be one point.
+  if (x.Vertical)
+  {
+    Vec2 p{ grid.U(x.Line), Clamp(CrossVertical(a, b, grid.U(x.Line)), grid.V(r), grid.V(r + 1)) };
+    if (std::abs(p.v - grid.V(r)) <= this->RoundV)
+      p.v = grid.V(r);
+    else if (std::abs(p.v - grid.V(r + 1)) <= this->RoundV)
+      p.v = grid.V(r + 1);
+    return p;
+  }
+  Vec2 p{ Clamp(CrossHorizontal(a, b, grid.V(x.Line)), grid.U(c), grid.U(c + 1)), grid.V(x.Line) };
+  if (std::abs(p.u - grid.U(c)) <= this->RoundU)
+    p.u = grid.U(c);
+  else if (std::abs(p.u - grid.U(c + 1)) <= this->RoundU)
+    p.u = grid.U(c + 1);
+  return p;
+}
+
+void LoopTracer::TraceSegment(const std::vector<Vec2>& pts, std::size_t k)
+{
+  const Lattice& grid = this->Grid;
+  const std::size_t n = pts.size();
+  const Vec2& a = pts[k];
+  const Vec2& b = pts[(k + 1) % n];
+  int c = this->ColumnOf(a.u);
+  int r = this->RowOf(a.v);
+  this->Points.push_back({ this->VertexIds[k], grid.CellIndex(c, r), -1, 0.0 });
+  this->SortCrossings(a, b, c, r, this->ColumnOf(b.u), this->RowOf(b.v));
+  const double du = b.u - a.u;
+  const double dv = b.v - a.v;
   for (const Crossing& x : this->Crossings)
   {
-    Vec2 p;
-    std::int32_t line;
-    double shift;
+    // (c, r) is the cell before the crossing, then the cell after it.
+    const Vec2 p = this->CrossingPoint(x, a, b, c, r);
     const int rowBefore = r;
     const int columnBefore = c;
-    // Clamped to the edge the walk is on, so the point lies on the cell boundary the topology
-    // says it does. A crossing within rounding of a lattice node is that node: the segment
-    // passes through it, and the vertical and horizontal crossings there must be one point.
+    std::int32_t line;
+    double shift;
     if (x.Vertical)
     {
-      p = { grid.U(x.Line), Clamp(CrossVertical(a, b, grid.U(x.Line)), grid.V(r), grid.V(r + 1)) };
       c = du > 0.0 ? x.Line : x.Line - 1;
       line = 2 * x.Line;
       shift = -dv / du;
-      if (std::abs(p.v - grid.V(r)) <= this->RoundV)
-        p.v = grid.V(r);
-      else if (std::abs(p.v - grid.V(r + 1)) <= this->RoundV)
-        p.v = grid.V(r + 1);
     }
     else
     {
-      p = { Clamp(CrossHorizontal(a, b, grid.V(x.Line)), grid.U(c), grid.U(c + 1)),
-        grid.V(x.Line) };
       r = dv > 0.0 ? x.Line : x.Line - 1;
       line = 2 * x.Line + 1;
       shift = -du / dv;
       this->HorizontalCrossings.emplace_back(x.Line, c);
-      if (std::abs(p.u - grid.U(columnBefore)) <= this->RoundU)
-        p.u = grid.U(columnBefore);
-      else if (std::abs(p.u - grid.U(columnBefore + 1)) <= this->RoundU)
-        p.u = grid.U(columnBefore + 1);
     }
     // A crossing within rounding of a segment end is that end (a loop vertex lying 1e-17 off
     // a lattice line would otherwise leave a needle triangle next to it). The end is a point
     // of the trim, so the trim does not change.
     std::int64_t id;
     if (p == a || this->Near(p, a))
-    {
       id = this->VertexIds[k];
-    }
     else if (p == b || this->Near(p, b))
-    {
       id = this->VertexIds[(k + 1) % n];
-    }
     else
     {
       const std::int64_t node =

@@ -7,8 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <cstdio>
-#include <cstdlib>
 
 namespace lattice
 {
@@ -174,15 +172,22 @@ int PolygonTriangulator::FindBridge(int hole, int outerStart) const
   return m;
 }
 
-int PolygonTriangulator::BridgeHole(int outerStart, int hole)
+bool PolygonTriangulator::BridgeHole(int outerStart, int hole)
 {
   const int bridge = this->FindBridge(hole, outerStart);
   if (bridge < 0)
   {
-    return outerStart;
+    return false;
   }
   this->Split(bridge, hole);
-  return outerStart;
+  return true;
+}
+
+bool PolygonTriangulator::IsRepeated(int n) const
+{
+  const Node& b = this->Nodes[static_cast<std::size_t>(n)];
+  return b.P == this->Nodes[static_cast<std::size_t>(b.Prev)].P ||
+    b.P == this->Nodes[static_cast<std::size_t>(b.Next)].P;
 }
 
 bool PolygonTriangulator::IsEar(int ear) const
@@ -225,7 +230,8 @@ bool PolygonTriangulator::IsEar(int ear) const
       }
     }
     // Inside or on the triangle, or within rounding of it.
-    if (!atCorner && ConservativeSide(a, b.P, q.P) >= 0 && ConservativeSide(b.P, c, q.P) >= 0 && ConservativeSide(c, a, q.P) >= 0)
+    if (!atCorner && ConservativeSide(a, b.P, q.P) >= 0 && ConservativeSide(b.P, c, q.P) >= 0 &&
+      ConservativeSide(c, a, q.P) >= 0)
     {
       return false;
     }
@@ -373,6 +379,25 @@ bool AlternateAround(std::vector<End>& around)
   return false;
 }
 
+// Edge ends by point, then counter-clockwise around it from direction +u (exactly; ends along
+// one direction are ordered by AlternateAround).
+bool AroundLess(const End& x, const End& y)
+{
+  if (x.At != y.At)
+    return PointLess(x.At, y.At);
+  const Vec2& o = x.At;
+  const bool xUpper = x.Other.v > o.v || (x.Other.v == o.v && x.Other.u > o.u);
+  const bool yUpper = y.Other.v > o.v || (y.Other.v == o.v && y.Other.u > o.u);
+  if (xUpper != yUpper)
+    return xUpper;
+  const double turn = RobustOrient(o, x.Other, y.Other);
+  if (turn != 0.0)
+    return turn > 0.0;
+  if (x.Arriving != y.Arriving)
+    return x.Arriving;
+  return x.Edge < y.Edge;
+}
+
 // The boundary walks of the faces of the region bounded by `rings` (weakly simple together:
 // they may touch themselves and each other at vertices, the region lies on the left of every
 // edge), as closed walks over the rings' directed edges. At a point visited several times the
@@ -410,25 +435,7 @@ void FaceWalks(const std::vector<Ring>& rings, std::vector<Ring>& walks)
     ends.push_back({ edges[e].From.P, edges[e].To, e, false });
     ends.push_back({ edges[e].To, edges[e].From.P, e, true });
   }
-  std::sort(ends.begin(), ends.end(),
-    [](const End& x, const End& y)
-    {
-      if (x.At != y.At)
-        return PointLess(x.At, y.At);
-      // Counter-clockwise around the point from direction +u (exactly; ends along one
-      // direction are ordered by AlternateAround).
-      const Vec2& o = x.At;
-      const bool xUpper = x.Other.v > o.v || (x.Other.v == o.v && x.Other.u > o.u);
-      const bool yUpper = y.Other.v > o.v || (y.Other.v == o.v && y.Other.u > o.u);
-      if (xUpper != yUpper)
-        return xUpper;
-      const double turn = RobustOrient(o, x.Other, y.Other);
-      if (turn != 0.0)
-        return turn > 0.0;
-      if (x.Arriving != y.Arriving)
-        return x.Arriving;
-      return x.Edge < y.Edge;
-    });
+  std::sort(ends.begin(), ends.end(), AroundLess);
   for (std::size_t first = 0; first < ends.size();)
   {
     std::size_t last = first + 1;
@@ -499,8 +506,8 @@ bool HoleInside(const Ring& outer, const Ring& hole)
 }
 }
 
-std::size_t PolygonTriangulator::TriangulateFaces(
-  const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
+std::size_t PolygonTriangulator::TriangulateFaces(const Ring& outer, const std::vector<Ring>& holes,
+  Buffer<std::int64_t>& triangles, Attempt& attempt)
 {
   std::vector<Ring> rings;
   rings.push_back(Cleaned(outer));
@@ -513,7 +520,7 @@ std::size_t PolygonTriangulator::TriangulateFaces(
     rings.end());
   if (!HasRepeatedPoint(rings))
     return this->TriangulateSimple(
-      rings.front(), std::vector<Ring>(rings.begin() + 1, rings.end()), triangles);
+      rings.front(), std::vector<Ring>(rings.begin() + 1, rings.end()), triangles, attempt);
   std::vector<Ring> walks;
   FaceWalks(rings, walks);
   std::vector<Ring> outers, inner;
@@ -545,89 +552,86 @@ std::size_t PolygonTriangulator::TriangulateFaces(
   }
   std::size_t written = 0;
   for (std::size_t o = 0; o < outers.size(); ++o)
-    written += this->TriangulateSimple(outers[o], mine[o], triangles);
+    written += this->TriangulateSimple(outers[o], mine[o], triangles, attempt);
   return written;
 }
 
-static void PtDumpRing(std::FILE* f, const Ring& r)
+namespace
 {
-  const std::uint64_t n = r.size();
-  std::fwrite(&n, 8, 1, f);
-  for (const RingVertex& v : r)
-  {
-    std::fwrite(&v.Id, 8, 1, f);
-    std::fwrite(&v.P.u, 8, 1, f);
-    std::fwrite(&v.P.v, 8, 1, f);
-  }
+using KnownPoints = std::vector<std::pair<std::int64_t, Vec2>>;
+
+bool IdLess(const std::pair<std::int64_t, Vec2>& x, const std::pair<std::int64_t, Vec2>& y)
+{
+  return x.first < y.first;
 }
-std::size_t PolygonTriangulator::Triangulate(
-  const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
+
+// The coordinates of polygon point `id`, from `known` sorted by id.
+Vec2 Lookup(const KnownPoints& known, std::int64_t id)
 {
-  static std::FILE* dump = std::getenv("PT_DUMP") ? std::fopen(std::getenv("PT_DUMP"), "ab") : nullptr;
-  if (dump)
-  {
-    PtDumpRing(dump, outer);
-    const std::uint64_t h = holes.size();
-    std::fwrite(&h, 8, 1, dump);
-    for (const Ring& r : holes)
-      PtDumpRing(dump, r);
-  }
-  return this->TriangulateImpl(outer, holes, triangles);
+  auto it = std::lower_bound(known.begin(), known.end(), std::make_pair(id, Vec2{}), IdLess);
+  return it->second;
 }
-std::size_t PolygonTriangulator::TriangulateImpl(
-  const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
+
+// Whether the polygon has holes or its outer ring visits a point twice (other than by closing
+// on its first one): then the rings are split into faces first and the result is checked.
+// A simple outer ring without holes cannot go wrong and is clipped as it is.
+bool NeedsFaces(const Ring& outer, const std::vector<Ring>& holes)
 {
-  // Rings touching themselves or each other are split into the boundaries of their faces
-  // first (TriangulateFaces); the result is checked against the polygon's area, overlaps and
-  // gaps, and tried once more another way where that fails (rings that are not weakly simple).
-  double expected = SignedArea(outer);
-  double scale = std::abs(expected);
-  for (const Ring& h : holes)
+  bool pinched = !holes.empty();
+  for (std::size_t a = 0; a < outer.size() && !pinched; ++a)
+    for (std::size_t b = a + 2; b < outer.size() && !pinched; ++b)
+      pinched = outer[a].P == outer[b].P && !(a == 0 && b + 1 == outer.size());
+  return pinched;
+}
+
+// The check of a triangulation of the polygon: its area against the polygon's, overlaps (a
+// directed edge used twice) and gaps (a boundary edge that is not one of the polygon's own).
+class ResultCheck
+{
+public:
+  ResultCheck(const Ring& outer, const std::vector<Ring>& holes, const KnownPoints& known)
+    : Known(known)
   {
-    expected += SignedArea(h);
-    scale += std::abs(SignedArea(h));
-  }
-  const std::size_t first = triangles.size();
-  auto covered = [&triangles, first, this]()
-  {
-    double area = 0.0;
-    for (std::size_t k = first; k + 2 < triangles.size(); k += 3)
+    this->Expected = SignedArea(outer);
+    this->Scale = std::abs(this->Expected);
+    for (const Ring& h : holes)
     {
-      area += 0.5 *
-        Orient(this->Coordinates(triangles[k]), this->Coordinates(triangles[k + 1]),
-          this->Coordinates(triangles[k + 2]));
+      this->Expected += SignedArea(h);
+      this->Scale += std::abs(SignedArea(h));
     }
-    return area;
-  };
-  this->Known.clear();
-  for (const Ring* ring : { &outer })
-    for (const RingVertex& v : *ring)
-      this->Known.emplace_back(v.Id, v.P);
-  for (const Ring& h : holes)
-    for (const RingVertex& v : h)
-      this->Known.emplace_back(v.Id, v.P);
-  std::sort(this->Known.begin(), this->Known.end(),
-    [](const std::pair<std::int64_t, Vec2>& x, const std::pair<std::int64_t, Vec2>& y)
-    { return x.first < y.first; });
-  // Overlaps show up as a directed edge used twice, gaps as a boundary edge that is not one
-  // of the polygon's own.
-  std::vector<std::pair<std::int64_t, std::int64_t>> ringEdges;
-  auto addRing = [&ringEdges, this](const Ring& ring)
+    this->AddRing(outer);
+    for (const Ring& h : holes)
+      this->AddRing(h);
+    std::sort(this->RingEdges.begin(), this->RingEdges.end());
+  }
+
+  // 1e300 where the triangles from `first` on overlap or leave a gap, else how far their area
+  // is from the polygon's.
+  double Error(const Buffer<std::int64_t>& triangles, std::size_t first) const
+  {
+    return this->Overlaps(triangles, first)
+      ? 1e300
+      : std::abs(this->Covered(triangles, first) - this->Expected);
+  }
+
+  // Whether an error is within the rounding of the polygon's area.
+  bool Accepts(double error) const { return error <= tolerance::PolygonAreaCheck * this->Scale; }
+
+private:
+  // The ring's directed edges between distinct points, repeats of a point skipped.
+  void AddRing(const Ring& ring)
   {
     std::vector<std::int64_t> ids;
     for (const RingVertex& v : ring)
-      if (ids.empty() || this->Coordinates(ids.back()) != v.P)
+      if (ids.empty() || Lookup(this->Known, ids.back()) != v.P)
         ids.push_back(v.Id);
-    while (ids.size() > 1 && this->Coordinates(ids.back()) == this->Coordinates(ids.front()))
+    while (ids.size() > 1 && Lookup(this->Known, ids.back()) == Lookup(this->Known, ids.front()))
       ids.pop_back();
     for (std::size_t k = 0; ids.size() > 2 && k < ids.size(); ++k)
-      ringEdges.emplace_back(ids[k], ids[(k + 1) % ids.size()]);
-  };
-  addRing(outer);
-  for (const Ring& h : holes)
-    addRing(h);
-  std::sort(ringEdges.begin(), ringEdges.end());
-  auto overlaps = [&triangles, first, &ringEdges]()
+      this->RingEdges.emplace_back(ids[k], ids[(k + 1) % ids.size()]);
+  }
+
+  bool Overlaps(const Buffer<std::int64_t>& triangles, std::size_t first) const
   {
     std::vector<std::pair<std::int64_t, std::int64_t>> edges;
     for (std::size_t k = first; k + 2 < triangles.size(); k += 3)
@@ -640,46 +644,113 @@ std::size_t PolygonTriangulator::TriangulateImpl(
     {
       const bool boundary =
         !std::binary_search(edges.begin(), edges.end(), std::make_pair(e.second, e.first));
-      if (boundary && !std::binary_search(ringEdges.begin(), ringEdges.end(), e))
+      if (boundary && !std::binary_search(this->RingEdges.begin(), this->RingEdges.end(), e))
         return true;
     }
     return false;
+  }
+
+  double Covered(const Buffer<std::int64_t>& triangles, std::size_t first) const
+  {
+    double area = 0.0;
+    for (std::size_t k = first; k + 2 < triangles.size(); k += 3)
+    {
+      area += 0.5 *
+        Orient(Lookup(this->Known, triangles[k]), Lookup(this->Known, triangles[k + 1]),
+          Lookup(this->Known, triangles[k + 2]));
+    }
+    return area;
+  }
+
+  const KnownPoints& Known;
+  double Expected = 0.0; // signed area of the polygon
+  double Scale = 0.0;    // the sum of its rings' absolute areas
+  std::vector<std::pair<std::int64_t, std::int64_t>> RingEdges;
+};
+}
+
+std::size_t PolygonTriangulator::Triangulate(
+  const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
+{
+  static const TriangulationStrategy production;
+  return this->Triangulate(outer, holes, triangles, production);
+}
+
+std::size_t PolygonTriangulator::Triangulate(const Ring& outer, const std::vector<Ring>& holes,
+  Buffer<std::int64_t>& triangles, const TriangulationStrategy& strategy)
+{
+  this->IndexCoordinates(outer, holes);
+  const std::size_t first = triangles.size();
+  const std::size_t tries = std::max<std::size_t>(strategy.Holes.size(), 1);
+  auto attempt = [&strategy](std::size_t k)
+  {
+    const HolePlacement placement =
+      k < strategy.Holes.size() ? strategy.Holes[k] : HolePlacement::JoinWhereTouching;
+    Attempt a{ placement, strategy.LastRung, {} };
+    a.Stats.Placement = placement;
+    return a;
   };
-  // A simple outer ring without holes cannot go wrong and is clipped as it is.
-  bool pinched = !holes.empty();
-  for (std::size_t a = 0; a < outer.size() && !pinched; ++a)
-    for (std::size_t b = a + 2; b < outer.size() && !pinched; ++b)
-      pinched = outer[a].P == outer[b].P && !(a == 0 && b + 1 == outer.size());
-  auto error = [&]() { return overlaps() ? 1e300 : std::abs(covered() - expected); };
-  std::size_t written = pinched ? this->TriangulateFaces(outer, holes, triangles)
-                                : this->TriangulateSimple(outer, {}, triangles);
-  if (!pinched)
+  if (!NeedsFaces(outer, holes))
+  {
+    Attempt only = attempt(0);
+    const std::size_t written = this->TriangulateSimple(outer, {}, triangles, only);
+    this->Stats = only.Stats;
+    this->Stats.PlacementsTried = 1;
     return written;
-  const double firstError = error();
-  if (firstError <= tolerance::PolygonAreaCheck * scale)
-    return written;
-  // Rings that cross themselves or each other at a shared point keep their own pairing of
-  // the edges there, and a hole may then touch its face: try bridging such holes instead of
-  // joining them where they touch, and keep the better result.
-  Buffer<std::int64_t> best;
-  best.Append(triangles.data() + first, triangles.size() - first);
-  triangles.resize(first);
-  this->JoinTouchingHoles = false;
-  const std::size_t bridged = this->TriangulateFaces(outer, holes, triangles);
-  this->JoinTouchingHoles = true;
-  if (error() < firstError)
-    return bridged;
-  triangles.resize(first);
+  }
+  // Rings touching themselves or each other are split into the boundaries of their faces
+  // first (TriangulateFaces), and the result is checked. Rings that are not weakly simple
+  // (crossing themselves or each other at a shared point) keep their own pairing of the edges
+  // there, and a hole may then touch its face where joining it goes wrong: so the placements
+  // are tried in order while the best result so far fails the check, and the best is kept.
+  const ResultCheck check(outer, holes, this->Known);
+  Buffer<std::int64_t> best; // the best result's triangles while another placement is tried
+  double bestError = 0.0;
+  std::size_t bestWritten = 0;
+  for (std::size_t k = 0; k < tries; ++k)
+  {
+    Attempt current = attempt(k);
+    const std::size_t written = this->TriangulateFaces(outer, holes, triangles, current);
+    const double error = check.Error(triangles, first);
+    const bool better = k == 0 || error < bestError;
+    if (better)
+    {
+      bestError = error;
+      bestWritten = written;
+      this->Stats = current.Stats;
+    }
+    const bool done = check.Accepts(bestError) || k + 1 == tries;
+    this->Stats.PlacementsTried = k + 1;
+    if (better && done)
+      return written;
+    if (better)
+    {
+      best.resize(0);
+      best.Append(triangles.data() + first, triangles.size() - first);
+    }
+    triangles.resize(first);
+    if (done)
+      break;
+  }
   triangles.Append(best.data(), best.size());
-  return written;
+  return bestWritten;
+}
+
+void PolygonTriangulator::IndexCoordinates(const Ring& outer, const std::vector<Ring>& holes)
+{
+  this->Known.clear();
+  for (const Ring* ring : { &outer })
+    for (const RingVertex& v : *ring)
+      this->Known.emplace_back(v.Id, v.P);
+  for (const Ring& h : holes)
+    for (const RingVertex& v : h)
+      this->Known.emplace_back(v.Id, v.P);
+  std::sort(this->Known.begin(), this->Known.end(), IdLess);
 }
 
 Vec2 PolygonTriangulator::Coordinates(std::int64_t id) const
 {
-  auto it = std::lower_bound(this->Known.begin(), this->Known.end(), std::make_pair(id, Vec2{}),
-    [](const std::pair<std::int64_t, Vec2>& x, const std::pair<std::int64_t, Vec2>& y)
-    { return x.first < y.first; });
-  return it->second;
+  return Lookup(this->Known, id);
 }
 
 namespace
@@ -694,6 +765,27 @@ double MinAngle(const Vec2& a, const Vec2& b, const Vec2& c)
   };
   return std::min({ angle(a, b, c), angle(b, c, a), angle(c, a, b) });
 }
+
+// An undirected edge: its ends in increasing order.
+std::pair<std::int64_t, std::int64_t> EdgeKey(std::int64_t a, std::int64_t b)
+{
+  return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+}
+
+// The polygon's own edges as sorted EdgeKeys.
+std::vector<std::pair<std::int64_t, std::int64_t>> PolygonEdgeKeys(
+  const Ring& outer, const std::vector<Ring>& holes)
+{
+  std::vector<std::pair<std::int64_t, std::int64_t>> keys;
+  for (const Ring* ring : { &outer })
+    for (std::size_t k = 0; k < ring->size(); ++k)
+      keys.push_back(EdgeKey((*ring)[k].Id, (*ring)[(k + 1) % ring->size()].Id));
+  for (const Ring& ring : holes)
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      keys.push_back(EdgeKey(ring[k].Id, ring[(k + 1) % ring.size()].Id));
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
 }
 
 void PolygonTriangulator::ImproveByFlips(const Ring& outer, const std::vector<Ring>& holes,
@@ -704,19 +796,10 @@ void PolygonTriangulator::ImproveByFlips(const Ring& outer, const std::vector<Ri
   {
     return;
   }
-  // The polygon's own edges, which must stay; coordinates come from Coordinates(), filled by
+  // The polygon's own edges must stay; coordinates come from Coordinates(), filled by
   // Triangulate.
   auto at = [this](std::int64_t id) { return this->Coordinates(id); };
-  auto key = [](std::int64_t a, std::int64_t b)
-  { return a < b ? std::make_pair(a, b) : std::make_pair(b, a); };
-  std::vector<std::pair<std::int64_t, std::int64_t>> fixed;
-  for (const Ring* ring : { &outer })
-    for (std::size_t k = 0; k < ring->size(); ++k)
-      fixed.push_back(key((*ring)[k].Id, (*ring)[(k + 1) % ring->size()].Id));
-  for (const Ring& ring : holes)
-    for (std::size_t k = 0; k < ring.size(); ++k)
-      fixed.push_back(key(ring[k].Id, ring[(k + 1) % ring.size()].Id));
-  std::sort(fixed.begin(), fixed.end());
+  const std::vector<std::pair<std::int64_t, std::int64_t>> fixed = PolygonEdgeKeys(outer, holes);
   std::int64_t* t = triangles.data() + first;
   // Lawson flips towards the largest smallest angle: a shared edge (a, b) of triangles
   // (a, b, c) and (b, a, d) becomes (c, d) when the quad is convex and that is better.
@@ -736,7 +819,7 @@ void PolygonTriangulator::ImproveByFlips(const Ring& outer, const std::vector<Ri
     const auto edge = work.back();
     work.pop_back();
     const std::int64_t a = edge.first, b = edge.second;
-    if (a == b || std::binary_search(fixed.begin(), fixed.end(), key(a, b)))
+    if (a == b || std::binary_search(fixed.begin(), fixed.end(), EdgeKey(a, b)))
       continue;
     const auto ix = owner.find({ a, b });
     const auto iy = owner.find({ b, a });
@@ -771,112 +854,199 @@ void PolygonTriangulator::ImproveByFlips(const Ring& outer, const std::vector<Ri
     for (std::size_t tri : { x, y })
       for (int e = 0; e < 3; ++e)
         owner[{ t[3 * tri + e], t[3 * tri + (e + 1) % 3] }] = tri;
-    for (const auto& around : { key(a, d), key(d, b), key(b, c), key(c, a) })
+    for (const auto& around : { EdgeKey(a, d), EdgeKey(d, b), EdgeKey(b, c), EdgeKey(c, a) })
       work.push_back(around);
   }
 }
 
-std::size_t PolygonTriangulator::TriangulateSimple(
-  const Ring& outer, const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles)
+std::size_t PolygonTriangulator::TriangulateSimple(const Ring& outer,
+  const std::vector<Ring>& holes, Buffer<std::int64_t>& triangles, Attempt& attempt)
 {
   const std::size_t first = triangles.size();
   this->Nodes.clear();
-  int start = this->AppendRing(outer);
+  const int start = this->AppendRing(outer);
   if (start < 0)
   {
     return 0;
   }
-  if (!holes.empty())
+  this->PlaceHoles(start, holes, attempt);
+  const std::size_t written =
+    this->ClipEars(start, attempt.LastRung, triangles, attempt.Stats.Rungs);
+  this->ImproveByFlips(outer, holes, triangles, first);
+  return written;
+}
+
+void PolygonTriangulator::PlaceHoles(int start, const std::vector<Ring>& holes, Attempt& attempt)
+{
+  // Holes go in the order of their leftmost vertices, from the left, so that later bridges
+  // never cross earlier ones.
+  std::vector<int> holeStarts;
+  for (const auto& hole : holes)
   {
-    // Bridge holes from right to left (by their leftmost vertex) so that later bridges never
-    // cross earlier ones.
-    std::vector<int> holeStarts;
-    for (const auto& hole : holes)
+    int h = this->AppendRing(hole);
+    if (h < 0)
     {
-      int h = this->AppendRing(hole);
-      if (h < 0)
-      {
-        continue;
-      }
-      int leftmost = h;
-      for (int p = this->Nodes[static_cast<std::size_t>(h)].Next; p != h;
-           p = this->Nodes[static_cast<std::size_t>(p)].Next)
-      {
-        const Vec2& q = this->Nodes[static_cast<std::size_t>(p)].P;
-        const Vec2& l = this->Nodes[static_cast<std::size_t>(leftmost)].P;
-        if (PointLess(q, l))
-        {
-          leftmost = p;
-        }
-      }
-      holeStarts.push_back(leftmost);
+      continue;
     }
-    std::sort(holeStarts.begin(), holeStarts.end(),
-      [this](int a, int b)
-      {
-        const Vec2& pa = this->Nodes[static_cast<std::size_t>(a)].P;
-        const Vec2& pb = this->Nodes[static_cast<std::size_t>(b)].P;
-        return PointLess(pa, pb);
-      });
-    // A hole touching the boundary built so far is joined where it touches (a bridge of
-    // zero length), and such holes go first: bridging one elsewhere would leave the polygon
-    // touching itself. The others are bridged in order, from the left.
-    auto touching = [this, &start](int h, int& atOuter, int& atHole)
+    int leftmost = h;
+    for (int p = this->Nodes[static_cast<std::size_t>(h)].Next; p != h;
+         p = this->Nodes[static_cast<std::size_t>(p)].Next)
     {
-      int q = h;
-      do
+      const Vec2& q = this->Nodes[static_cast<std::size_t>(p)].P;
+      const Vec2& l = this->Nodes[static_cast<std::size_t>(leftmost)].P;
+      if (PointLess(q, l))
       {
-        // Where the boundary passes the point more than once, join at the pass whose corner
-        // holds the hole's edges there, else the ring overlaps itself at that point.
-        const Node& hn = this->Nodes[static_cast<std::size_t>(q)];
-        const Vec2& before = this->Nodes[static_cast<std::size_t>(hn.Prev)].P;
-        const Vec2& after = this->Nodes[static_cast<std::size_t>(hn.Next)].P;
-        int p = start;
-        do
-        {
-          if (this->Nodes[static_cast<std::size_t>(p)].P == hn.P)
-          {
-            const bool fits = this->LocallyInside(p, before) && this->LocallyInside(p, after);
-            if (atOuter < 0 || fits)
-            {
-              atOuter = p;
-              atHole = q;
-            }
-            if (fits)
-              return true;
-          }
-          p = this->Nodes[static_cast<std::size_t>(p)].Next;
-        } while (p != start);
-        if (atOuter >= 0)
-          return true;
-        q = this->Nodes[static_cast<std::size_t>(q)].Next;
-      } while (q != h);
-      return false;
-    };
-    while (!holeStarts.empty())
+        leftmost = p;
+      }
+    }
+    holeStarts.push_back(leftmost);
+  }
+  std::sort(holeStarts.begin(), holeStarts.end(),
+    [this](int a, int b)
     {
-      std::size_t pick = 0;
-      int atOuter = -1, atHole = -1;
-      for (std::size_t k = 0; k < holeStarts.size(); ++k)
+      const Vec2& pa = this->Nodes[static_cast<std::size_t>(a)].P;
+      const Vec2& pb = this->Nodes[static_cast<std::size_t>(b)].P;
+      return PointLess(pa, pb);
+    });
+  // JoinWhereTouching: a hole touching the boundary built so far is joined where it touches
+  // (a bridge of zero length), and such holes go first: bridging one elsewhere would leave the
+  // polygon touching itself. The others (all of them with BridgeAlways) are bridged in order.
+  const bool join = attempt.Holes == HolePlacement::JoinWhereTouching;
+  while (!holeStarts.empty())
+  {
+    std::size_t pick = 0;
+    int atOuter = -1, atHole = -1;
+    for (std::size_t k = 0; k < holeStarts.size() && join; ++k)
+    {
+      if (this->FindTouch(start, holeStarts[k], atOuter, atHole))
       {
-        if (this->JoinTouchingHoles && touching(holeStarts[k], atOuter, atHole))
+        pick = k;
+        break;
+      }
+    }
+    if (atOuter >= 0)
+    {
+      this->Split(atOuter, atHole);
+      ++attempt.Stats.JoinedHoles;
+    }
+    else if (this->BridgeHole(start, holeStarts[pick]))
+    {
+      ++attempt.Stats.BridgedHoles;
+    }
+    holeStarts.erase(holeStarts.begin() + static_cast<std::ptrdiff_t>(pick));
+  }
+}
+
+bool PolygonTriangulator::FindTouch(int start, int hole, int& atOuter, int& atHole) const
+{
+  // The first vertex of the hole that the boundary from `start` passes too; where it passes
+  // the point more than once, join at the pass whose corner holds the hole's edges there, else
+  // the ring overlaps itself at that point.
+  int q = hole;
+  do
+  {
+    const Node& hn = this->Nodes[static_cast<std::size_t>(q)];
+    const Vec2& before = this->Nodes[static_cast<std::size_t>(hn.Prev)].P;
+    const Vec2& after = this->Nodes[static_cast<std::size_t>(hn.Next)].P;
+    int p = start;
+    do
+    {
+      if (this->Nodes[static_cast<std::size_t>(p)].P == hn.P)
+      {
+        const bool fits = this->LocallyInside(p, before) && this->LocallyInside(p, after);
+        if (atOuter < 0 || fits)
         {
-          pick = k;
-          break;
+          atOuter = p;
+          atHole = q;
         }
+        if (fits)
+          return true;
       }
-      if (atOuter >= 0)
-      {
-        this->Split(atOuter, atHole);
-      }
-      else
-      {
-        start = this->BridgeHole(start, holeStarts[pick]);
-      }
-      holeStarts.erase(holeStarts.begin() + static_cast<std::ptrdiff_t>(pick));
+      p = this->Nodes[static_cast<std::size_t>(p)].Next;
+    } while (p != start);
+    if (atOuter >= 0)
+      return true;
+    q = this->Nodes[static_cast<std::size_t>(q)].Next;
+  } while (q != hole);
+  return false;
+}
+
+namespace
+{
+// Laps of the ring without a clip after which each rung of the ear ladder opens (indexed by
+// EarRung): each fallback waits until those below it have found nothing for a whole lap.
+// Within a run of fruitless steps the ring does not change, so when a rung opens the rungs
+// below it apply at no vertex: the rungs never compete, and no earlier rung is ever skipped.
+constexpr int LapsBefore[EarRungCount] = { 0, 0, 1, 2, 3 };
+
+int Laps(EarRung rung)
+{
+  return LapsBefore[static_cast<std::size_t>(rung)];
+}
+
+// Whether `rung` is open after `fruitless` steps without a clip around `remaining` vertices.
+bool RungOpen(EarRung rung, int fruitless, int remaining)
+{
+  return Laps(rung) == 0 || fruitless > Laps(rung) * remaining;
+}
+}
+
+bool PolygonTriangulator::RungApplies(EarRung rung, int ear, bool& write) const
+{
+  const Node& n = this->Nodes[static_cast<std::size_t>(ear)];
+  const Vec2& a = this->Nodes[static_cast<std::size_t>(n.Prev)].P;
+  const Vec2& c = this->Nodes[static_cast<std::size_t>(n.Next)].P;
+  write = false;
+  switch (rung)
+  {
+    case EarRung::RepeatedVertex:
+      // The two copies of a joined or bridged point next to each other: dropping one leaves
+      // the same polygon.
+      return this->IsRepeated(ear);
+    case EarRung::ProperEar:
+      write = true;
+      return this->IsEar(ear);
+    case EarRung::FlatAfterLap:
+      // Degenerate leftovers (flat spikes), which enclose nothing.
+      return ConservativeSide(a, n.P, c) == 0;
+    case EarRung::ForcedConvex:
+      // A ring that crosses itself may have no ear. A forced sliver whose area is positive but
+      // below the rounding of Orient() is clipped without a triangle: written, it would read
+      // as flat or clockwise.
+      write = Orient(a, n.P, c) > 0.0;
+      return RobustOrient(a, n.P, c) > 0.0;
+    case EarRung::AnyAfterThreeLaps:
+      // So that the loop terminates.
+      return true;
+  }
+  return false;
+}
+
+PolygonTriangulator::EarChoice PolygonTriangulator::ChooseRung(
+  int ear, int fruitless, int remaining, EarRung lastRung) const
+{
+  for (int r = 0; r <= static_cast<int>(lastRung); ++r)
+  {
+    const EarRung rung = static_cast<EarRung>(r);
+    if (!RungOpen(rung, fruitless, remaining))
+    {
+      break; // the thresholds rise along the ladder
+    }
+    bool write = false;
+    if (this->RungApplies(rung, ear, write))
+    {
+      return { true, rung, write };
     }
   }
+  return {};
+}
 
+std::size_t PolygonTriangulator::ClipEars(
+  int start, EarRung lastRung, Buffer<std::int64_t>& triangles, RungCounts& rungs)
+{
+  // A weakly simple polygon always has an ear that IsEar accepts (up to rounding, its tests
+  // are those of the polygon with its nearly collinear triples made collinear), so the
+  // fallback rungs only act on degenerate leftovers or rings that cross themselves.
   std::size_t written = 0;
   int remaining = 1;
   for (int p = this->Nodes[static_cast<std::size_t>(start)].Next; p != start;
@@ -885,47 +1055,38 @@ std::size_t PolygonTriangulator::TriangulateSimple(
     ++remaining;
   }
   int ear = start;
-  int sinceLastClip = 0;
+  int fruitless = 0; // steps since the last clip
   while (remaining > 2)
   {
     const Node& n = this->Nodes[static_cast<std::size_t>(ear)];
     const int prev = n.Prev;
     const int next = n.Next;
-    const Vec2& a = this->Nodes[static_cast<std::size_t>(prev)].P;
-    const Vec2& c = this->Nodes[static_cast<std::size_t>(next)].P;
-    const double area = RobustOrient(a, n.P, c);
-    // A weakly simple polygon always has an ear that IsEar accepts (up to rounding, its tests
-    // are those of the polygon with its nearly collinear triples made collinear), so a full lap
-    // without one only happens with degenerate leftovers (flat spikes) or a ring that crosses
-    // itself: then drop an exactly flat vertex, later force a convex one, and finally drop
-    // anything, so the loop terminates. A vertex on its neighbour (the two copies of a joined or
-    // bridged point, next to each other) goes at once: dropping it leaves the same polygon.
-    const bool repeated = n.P == a || n.P == c;
-    const bool isEar = !repeated && this->IsEar(ear);
-    const bool forceConvex = sinceLastClip > 2 * remaining && area > 0.0;
-    const bool clip = repeated || isEar || forceConvex ||
-      (sinceLastClip > remaining && ConservativeSide(a, n.P, c) == 0) || sinceLastClip > 3 * remaining;
-    if (clip)
+    const EarChoice choice = this->ChooseRung(ear, fruitless, remaining, lastRung);
+    if (!choice.Clip)
     {
-      // A forced sliver whose area is positive but below the rounding of Orient() is clipped
-      // without a triangle: written, it would read as flat or clockwise.
-      if (isEar || (forceConvex && Orient(a, n.P, c) > 0.0))
+      // A whole lap with every allowed rung open and none applying: nothing changes any more
+      // (never with AnyAfterThreeLaps allowed, which always applies).
+      if (fruitless > (Laps(lastRung) + 1) * remaining)
       {
-        triangles.push_back(this->Nodes[static_cast<std::size_t>(prev)].Id);
-        triangles.push_back(n.Id);
-        triangles.push_back(this->Nodes[static_cast<std::size_t>(next)].Id);
-        ++written;
+        break;
       }
-      this->Remove(ear);
-      --remaining;
       ear = next;
-      sinceLastClip = 0;
+      ++fruitless;
       continue;
     }
+    if (choice.Write)
+    {
+      triangles.push_back(this->Nodes[static_cast<std::size_t>(prev)].Id);
+      triangles.push_back(n.Id);
+      triangles.push_back(this->Nodes[static_cast<std::size_t>(next)].Id);
+      ++written;
+    }
+    ++rungs[choice.Rung];
+    this->Remove(ear);
+    --remaining;
     ear = next;
-    ++sinceLastClip;
+    fruitless = 0;
   }
-  this->ImproveByFlips(outer, holes, triangles, first);
   return written;
 }
 

@@ -311,22 +311,20 @@ double EdgePerHv(const Sampled& s, double rho, double snap)
   return 1.05 * (1.0 + snap) * std::sqrt(worst);
 }
 
-}
-
-DensityChoice ChooseDensity(
-  const Surface& surface, const Domain& domain, const DensityRequest& request)
+// Cell aspect hu / hv for square cells in 3D where the surface is stretched most
+// (MaxSu hu = MaxSv hv); the domain's own aspect where that tells nothing (a singular point).
+double CellAspect(const Sampled& s, double width, double height)
 {
-  DensityChoice choice;
-  const double width = domain.u1 - domain.u0;
-  const double height = domain.v1 - domain.v0;
-  const Sampled s = Sample(surface, domain);
-  choice.Guaranteed = s.Guaranteed;
-  // Square cells in 3D where the surface is stretched most: MaxSu hu = MaxSv hv.
   double rho = s.MaxSu > 0.0 && s.MaxSv > 0.0 ? s.MaxSv / s.MaxSu : width / height;
   if (!std::isfinite(rho) || !(rho > 0.0))
-    rho = width / height; // a singular point: no stretch to go by
-  choice.CellAspect = rho;
-  double hv = height; // the coarsest: one row
+    rho = width / height;
+  return rho;
+}
+
+// The largest cell height hv (aspect rho) meeting both limits, at most `height` (one row).
+double LargestCellHeight(const Sampled& s, double rho, double height, const DensityRequest& request)
+{
+  double hv = height;
   if (request.MaximumEdgeLength > 0.0)
   {
     const double e = EdgePerHv(s, rho, request.NodeSnapFraction);
@@ -360,63 +358,108 @@ DensityChoice ChooseDensity(
       hv = lo;
     }
   }
+  return hv;
+}
+
+// The bound of an nu x nv lattice: cell by cell, and where that misses the tolerance on an
+// untrimmed lattice, also a-posteriori (|S(x) - S(y)| <= G |x - y| and the flat triangles'
+// slopes too, G from the sampled first derivatives with a 10 % margin). Remembered, since the
+// coarsening search and the final report ask for the same lattices.
+class LatticeBounds
+{
+public:
+  LatticeBounds(
+    const Surface& surface, const Domain& domain, const Sampled& s, const DensityRequest& request)
+    : Surf(surface)
+    , Dom(domain)
+    , S(s)
+    , Request(request)
+    , Gradient(1.1 * std::hypot(s.MaxSu, s.MaxSv))
+  {
+  }
+  double operator()(int nuCells, int nvCells)
+  {
+    const auto known = this->Known.find({ nuCells, nvCells });
+    if (known != this->Known.end())
+      return known->second;
+    double b = LatticeBound(this->S, this->Dom, nuCells, nvCells, this->Request.NodeSnapFraction);
+    if (this->Request.Untrimmed && this->Request.ChordalTolerance > 0.0 &&
+      b > this->Request.ChordalTolerance)
+      b = std::min(b,
+        SampledLatticeBound(this->Surf, this->Dom, nuCells, nvCells, this->Gradient,
+          this->Request.ChordalTolerance, 1e6));
+    this->Known[{ nuCells, nvCells }] = b;
+    return b;
+  }
+
+private:
+  const Surface& Surf;
+  const Domain& Dom;
+  const Sampled& S;
+  const DensityRequest& Request;
+  const double Gradient;
+  std::map<std::pair<int, int>, double> Known;
+};
+
+// Coarser lattices of the same aspect whose own bound still meets the tolerance (the bound of
+// LargestCellHeight allows for any cell position; coarse lattices gain most): the coarsest,
+// by bisection on the number of rows.
+void Coarsen(const Sampled& s, const Domain& domain, const DensityRequest& request,
+  LatticeBounds& bound, DensityChoice& choice)
+{
+  const double width = domain.u1 - domain.u0;
+  const double height = domain.v1 - domain.v0;
+  const int nu0 = choice.NU, nv0 = choice.NV;
+  auto lattice = [nu0, nv0](int k)
+  { return std::max(1, static_cast<int>(std::ceil(static_cast<double>(nu0) * k / nv0 - 1e-9))); };
+  auto meets = [&](int k)
+  {
+    const int kuCells = lattice(k);
+    const double hvk = height / k, huk = width / kuCells;
+    if (request.MaximumEdgeLength > 0.0 &&
+      EdgePerHv(s, huk / hvk, request.NodeSnapFraction) * hvk > request.MaximumEdgeLength)
+      return false;
+    return bound(kuCells, k) <= request.ChordalTolerance;
+  };
+  int lo = 0, hi = nv0; // hi meets it (the bound above is no tighter)
+  while (hi - lo > 1)
+  {
+    const int mid = (lo + hi) / 2;
+    (meets(mid) ? hi : lo) = mid;
+  }
+  choice.NV = hi;
+  choice.NU = lattice(hi);
+}
+
+} // namespace
+
+DensityChoice ChooseDensity(
+  const Surface& surface, const Domain& domain, const DensityRequest& request)
+{
+  DensityChoice choice;
+  const double width = domain.u1 - domain.u0;
+  const double height = domain.v1 - domain.v0;
+  const Sampled s = Sample(surface, domain);
+  choice.Guaranteed = s.Guaranteed;
+  const double rho = CellAspect(s, width, height);
+  choice.CellAspect = rho;
+  const double hv = LargestCellHeight(s, rho, height, request);
   const double maxRes = static_cast<double>(std::max(1, request.MaximumResolution));
   const double nv = std::ceil(height / hv * (1.0 - 1e-12));
   const double nu = std::ceil(width / (rho * hv) * (1.0 - 1e-12));
   choice.Capped = nv > maxRes || nu > maxRes;
   choice.NV = static_cast<int>(std::max(1.0, std::min(nv, maxRes)));
   choice.NU = static_cast<int>(std::max(1.0, std::min(nu, maxRes)));
-  // The bound of an nu x nv lattice: cell by cell, and where that misses the tolerance on an
-  // untrimmed lattice, also a-posteriori (|S(x) - S(y)| <= G |x - y| and the flat triangles'
-  // slopes too, G from the sampled first derivatives with a 10 % margin). Remembered, since the
-  // search below and the final report ask for the same lattices.
-  const double snap = request.NodeSnapFraction;
-  const double gradient = 1.1 * std::hypot(s.MaxSu, s.MaxSv);
-  std::map<std::pair<int, int>, double> bounds;
-  auto bound = [&](int nuCells, int nvCells)
-  {
-    const auto known = bounds.find({ nuCells, nvCells });
-    if (known != bounds.end())
-      return known->second;
-    double b = LatticeBound(s, domain, nuCells, nvCells, snap);
-    if (request.Untrimmed && request.ChordalTolerance > 0.0 && b > request.ChordalTolerance)
-      b = std::min(b,
-        SampledLatticeBound(
-          surface, domain, nuCells, nvCells, gradient, request.ChordalTolerance, 1e6));
-    bounds[{ nuCells, nvCells }] = b;
-    return b;
-  };
-  // Coarser lattices of the same aspect whose own bound still meets the tolerance (the bound
-  // above allows for any cell position; coarse lattices gain most).
+  LatticeBounds bound(surface, domain, s, request);
   const double cells = static_cast<double>(choice.NU) * choice.NV;
   if (request.ChordalTolerance > 0.0 && !choice.Capped && cells <= 4e6 && choice.NV > 1)
   {
-    const int nu0 = choice.NU, nv0 = choice.NV;
-    auto lattice = [nu0, nv0](int k)
-    { return std::max(1, static_cast<int>(std::ceil(static_cast<double>(nu0) * k / nv0 - 1e-9))); };
-    auto meets = [&](int k)
-    {
-      const int kuCells = lattice(k);
-      const double hvk = height / k, huk = width / kuCells;
-      if (request.MaximumEdgeLength > 0.0 &&
-        EdgePerHv(s, huk / hvk, snap) * hvk > request.MaximumEdgeLength)
-        return false;
-      return bound(kuCells, k) <= request.ChordalTolerance;
-    };
-    int lo = 0, hi = nv0; // hi meets it (the bound above is no tighter)
-    while (hi - lo > 1)
-    {
-      const int mid = (lo + hi) / 2;
-      (meets(mid) ? hi : lo) = mid;
-    }
-    choice.NV = hi;
-    choice.NU = lattice(hi);
+    Coarsen(s, domain, request, bound, choice);
   }
-  const double hu = width / choice.NU;
   const double hvChosen = height / choice.NV;
-  const double rhoChosen = hu / hvChosen;
   choice.DeviationBound = bound(choice.NU, choice.NV);
-  choice.EdgeLengthBound = EdgePerHv(s, rhoChosen, snap) * hvChosen;
+  choice.EdgeLengthBound =
+    EdgePerHv(s, (width / choice.NU) / hvChosen, request.NodeSnapFraction) * hvChosen;
   return choice;
 }
 

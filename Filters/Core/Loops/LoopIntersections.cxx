@@ -318,7 +318,18 @@ bool LoopsIntersect(Span<const Loop> loops, double tolerance)
   return false;
 }
 
-std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
+namespace
+{
+// A piece of a loop segment between split points, by its end points in lexicographic order.
+struct Piece
+{
+  Vec2 Lo;
+  Vec2 Hi;
+};
+
+// Every segment split at every point where it meets another (crossing, touching, overlap),
+// the points made one within `tolerance`.
+std::vector<Piece> SplitSegments(Span<const Loop> loops, double tolerance)
 {
   const std::vector<Segment> segments = Segments(loops);
   std::vector<std::vector<SplitPoint>> splits(segments.size());
@@ -347,11 +358,6 @@ std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
   const std::vector<Vec2> snapped = ClusterPoints(points, firstComputed, tolerance);
 
   // Pieces between split points, keyed by their end points in lexicographic order.
-  struct Piece
-  {
-    Vec2 Lo;
-    Vec2 Hi;
-  };
   std::vector<Piece> pieces;
   for (std::size_t k = 0; k < segments.size(); ++k)
   {
@@ -371,10 +377,16 @@ std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
       add(snapped[i]);
     add(snapped[endIndex]);
   }
+  return pieces;
+}
+
+// The pieces covered an odd number of times: those covered an even number of times separate
+// nothing under the even-odd rule.
+std::vector<Edge> OddPieces(std::vector<Piece>& pieces)
+{
   auto pieceLess = [](const Piece& x, const Piece& y)
   { return PointLess(x.Lo, y.Lo) || (x.Lo == y.Lo && PointLess(x.Hi, y.Hi)); };
   std::sort(pieces.begin(), pieces.end(), pieceLess);
-  // Pieces covered an even number of times separate nothing under the even-odd rule.
   std::vector<Edge> edges;
   for (std::size_t a = 0; a < pieces.size();)
   {
@@ -390,6 +402,12 @@ std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
     a = b;
   }
 
+  return edges;
+}
+
+// Orients each edge so that the region is on its left.
+void OrientEdges(std::vector<Edge>& edges)
+{
   // Orient each edge so that the region is on its left: the parity just left of its midpoint,
   // by a ray along +u (or +v for horizontal edges) with the half-open rule.
   const Slabs byV(edges, true), byU(edges, false);
@@ -405,15 +423,10 @@ std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
         continue;
       const Vec2& a = edges[f].From;
       const Vec2& b = edges[f].To;
-      if (horizontalRay)
-      {
-        if ((a.v > m.v) != (b.v > m.v) && a.u + (m.v - a.v) * (b.u - a.u) / (b.v - a.v) > m.u)
-          ++crossings;
-      }
-      else if ((a.u > m.u) != (b.u > m.u) && a.v + (m.u - a.u) * (b.v - a.v) / (b.u - a.u) > m.v)
-      {
+      // A vertical ray is a horizontal one with u and v swapped.
+      if (horizontalRay ? RayCrossesEdge(m, a, b)
+                        : RayCrossesEdge({ m.v, m.u }, { a.v, a.u }, { b.v, b.u }))
         ++crossings;
-      }
     }
     // The point just left of e is on the ray's far side of e when e runs up (horizontal ray)
     // or towards -u (vertical ray): then its ray also crosses e.
@@ -424,7 +437,11 @@ std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
       std::swap(e.From, e.To);
     }
   }
+}
 
+// Links the oriented edges into loops; zero-area loops vanish.
+std::vector<Loop> LinkEdges(const std::vector<Edge>& edges)
+{
   // Link the edges into loops. Around a vertex the incident edges alternate out, in, out, ...
   // counter-clockwise, each inside sector lying between an outgoing edge and the next incoming
   // one; an incoming edge continues with the outgoing edge that opens its sector.
@@ -498,6 +515,15 @@ std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
     }
   }
   return out;
+}
+} // namespace
+
+std::vector<Loop> EvenOddBoundary(Span<const Loop> loops, double tolerance)
+{
+  std::vector<Piece> pieces = SplitSegments(loops, tolerance);
+  std::vector<Edge> edges = OddPieces(pieces);
+  OrientEdges(edges);
+  return LinkEdges(edges);
 }
 
 } // namespace lattice

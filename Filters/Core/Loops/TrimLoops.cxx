@@ -108,69 +108,116 @@ std::vector<Vec2> ClipToDomain(const std::vector<Vec2>& pts, const Domain& d)
 }
 }
 
+namespace
+{
+
+// One input loop cleaned: repeats within `merge` dropped, closed where it ends that close to
+// its start, clipped to the domain. Returns false when it is not kept (an error or a warning
+// says why).
+bool CleanLoop(const std::vector<Vec2>& pts, std::size_t index, const Domain& domain, double merge,
+  Loop& cleaned, Diagnostics& diagnostics)
+{
+  auto close = [merge](const Vec2& a, const Vec2& b)
+  { return a == b || std::hypot(a.u - b.u, a.v - b.v) <= merge; };
+  cleaned.Points.reserve(pts.size());
+  bool inDomain = true;
+  for (const Vec2& p : pts)
+  {
+    if (!std::isfinite(p.u) || !std::isfinite(p.v))
+    {
+      diagnostics.Errors.push_back(LoopName(index) + " has a NaN or infinite coordinate");
+      return false;
+    }
+    if (p.u < domain.u0 || p.u > domain.u1 || p.v < domain.v0 || p.v > domain.v1)
+    {
+      inDomain = false;
+    }
+    if (cleaned.Points.empty() || !close(cleaned.Points.back(), p))
+    {
+      cleaned.Points.push_back(p);
+    }
+  }
+  // A loop whose end comes back within the tolerance of its start is closed there.
+  while (cleaned.Points.size() > 1 && close(cleaned.Points.back(), cleaned.Points.front()))
+  {
+    cleaned.Points.pop_back();
+  }
+  if (cleaned.Points.size() < 3)
+  {
+    std::ostringstream msg;
+    msg << LoopName(index) << " has fewer than 3 distinct points (" << cleaned.Points.size() << ")";
+    diagnostics.Errors.push_back(msg.str());
+    return false;
+  }
+  if (!inDomain)
+  {
+    std::ostringstream msg;
+    msg << LoopName(index) << " leaves the domain [" << domain.u0 << ", " << domain.u1 << "] x ["
+        << domain.v0 << ", " << domain.v1 << "]";
+    cleaned.Points = ClipToDomain(cleaned.Points, domain);
+    if (cleaned.Points.size() < 3 || SignedArea(cleaned.Points) == 0.0)
+    {
+      diagnostics.Warnings.push_back(msg.str() + " and lies outside it: ignored");
+      return false;
+    }
+    diagnostics.Warnings.push_back(msg.str() + ": clipped to it");
+  }
+  return true;
+}
+
+// Orients every loop so that the even-odd region is on its left. Take the loop's steepest
+// edge e and its midpoint m: the point just left of e is inside iff the number of other
+// edges crossed by a ray from m, plus one when e points up (the ray from the left point
+// then crosses e itself), is odd.
+void OrientLoops(std::vector<Loop>& loops)
+{
+  std::vector<bool> reverse(loops.size(), false);
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    const std::vector<Vec2>& pts = loops[l].Points;
+    const std::size_t n = pts.size();
+    std::size_t steepest = 0;
+    double steepestDv = -1.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double dv = std::abs(pts[(i + 1) % n].v - pts[i].v);
+      if (dv > steepestDv)
+      {
+        steepestDv = dv;
+        steepest = i;
+      }
+    }
+    const Vec2& a = pts[steepest];
+    const Vec2& b = pts[(steepest + 1) % n];
+    const Vec2 m{ 0.5 * (a.u + b.u), 0.5 * (a.v + b.v) };
+    const std::size_t crossings = RayCrossings(m, loops, l, steepest) + (b.v > a.v ? 1 : 0);
+    reverse[l] = (crossings % 2) == 0;
+  }
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    if (reverse[l])
+    {
+      std::reverse(loops[l].Points.begin(), loops[l].Points.end());
+    }
+  }
+}
+
+} // namespace
+
 void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop>& prepared,
   Diagnostics& diagnostics, double mergeTolerance)
 {
   prepared.clear();
   std::vector<std::size_t> sourceIndex;
   const double merge = mergeTolerance * std::hypot(domain.u1 - domain.u0, domain.v1 - domain.v0);
-  auto close = [merge](const Vec2& a, const Vec2& b)
-  { return a == b || std::hypot(a.u - b.u, a.v - b.v) <= merge; };
   for (std::size_t l = 0; l < input.size(); ++l)
   {
-    const std::vector<Vec2>& pts = input[l].Points;
     Loop cleaned;
-    cleaned.Points.reserve(pts.size());
-    bool finite = true;
-    bool inDomain = true;
-    for (const Vec2& p : pts)
+    if (CleanLoop(input[l].Points, l, domain, merge, cleaned, diagnostics))
     {
-      if (!std::isfinite(p.u) || !std::isfinite(p.v))
-      {
-        finite = false;
-        break;
-      }
-      if (p.u < domain.u0 || p.u > domain.u1 || p.v < domain.v0 || p.v > domain.v1)
-      {
-        inDomain = false;
-      }
-      if (cleaned.Points.empty() || !close(cleaned.Points.back(), p))
-      {
-        cleaned.Points.push_back(p);
-      }
+      prepared.push_back(std::move(cleaned));
+      sourceIndex.push_back(l);
     }
-    if (!finite)
-    {
-      diagnostics.Errors.push_back(LoopName(l) + " has a NaN or infinite coordinate");
-      continue;
-    }
-    // A loop whose end comes back within the tolerance of its start is closed there.
-    while (cleaned.Points.size() > 1 && close(cleaned.Points.back(), cleaned.Points.front()))
-    {
-      cleaned.Points.pop_back();
-    }
-    if (cleaned.Points.size() < 3)
-    {
-      std::ostringstream msg;
-      msg << LoopName(l) << " has fewer than 3 distinct points (" << cleaned.Points.size() << ")";
-      diagnostics.Errors.push_back(msg.str());
-      continue;
-    }
-    if (!inDomain)
-    {
-      std::ostringstream msg;
-      msg << LoopName(l) << " leaves the domain [" << domain.u0 << ", " << domain.u1 << "] x ["
-          << domain.v0 << ", " << domain.v1 << "]";
-      cleaned.Points = ClipToDomain(cleaned.Points, domain);
-      if (cleaned.Points.size() < 3 || SignedArea(cleaned.Points) == 0.0)
-      {
-        diagnostics.Warnings.push_back(msg.str() + " and lies outside it: ignored");
-        continue;
-      }
-      diagnostics.Warnings.push_back(msg.str() + ": clipped to it");
-    }
-    prepared.push_back(std::move(cleaned));
-    sourceIndex.push_back(l);
   }
   if (!diagnostics.Ok())
   {
@@ -181,9 +228,8 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
   // Loops that cross, overlap or touch are re-formed into the even-odd region's boundary.
   // Vertices this close to a segment count as on it: the merge distance, but at least the
   // rounding level at which the lattice stages make computed points one.
-  const double roundingLevel =
-    tolerance::DomainRounding(domain.u0, domain.u1, domain.v0, domain.v1);
-  const double onSegment = std::max(merge, roundingLevel);
+  const double onSegment =
+    std::max(merge, tolerance::DomainRounding(domain.u0, domain.u1, domain.v0, domain.v1));
   if (LoopsIntersect(prepared, onSegment))
   {
     diagnostics.Warnings.push_back(
@@ -202,40 +248,7 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
     nonDegenerate.push_back(std::move(prepared[l]));
   }
   prepared.swap(nonDegenerate);
-
-  // Orient every loop so that the even-odd region is on its left. Take the loop's steepest
-  // edge e and its midpoint m: the point just left of e is inside iff the number of other
-  // edges crossed by a ray from m, plus one when e points up (the ray from the left point
-  // then crosses e itself), is odd.
-  std::vector<bool> reverse(prepared.size(), false);
-  for (std::size_t l = 0; l < prepared.size(); ++l)
-  {
-    const std::vector<Vec2>& pts = prepared[l].Points;
-    const std::size_t n = pts.size();
-    std::size_t steepest = 0;
-    double steepestDv = -1.0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const double dv = std::abs(pts[(i + 1) % n].v - pts[i].v);
-      if (dv > steepestDv)
-      {
-        steepestDv = dv;
-        steepest = i;
-      }
-    }
-    const Vec2& a = pts[steepest];
-    const Vec2& b = pts[(steepest + 1) % n];
-    const Vec2 m{ 0.5 * (a.u + b.u), 0.5 * (a.v + b.v) };
-    const std::size_t crossings = RayCrossings(m, prepared, l, steepest) + (b.v > a.v ? 1 : 0);
-    reverse[l] = (crossings % 2) == 0;
-  }
-  for (std::size_t l = 0; l < prepared.size(); ++l)
-  {
-    if (reverse[l])
-    {
-      std::reverse(prepared[l].Points.begin(), prepared[l].Points.end());
-    }
-  }
+  OrientLoops(prepared);
 }
 
 } // namespace lattice

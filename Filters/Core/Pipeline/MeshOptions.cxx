@@ -8,19 +8,9 @@ namespace lattice
 
 namespace
 {
-bool InRange(double value, const RealParameter& p, const char* what, Diagnostics& diagnostics)
-{
-  if (value >= p.Minimum && value <= p.Maximum)
-  {
-    return true;
-  }
-  std::ostringstream msg;
-  msg << what << " must be in [" << p.Minimum << ", " << p.Maximum << "], got " << value;
-  diagnostics.Errors.push_back(msg.str());
-  return false;
-}
-
-bool InRange(int value, const IntParameter& p, const char* what, Diagnostics& diagnostics)
+// Whether value is in the parameter's range; else an error naming `what` and the range.
+template<typename Value, typename Parameter>
+bool InRange(Value value, const Parameter& p, const char* what, Diagnostics& diagnostics)
 {
   if (value >= p.Minimum && value <= p.Maximum)
   {

@@ -1,0 +1,303 @@
+// The pipeline's stages alone and together: each stage's output checked on its own, the
+// stages composed by hand equal to TriangulateDomain, MeshTrimmedSurface's report; the shared
+// kernel (predicates, tolerances, parallel loop, options).
+#include "CellClipper.h"
+#include "MeshTrimmedSurface.h"
+#include "Parallel.h"
+#include "Predicates.h"
+#include "Tolerances.h"
+#include "TriangulateDomain.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <vector>
+
+using lattice::Domain;
+using lattice::Loop;
+using lattice::Vec2;
+
+namespace
+{
+Loop Square(double u0, double v0, double u1, double v1)
+{
+  return Loop{ { { u0, v0 }, { u1, v0 }, { u1, v1 }, { u0, v1 } } };
+}
+
+double PlanarArea(const lattice::PlanarMesh& mesh)
+{
+  double area = 0.0;
+  for (std::size_t t = 0; t < mesh.NumberOfTriangles(); ++t)
+    area += 0.5 *
+      lattice::Orient(mesh.Points[static_cast<std::size_t>(mesh.Triangles[3 * t])],
+        mesh.Points[static_cast<std::size_t>(mesh.Triangles[3 * t + 1])],
+        mesh.Points[static_cast<std::size_t>(mesh.Triangles[3 * t + 2])]);
+  return area;
+}
+}
+
+TEST(Pipeline, TracingGivesChainsPerCellAndCrossingsPerLine)
+{
+  // A square from (0.1, 0.1) to (0.6, 0.6) on a 4 x 4 lattice of the unit square: it crosses
+  // u = 0.25, 0.5 and v = 0.25, 0.5 twice each.
+  const lattice::Lattice grid(Domain{ 0, 1, 0, 1 }, 4, 4);
+  const std::vector<Loop> loops = { Square(0.1, 0.1, 0.6, 0.6) };
+  const lattice::TracedLoops traced = lattice::TraceLoops(grid, loops);
+  // Horizontal lines 1 and 2 are crossed in columns 0 and 2 (left and right side).
+  for (int j : { 1, 2 })
+  {
+    const lattice::Span<const int> columns = traced.CrossingColumns(j);
+    ASSERT_EQ(columns.size(), 2u) << j;
+    EXPECT_EQ(columns[0], 0);
+    EXPECT_EQ(columns[1], 2);
+    EXPECT_FALSE(traced.NodeInside(0, j));
+    EXPECT_TRUE(traced.NodeInside(1, j));
+    EXPECT_TRUE(traced.NodeInside(2, j));
+    EXPECT_FALSE(traced.NodeInside(3, j));
+  }
+  EXPECT_TRUE(traced.CrossingColumns(0).empty());
+  EXPECT_TRUE(traced.CrossingColumns(3).empty());
+  // Corner cells hold one chain, the middle cell (1, 1) none; the loop visits 8 cells.
+  std::size_t chains = 0;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i)
+    {
+      const auto inCell = traced.ChainsInCell(grid.CellIndex(i, j));
+      chains += inCell.size();
+      const bool ring = i <= 2 && j <= 2 && !(i == 1 && j == 1);
+      EXPECT_EQ(inCell.size(), ring ? 1u : 0u) << i << " " << j;
+      for (const lattice::Chain& c : inCell)
+      {
+        EXPECT_EQ(c.Cell, grid.CellIndex(i, j));
+        EXPECT_FALSE(c.Closed);
+        EXPECT_GE(traced.PointsOf(c).size(), 2u);
+      }
+    }
+  EXPECT_EQ(chains, 8u);
+  // 4 vertices and 8 crossings, each a point of its own on a lattice edge or inside a cell.
+  EXPECT_EQ(traced.NumberOfExtraPoints(), 12u);
+  EXPECT_EQ(traced.AllEdgePoints().size(), 8u);
+}
+
+TEST(Pipeline, NodeSnappingMovesOnlyNearNodesAndReturnsItsResult)
+{
+  const lattice::Lattice grid(Domain{ 0, 1, 0, 1 }, 4, 4);
+  // Crossings at u = 0.26 on line v = 0.25 (near node (1, 1)) and far from every node.
+  const std::vector<Loop> near = { Square(0.26, 0.1, 0.6, 0.6) };
+  const lattice::TracedLoops traced = lattice::TraceLoops(grid, near);
+  const lattice::NodeAliases none = lattice::SnapNodes(traced, 0.0);
+  EXPECT_TRUE(none.Empty());
+  const lattice::NodeAliases moved = lattice::SnapNodes(traced, 0.1);
+  EXPECT_GE(moved.NumberOfMoves(), 1u);
+  const std::int64_t node = grid.NodeIndex(1, 1);
+  EXPECT_NE(moved.Of(node), node);
+  EXPECT_EQ(moved.Of(grid.NodeIndex(3, 3)), grid.NodeIndex(3, 3));
+  EXPECT_TRUE(moved.MovedCorner(grid.CellIndex(0, 0)));
+  EXPECT_TRUE(moved.MovedCorner(grid.CellIndex(1, 1)));
+  EXPECT_FALSE(moved.MovedCorner(grid.CellIndex(3, 3)));
+  // The moved node sits on the trim point it was moved to.
+  EXPECT_EQ(traced.Point(moved.Of(node)).v, grid.V(1));
+  EXPECT_NEAR(traced.Point(moved.Of(node)).u, 0.26, 1e-15);
+}
+
+TEST(Pipeline, StagesComposedByHandEqualTriangulateDomain)
+{
+  const std::vector<Loop> loops = { Square(0.05, 0.05, 0.95, 0.9), Square(0.26, 0.3, 0.61, 0.52) };
+  lattice::MeshOptions options;
+  options.NU = 9;
+  options.NV = 7;
+  lattice::PlanarMesh whole;
+  lattice::Diagnostics diagnostics;
+  lattice::TriangulateDomain(options, loops, whole, diagnostics);
+  ASSERT_TRUE(diagnostics.Ok());
+
+  std::vector<Loop> prepared;
+  lattice::PrepareLoops(loops, options.Domain, prepared, diagnostics, options.LoopTolerance);
+  const lattice::Lattice grid(options.Domain, options.NU, options.NV);
+  lattice::SnapToLatticeLines(grid, prepared);
+  const lattice::TracedLoops traced = lattice::TraceLoops(grid, prepared);
+  const lattice::NodeAliases nodes = lattice::SnapNodes(traced, options.NodeSnapFraction);
+  lattice::CellTriangles<std::int64_t> cells;
+  ASSERT_TRUE(lattice::ClipAndTriangulateCells(traced, nodes, options, cells));
+  lattice::PlanarMesh byHand;
+  lattice::CompactPoints(traced, cells, byHand);
+  EXPECT_TRUE(byHand.Points == whole.Points);
+  EXPECT_TRUE(byHand.Triangles == whole.Triangles);
+  EXPECT_TRUE(byHand.TriangleCells == whole.TriangleCells);
+  EXPECT_NEAR(PlanarArea(byHand), 0.9 * 0.85 - 0.35 * 0.22, 1e-14);
+}
+
+TEST(Pipeline, CellClipperGivesTheCellPolygonWithItsHole)
+{
+  // A hole inside one cell: the cell's polygon is its four corners with the hole.
+  const lattice::Lattice grid(Domain{ 0, 1, 0, 1 }, 2, 2);
+  std::vector<Loop> loops = { Square(0, 0, 1, 1), Square(0.1, 0.1, 0.2, 0.3) };
+  std::vector<Loop> prepared;
+  lattice::Diagnostics d;
+  lattice::PrepareLoops(loops, grid.GetDomain(), prepared, d);
+  const lattice::TracedLoops traced = lattice::TraceLoops(grid, prepared);
+  const lattice::NodeAliases nodes;
+  lattice::CellClipper clipper(traced, nodes);
+  lattice::CellPolygons polygons;
+  clipper.Clip(0, 0, traced.ChainsInCell(grid.CellIndex(0, 0)), true, polygons);
+  ASSERT_EQ(polygons.Outers.size(), 1u);
+  ASSERT_EQ(polygons.Holes[0].size(), 1u);
+  EXPECT_NEAR(lattice::SignedArea(polygons.Outers[0]), 0.25, 1e-15);
+  EXPECT_NEAR(lattice::SignedArea(polygons.Holes[0][0]), -0.02, 1e-15);
+}
+
+TEST(Pipeline, MeshTrimmedSurfaceRunsEveryStageAndReports)
+{
+  const lattice::PlaneSurface plane;
+  lattice::TrimInput trims;
+  trims.Loops = { Square(0.1, 0.2, 0.7, 0.9) };
+  lattice::MeshOptions options;
+  options.NU = 10;
+  options.NV = 10;
+  options.ChordalDeviation = true;
+  options.MinimumAngle = true;
+  options.SinglePrecisionPoints = true;
+  std::vector<double> progress;
+  options.Progress = [&progress](double f)
+  {
+    progress.push_back(f);
+    return true;
+  };
+  lattice::SurfaceMesh mesh;
+  lattice::MeshReport report;
+  ASSERT_TRUE(lattice::MeshTrimmedSurface(plane, trims, options, mesh, report));
+  EXPECT_EQ(report.NU, 10);
+  EXPECT_FALSE(report.LatticeChosen);
+  ASSERT_TRUE(report.DeviationMeasured);
+  EXPECT_EQ(report.Deviation.Max, 0.0); // a plane
+  std::vector<std::string> stages;
+  for (const auto& s : report.StageSeconds)
+    stages.push_back(s.first);
+  const std::vector<std::string> expected = { "sample trim curves", "choose lattice",
+    "triangulate domain", "measure chordal deviation", "evaluate surface", "measure angles" };
+  EXPECT_EQ(stages, expected);
+  const std::size_t n = mesh.NumberOfTriangles();
+  EXPECT_GT(n, 0u);
+  EXPECT_EQ(mesh.ChordalDeviation.size(), n);
+  EXPECT_EQ(mesh.MinimumAngle.size(), n);
+  ASSERT_TRUE(std::holds_alternative<lattice::Buffer<float>>(mesh.Points));
+  EXPECT_EQ(std::get<lattice::Buffer<float>>(mesh.Points).size(), 3 * mesh.NumberOfPoints());
+  EXPECT_EQ(mesh.Normals.size(), 3 * mesh.NumberOfPoints());
+  EXPECT_EQ(mesh.TCoords.size(), 2 * mesh.NumberOfPoints());
+  ASSERT_TRUE(std::holds_alternative<lattice::PlanarMesh32>(mesh.Planar));
+  for (float a : mesh.MinimumAngle)
+    EXPECT_GT(a, 0.0f);
+  ASSERT_FALSE(progress.empty());
+  EXPECT_EQ(progress.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+}
+
+TEST(Pipeline, BadOptionsAreErrorsNamingTheOption)
+{
+  struct Case
+  {
+    void (*Set)(lattice::MeshOptions&);
+    const char* Message;
+  };
+  const Case cases[] = {
+    { [](lattice::MeshOptions& o) { o.LoopTolerance = 0.5; }, "loop tolerance" },
+    { [](lattice::MeshOptions& o) { o.LoopTolerance = std::nan(""); }, "loop tolerance" },
+    { [](lattice::MeshOptions& o) { o.NodeSnapFraction = 0.46; }, "node snap fraction" },
+    { [](lattice::MeshOptions& o) { o.ChordalTolerance = -1; }, "chordal tolerance" },
+    { [](lattice::MeshOptions& o) { o.MaximumEdgeLength = -1; }, "maximum edge length" },
+    { [](lattice::MeshOptions& o) { o.MaximumResolution = 0; }, "maximum resolution" },
+    { [](lattice::MeshOptions& o) { o.NU = 0; }, "resolution must be at least 1 x 1" },
+    { [](lattice::MeshOptions& o) { o.Domain.v1 = o.Domain.v0; }, "domain must be finite" },
+  };
+  for (const Case& c : cases)
+  {
+    lattice::MeshOptions options;
+    c.Set(options);
+    lattice::Diagnostics d;
+    EXPECT_FALSE(options.Validate(d)) << c.Message;
+    ASSERT_FALSE(d.Errors.empty()) << c.Message;
+    EXPECT_NE(d.Errors.front().find(c.Message), std::string::npos) << d.Errors.front();
+    const lattice::PlaneSurface plane;
+    lattice::SurfaceMesh mesh;
+    lattice::MeshReport report;
+    EXPECT_FALSE(lattice::MeshTrimmedSurface(plane, {}, options, mesh, report));
+    EXPECT_EQ(mesh.NumberOfTriangles(), 0u);
+  }
+  // An accuracy limit chooses the resolution: NU is not checked then.
+  lattice::MeshOptions chosen;
+  chosen.NU = 0;
+  chosen.ChordalTolerance = 0.1;
+  lattice::Diagnostics d;
+  EXPECT_TRUE(chosen.Validate(d));
+}
+
+TEST(Kernel, ParallelForCoversTheRangeOnce)
+{
+  for (int threads : { 0, 1, 2, 3, 7 })
+    for (std::size_t n : { 0u, 1u, 5u, 1000u, 100003u })
+    {
+      std::vector<std::atomic<int>> hits(n);
+      lattice::RunParallel(lattice::ThreadParallelFor(threads), n, 16,
+        [&hits](std::size_t begin, std::size_t end)
+        {
+          for (std::size_t k = begin; k < end; ++k)
+            ++hits[k];
+        });
+      for (std::size_t k = 0; k < n; ++k)
+        ASSERT_EQ(hits[k].load(), 1) << threads << " " << n << " " << k;
+    }
+  std::size_t calls = 0;
+  lattice::RunParallel({}, 10, 1,
+    [&calls](std::size_t begin, std::size_t end) { calls += (begin == 0 && end == 10) ? 1 : 100; });
+  EXPECT_EQ(calls, 1u); // no ParallelFor: one serial call
+}
+
+TEST(Kernel, LoopPreparationRoundingCoversEveryLattice)
+{
+  // What loop preparation treats as one point must cover what the lattice stages do, on the
+  // coarsest lattice (the domain itself as one cell) in both directions.
+  const Domain domains[] = { { 0, 1, 0, 1 }, { -1e6, 1e6, 5, 6 }, { 1e-9, 2e-9, -3, 40 } };
+  for (const Domain& d : domains)
+  {
+    const double loops = lattice::tolerance::DomainRounding(d.u0, d.u1, d.v0, d.v1);
+    EXPECT_GE(loops, lattice::tolerance::LatticeRounding(d.u1 - d.u0, d.u0, d.u1));
+    EXPECT_GE(loops, lattice::tolerance::LatticeRounding(d.v1 - d.v0, d.v0, d.v1));
+  }
+}
+
+TEST(Kernel, PredicatesAgreeOnPointsAndRings)
+{
+  const std::vector<Vec2> square = { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 0, 1 } };
+  lattice::Ring ring;
+  for (std::size_t k = 0; k < square.size(); ++k)
+    ring.push_back({ static_cast<std::int64_t>(k), square[k] });
+  EXPECT_EQ(lattice::SignedArea(square), 2.0);
+  EXPECT_EQ(lattice::SignedArea(ring), 2.0);
+  EXPECT_TRUE(lattice::PointInPolygon(Vec2{ 1, 0.5 }, square));
+  EXPECT_TRUE(lattice::PointInPolygon(Vec2{ 1, 0.5 }, ring));
+  EXPECT_FALSE(lattice::PointInPolygon(Vec2{ 3, 0.5 }, ring));
+  // Half-open rule: a point on the shared edge of two squares is in exactly one of them.
+  const std::vector<Vec2> right = { { 2, 0 }, { 4, 0 }, { 4, 1 }, { 2, 1 } };
+  const Vec2 onEdge{ 2, 0.5 };
+  EXPECT_NE(lattice::PointInPolygon(onEdge, square), lattice::PointInPolygon(onEdge, right));
+  // Exact sign a hair off a line, where the fast orientation rounds to 0 or the wrong sign.
+  const Vec2 a{ 0.1, 0.1 }, b{ 0.3, 0.3 };
+  const Vec2 off{ 0.2, std::nextafter(0.2, 1.0) };
+  EXPECT_GT(lattice::RobustOrient(a, b, off), 0.0);
+  EXPECT_EQ(lattice::RobustOrient(Vec2{ 0, 0 }, Vec2{ 2, 2 }, Vec2{ 1, 1 }), 0.0);
+  EXPECT_EQ(lattice::ConservativeSide(a, b, off), 0); // within rounding: collinear
+  EXPECT_EQ(lattice::ConservativeSide(a, b, Vec2{ 0.2, 0.25 }), 1);
+  EXPECT_TRUE(lattice::PointLess(Vec2{ 0, 5 }, Vec2{ 1, 0 }));
+  EXPECT_TRUE(lattice::PointLess(Vec2{ 1, 0 }, Vec2{ 1, 2 }));
+  EXPECT_FALSE(lattice::PointLess(Vec2{ 1, 2 }, Vec2{ 1, 2 }));
+  EXPECT_TRUE(lattice::SegmentsMeet({ 0, 0 }, { 2, 2 }, { 0, 2 }, { 2, 0 }));
+  EXPECT_FALSE(lattice::SegmentsMeet({ 0, 0 }, { 1, 1 }, { 1, 1 }, { 2, 0 })); // shared end
+  EXPECT_TRUE(lattice::SegmentsMeet({ 0, 0 }, { 2, 0 }, { 1, 0 }, { 3, 0 }));  // overlap
+  EXPECT_FALSE(lattice::SegmentsMeet({ 0, 0 }, { 1, 0 }, { 2, 0 }, { 3, 0 })); // apart
+  EXPECT_EQ(lattice::OrientWithin(a, b, off, 1e-12), 0.0);
+  EXPECT_NE(lattice::OrientWithin(a, b, Vec2{ 0.2, 0.25 }, 1e-12), 0.0);
+}
