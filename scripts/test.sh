@@ -24,7 +24,10 @@ BUILD_DIR="$here/build-vtk91" "$here/scripts/build.sh" -DLT_WITH_PARAVIEW=OFF \
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer: all tests"
 BUILD_DIR="$here/build-asan" BUILD_TYPE=RelWithDebInfo "$here/scripts/build.sh" \
   -DLT_SANITIZE=address,undefined -DLT_BUILD_BENCHMARKS=OFF
-(cd "$here/build-asan" && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j "$jobs" -L "core|filter|tools|rendering")
+# The mesh fingerprints (bitwise hashes of 202 meshes) are checked in the two builds above; the
+# code they run is covered here by the other tests, at a fifth of the time.
+(cd "$here/build-asan" && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j "$jobs" \
+  -L "core|filter|tools|rendering" -E MeshFingerprints)
 sanitizers="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)"
 (cd "$here/build-asan" && LD_PRELOAD="$sanitizers" ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0 \
   ctest --output-on-failure -L plugin)

@@ -10,6 +10,7 @@
 #ifndef LatticeTriangulation_LatticeDensity_h
 #define LatticeTriangulation_LatticeDensity_h
 
+#include "MeshParameters.h"
 #include "Surface.h"
 
 #include <string>
@@ -21,8 +22,9 @@ struct DensityRequest
 {
   double ChordalTolerance = 0.0;   // > 0: the mesh stays within this distance of the surface
   double MaximumEdgeLength = 0.0;  // > 0: no triangle edge longer than this in 3D
-  double NodeSnapFraction = 0.1;   // the triangulation's, which widens the bound a little
-  int MaximumResolution = 1 << 15; // per direction
+  /// The triangulation's, which widens the bound a little.
+  double NodeSnapFraction = parameters::NodeSnapFraction.Default;
+  int MaximumResolution = parameters::MaximumResolution.Default; // per direction
   /// The mesh will be the plain lattice (no trims: two triangles per cell, split along the
   /// lower-left to upper-right diagonal). Coarse lattices then also get an a-posteriori bound:
   /// the deviation sampled densely over each triangle plus a Lipschitz remainder, which is much
