@@ -44,6 +44,22 @@ constexpr double SnapAreaCheck = 1e-9;
 /// radians, so that flipping ends despite rounding.
 constexpr double FlipAngleMargin = 1e-9;
 
+/// Trim curves are sampled to the chordal tolerance, or to this fraction of the surface's size
+/// when none is set, and never finer than TrimCurveFloor of it (finer only costs time and
+/// memory); in (u,v) the sampled loop stays within TrimCurveParametric of the domain diagonal.
+constexpr double TrimCurveDefault = 1e-4;
+constexpr double TrimCurveFloor = 1e-10;
+constexpr double TrimCurveParametric = 1e-3;
+
+/// A normal S_u x S_v shorter than this fraction of |S_u| |S_v| is taken as undefined (a pole
+/// or an apex), and the normal of a point nudged towards the domain centre is used.
+constexpr double DegenerateNormal = 1e-12;
+
+/// Steps of the central differences, as fractions of the domain's size: first derivatives of
+/// surfaces without them, and second derivatives from first ones.
+constexpr double FirstDerivativeStep = 1e-6;
+constexpr double SecondDerivativeStep = 1e-4;
+
 } // namespace tolerance
 } // namespace lattice
 

@@ -1,5 +1,7 @@
 #include "TrimCurves.h"
 
+#include "Tolerances.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -64,7 +66,8 @@ struct Sampler
 void SampleCurveLoops(const std::vector<CurveLoop>& loops, const Surface& surface,
   const Domain& domain, double tolerance, std::vector<Loop>& out, Diagnostics& diagnostics)
 {
-  const double uvTolerance = 1e-3 * std::hypot(domain.u1 - domain.u0, domain.v1 - domain.v0);
+  const double uvTolerance =
+    tolerance::TrimCurveParametric * std::hypot(domain.u1 - domain.u0, domain.v1 - domain.v0);
   std::vector<Loop> sampled;
   for (std::size_t l = 0; l < loops.size(); ++l)
   {

@@ -1,5 +1,6 @@
 #include "MeshTrimmedSurface.h"
 
+#include "Tolerances.h"
 #include "TriangulateDomain.h"
 
 #include <algorithm>
@@ -142,10 +143,9 @@ bool SampleTrimCurves(const Surface& surface, const std::vector<CurveLoop>& curv
   {
     return true;
   }
-  // Not below 1e-10 of the surface's size: finer sampling only costs time and memory.
   const double size = SurfaceSize(surface, options.Domain);
-  const double tolerance =
-    std::max(1e-10 * size, options.ChordalTolerance > 0.0 ? options.ChordalTolerance : 1e-4 * size);
+  const double tolerance = std::max(tolerance::TrimCurveFloor * size,
+    options.ChordalTolerance > 0.0 ? options.ChordalTolerance : tolerance::TrimCurveDefault * size);
   SampleCurveLoops(curveLoops, surface, options.Domain, tolerance, loops, diagnostics);
   return diagnostics.Ok();
 }

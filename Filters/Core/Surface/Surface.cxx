@@ -1,5 +1,7 @@
 #include "Surface.h"
 
+#include "Tolerances.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -29,8 +31,8 @@ void SurfaceDerivatives(
     return;
   }
   // Central differences, one-sided at the domain border.
-  const double hu = 1e-6 * (d.u1 - d.u0);
-  const double hv = 1e-6 * (d.v1 - d.v0);
+  const double hu = tolerance::FirstDerivativeStep * (d.u1 - d.u0);
+  const double hv = tolerance::FirstDerivativeStep * (d.v1 - d.v0);
   double a[3], b[3], scratch0[3], scratch1[3];
   const double ua = std::max(d.u0, u - hu), ub = std::min(d.u1, u + hu);
   s.Evaluate(ua, v, a, scratch0, scratch1);
@@ -58,8 +60,8 @@ void SurfaceSecondDerivatives(const Surface& s, const Domain& d, double u, doubl
   }
   // Differences of first derivatives; steps of 1e-4 of the domain balance truncation against
   // the rounding of first derivatives that are themselves differences.
-  const double hu = 1e-4 * (d.u1 - d.u0);
-  const double hv = 1e-4 * (d.v1 - d.v0);
+  const double hu = tolerance::SecondDerivativeStep * (d.u1 - d.u0);
+  const double hv = tolerance::SecondDerivativeStep * (d.v1 - d.v0);
   double p[3], du0[3], dv0[3], du1[3], dv1[3];
   const double ua = std::max(d.u0, u - hu), ub = std::min(d.u1, u + hu);
   SurfaceDerivatives(s, d, ua, v, p, du0, dv0);
@@ -91,7 +93,7 @@ bool UnitNormal(const double du[3], const double dv[3], double n[3])
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   const double scale = std::sqrt(du[0] * du[0] + du[1] * du[1] + du[2] * du[2]) *
     std::sqrt(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
-  if (!(len > 1e-12 * scale) || len == 0.0)
+  if (!(len > tolerance::DegenerateNormal * scale) || len == 0.0)
   {
     return false;
   }
