@@ -422,4 +422,11 @@ void vtkTrimmedSurfaceTriangulator::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "GenerateChordalDeviation: " << (this->GenerateChordalDeviation ? "On" : "Off")
      << "\n";
+  os << indent << "MeasuredDeviation: " << this->MeasuredDeviation[0] << " (max), "
+     << this->MeasuredDeviation[1] << " (mean)\n";
+  os << indent << "MeasuredLongestEdge: " << this->MeasuredLongestEdge << "\n";
+  for (std::size_t k = 0; k < this->StageNames.size(); ++k)
+  {
+    os << indent << "Stage " << this->StageNames[k] << ": " << this->StageSeconds[k] << " s\n";
+  }
 }

@@ -21,10 +21,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -396,4 +398,46 @@ TEST(TrimmedSurfaceTriangulator, CatalogKnowsTheSurfaces)
   EXPECT_EQ(vtkParametricFunctionCatalog::CreateFunction("teapot"), nullptr);
   EXPECT_NE(
     std::string(vtkParametricFunctionCatalog::GetNames()).find("mobius"), std::string::npos);
+}
+
+TEST(TrimmedSurfaceTriangulator, ReportsTheRunItMade)
+{
+  vtkNew<vtkParametricTorus> torus;
+  vtkNew<vtkTrimmedSurfaceTriangulator> f;
+  f->SetParametricFunction(torus);
+  f->SetResolution(12, 9);
+  f->GenerateChordalDeviationOn();
+  f->Update();
+  EXPECT_EQ(f->GetResolutionUsed()[0], 12);
+  EXPECT_EQ(f->GetResolutionUsed()[1], 9);
+  // The measured summary is that of the output's ChordalDeviation array.
+  vtkDataArray* d = f->GetOutput()->GetCellData()->GetArray("ChordalDeviation");
+  ASSERT_NE(d, nullptr);
+  double maximum = 0.0;
+  for (vtkIdType t = 0; t < d->GetNumberOfTuples(); ++t)
+    maximum = std::max(maximum, d->GetTuple1(t));
+  EXPECT_GT(maximum, 0.0);
+  EXPECT_NEAR(f->GetMeasuredDeviation()[0], maximum, 1e-6 * maximum); // float array
+  EXPECT_GT(f->GetMeasuredDeviation()[1], 0.0);
+  EXPECT_LT(f->GetMeasuredDeviation()[1], f->GetMeasuredDeviation()[0]);
+  EXPECT_GT(f->GetMeasuredLongestEdge(), 0.0);
+  std::vector<std::string> stages;
+  for (int k = 0; k < f->GetNumberOfStages(); ++k)
+  {
+    stages.emplace_back(f->GetStageName(k));
+    EXPECT_GE(f->GetStageSeconds(k), 0.0);
+  }
+  const std::vector<std::string> expected = { "sample trim curves", "choose lattice",
+    "triangulate domain", "measure chordal deviation", "evaluate surface" };
+  EXPECT_EQ(stages, expected);
+  EXPECT_EQ(f->GetStageName(99), nullptr);
+  std::ostringstream printed;
+  f->PrintSelf(printed, vtkIndent());
+  EXPECT_NE(printed.str().find("ResolutionUsed: 12 x 9"), std::string::npos) << printed.str();
+  EXPECT_NE(printed.str().find("Stage evaluate surface"), std::string::npos);
+  // Without the deviation asked for, nothing is measured.
+  f->GenerateChordalDeviationOff();
+  f->Update();
+  EXPECT_EQ(f->GetMeasuredDeviation()[0], 0.0);
+  EXPECT_EQ(f->GetNumberOfStages(), 4);
 }
