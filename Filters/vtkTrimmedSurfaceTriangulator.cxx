@@ -106,9 +106,10 @@ void FillTriangles(Mesh& mesh, vtkPolyData* output)
 }
 
 // The core's parallel loop backed by vtkSMPTools, so that VTK's and ParaView's SMP settings
-// apply: `threads` at most (0 = the SMP default), with the configured backend, or STDThread
-// where VTK is configured Sequential (Debian's default) and more than one thread is asked for.
-// 1 thread runs serially.
+// apply. `threads` 0 takes them as they are (backend, thread count, nesting), except that a
+// Sequential backend (Debian's default) becomes STDThread; `threads` > 1 caps the thread count
+// for this run; 1 runs serially. Inside a parallel region (the filter run from another SMP
+// loop) VTK's settings are left alone: LocalScope changes process-wide state.
 lattice::ParallelFor SMPParallelFor(int threads)
 {
   if (threads == 1)
@@ -117,22 +118,24 @@ lattice::ParallelFor SMPParallelFor(int threads)
   }
   return [threads](std::size_t n, std::size_t grain, const lattice::RangeBody& body)
   {
-    vtkSMPTools::Config config;
-    if (threads > 0)
+    auto loop = [&]
     {
-      config.MaxNumberOfThreads = threads;
-    }
-    if (config.Backend == "Sequential")
+      vtkSMPTools::For(0, static_cast<vtkIdType>(n), static_cast<vtkIdType>(grain),
+        [&body](vtkIdType begin, vtkIdType end)
+        { body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end)); });
+    };
+    const std::string backend = vtkSMPTools::GetBackend();
+    const bool sequential = backend == "Sequential";
+    if (vtkSMPTools::IsParallelScope() || (threads == 0 && !sequential))
     {
-      config.Backend = "STDThread";
+      loop();
+      return;
     }
-    vtkSMPTools::LocalScope(config,
-      [&]
-      {
-        vtkSMPTools::For(0, static_cast<vtkIdType>(n), static_cast<vtkIdType>(grain),
-          [&body](vtkIdType begin, vtkIdType end)
-          { body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end)); });
-      });
+    const int count =
+      threads > 0 ? threads : (sequential ? 0 : vtkSMPTools::GetEstimatedNumberOfThreads());
+    const vtkSMPTools::Config config(
+      count, sequential ? std::string("STDThread") : backend, vtkSMPTools::GetNestedParallelism());
+    vtkSMPTools::LocalScope(config, loop);
   };
 }
 

@@ -134,7 +134,8 @@ public:
   ///@}
 
   /// The lattice resolution of the last update (Resolution, or the one chosen from the
-  /// accuracy limits). Also in the output's field data as `LatticeResolution`.
+  /// accuracy limits; 0 x 0 when the update failed before the lattice was known). Also in the
+  /// output's field data as `LatticeResolution`.
   vtkGetVector2Macro(ResolutionUsed, int);
 
   ///@{
@@ -172,10 +173,12 @@ public:
   ///@}
 
   ///@{
-  /// Threads of the parallel stages (surface evaluation, deviation), through vtkSMPTools: at
-  /// most this many (default 0 = the SMP default, all cores), with VTK's configured backend
-  /// (STDThread where that is Sequential); 1 runs serially, which a vtkParametricFunction
-  /// subclass that is not safe to evaluate concurrently needs. The mesh does not depend on it.
+  /// Threads of the parallel stages (surface evaluation, deviation), through vtkSMPTools:
+  /// default 0 = VTK's SMP settings as they are (STDThread where the backend is Sequential, as
+  /// on Debian); N > 1 caps the threads for this filter's run; 1 runs serially, which a
+  /// vtkParametricFunction subclass that is not safe to evaluate concurrently needs. The mesh
+  /// does not depend on it. Like vtkSMPTools::LocalScope, not safe while another thread changes
+  /// the SMP settings.
   vtkSetClampMacro(NumberOfThreads, int, lattice::parameters::NumberOfThreads.Minimum,
     lattice::parameters::NumberOfThreads.Maximum);
   vtkGetMacro(NumberOfThreads, int);

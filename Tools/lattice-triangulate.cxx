@@ -234,6 +234,10 @@ std::string Number(double x)
   s << x;
   return s.str();
 }
+std::string Number(int x)
+{
+  return std::to_string(x);
+}
 
 // A value in [lo, hi], or the error naming the option and the range.
 int ReadReal(
@@ -481,6 +485,11 @@ int ParseArguments(int argc, char* argv[], Settings& s)
         option = &o;
     if (!option)
       return Fail("unknown option '" + args[i] + "'; see --help");
+    if (option->Flags.front() == "-h")
+    {
+      s.Help = true; // the usage, whatever else the line says
+      return 0;
+    }
     const std::size_t count = CountValues(*option);
     if (count > 0 && i + count >= args.size())
       return Fail(args[i] + " needs " + std::to_string(count) + " value(s); see --help");

@@ -301,3 +301,25 @@ TEST(Kernel, PredicatesAgreeOnPointsAndRings)
   EXPECT_EQ(lattice::OrientWithin(a, b, off, 1e-12), 0.0);
   EXPECT_NE(lattice::OrientWithin(a, b, Vec2{ 0.2, 0.25 }, 1e-12), 0.0);
 }
+
+TEST(Pipeline, AbortIsHonouredBetweenStages)
+{
+  // Abort at each point the pipeline reports progress: the run fails with "aborted" and the
+  // mesh is empty, whichever stage it was in.
+  const lattice::PlaneSurface plane;
+  lattice::TrimInput trims;
+  trims.Loops = { Square(0.1, 0.2, 0.7, 0.9) };
+  for (double stopAt : { 0.0, 0.5, 0.7, 0.9 })
+  {
+    lattice::MeshOptions options;
+    options.NU = options.NV = 200;
+    options.ChordalDeviation = true;
+    options.Progress = [stopAt](double f) { return f < stopAt; };
+    lattice::SurfaceMesh mesh;
+    lattice::MeshReport report;
+    EXPECT_FALSE(lattice::MeshTrimmedSurface(plane, trims, options, mesh, report)) << stopAt;
+    ASSERT_FALSE(report.Messages.Errors.empty()) << stopAt;
+    EXPECT_EQ(report.Messages.Errors.back(), "aborted") << stopAt;
+    EXPECT_EQ(mesh.NumberOfTriangles(), 0u) << stopAt;
+  }
+}

@@ -83,6 +83,9 @@ bad = [
     (("--resolution", "1000000", "1000000"), "MiB"),
     (("--domain", "1", "0", "0", "1", "--surface", "plane"), "domain must be finite"),
     (("--bogus",), "unknown option"),
+    (("--max-resolution", "0"), "--max-resolution needs an integer in [1, 1048576]"),
+    (("--max-resolution",), "--max-resolution needs 1 value"),
+    (("--threads", "-1"), "--threads needs an integer in [0, 256]"),
     (("--loop-tolerance", "1"), "--loop-tolerance needs a number in [0, 0.001]"),
     (("--node-snap", "0.6"), "--node-snap needs a number in [0, 0.45]"),
     (("--tolerance", "0"), "--tolerance needs a positive number"),
@@ -116,6 +119,15 @@ r = run("--input", os.path.join(data, "bent-plate.vtm"), "--tolerance", "0.001",
 m = re.search(r"deviation\s+max ([0-9.e+-]+), mean", r.stdout)
 check(r.returncode == 0 and m is not None and float(m.group(1)) <= 0.001,
       "--input bent-plate.vtm: " + r.stdout + r.stderr)
+
+# --max-resolution caps the chosen lattice (with the warning that the tolerance is not met).
+r = run("--surface", "nurbs-sphere", "--tolerance", "1e-6", "--max-resolution", "50", "--stats")
+m = re.search(r"resolution\s+(\d+) x (\d+) \(chosen\)", r.stdout)
+check(r.returncode == 0 and m is not None and max(int(m.group(1)), int(m.group(2))) == 50
+      and "MaximumResolution" in r.stderr, "--max-resolution 50: " + r.stdout + r.stderr)
+# --help wins over what follows it.
+r = run("--help", "--bogus")
+check(r.returncode == 0 and "usage:" in r.stdout, "--help first: " + r.stderr)
 
 # A trims file with a NaN coordinate names the loop.
 nan_vtp = os.path.join(work, "nan.vtp")

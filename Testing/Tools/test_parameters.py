@@ -32,7 +32,7 @@ for m in re.finditer(r'constexpr (Int|Real)Parameter (\w+)\{ "(\w+)", ([^,]+), (
     values = []
     for text in m.group(4, 5, 6):
         text = text.strip()
-        values.append(float(eval(text.replace("<<", "<<"), {})) if "<<" in text else float(text))
+        values.append(float(eval(text, {})) if "<<" in text else float(text))
     table[m.group(3)] = values
 check(len(table) == 7, "parameter table parsed: %s" % sorted(table))
 unbounded = lambda x: x >= 1e300 or x >= 2147483647
@@ -60,23 +60,50 @@ for name, (default, lo, hi) in table.items():
         check(domain.get("max") is not None and all(same(x, hi) for x in domain.get("max").split()),
               "plugin %s max %s, table %s" % (name, domain.get("max"), hi))
 
-# CLI usage: the options that set a parameter say its default (and maximum).
+# CLI usage: the options that set a parameter say its default, and the bounded ones their
+# maximum. Each option's help is read on its own (from its flag to the next option).
 usage = subprocess.run([exe, "--help"], capture_output=True, text=True).stdout
 usage_flat = " ".join(usage.split())
+help_of = {}
+for block in re.split(r"\n(?=  -)", usage):
+    m = re.match(r"\s*(-[-\w]+(?:, --[-\w]+)?)", block)
+    if m:
+        help_of[m.group(1).split(", ")[-1]] = " ".join(block.split())
 cli = {"LoopTolerance": "--loop-tolerance", "NodeSnapFraction": "--node-snap",
        "NumberOfThreads": "--threads", "MaximumResolution": "--max-resolution",
        "Resolution": "--resolution"}
 for name, flag in cli.items():
-    m = re.search(re.escape(flag) + r" .*?\(default ([0-9.e+-]+)", usage_flat)
+    text = help_of.get(flag, "")
+    m = re.search(r"\(default ([0-9.e+-]+)", text)
     check(m is not None and same(m.group(1), table[name][0]),
           "CLI %s default %s, table %s" % (flag, m.group(1) if m else None, table[name][0]))
+for name, flag in (("LoopTolerance", "--loop-tolerance"), ("NodeSnapFraction", "--node-snap")):
+    m = re.search(r"at most ([0-9.e+-]+)", help_of.get(flag, ""))
+    check(m is not None and same(m.group(1), table[name][2]),
+          "CLI %s maximum %s, table %s" % (flag, m.group(1) if m else None, table[name][2]))
+# The CLI refuses values just past the table's ranges and takes the ends.
+for name, flag, bad, good in (("LoopTolerance", "--loop-tolerance", "0.0011", "0.001"),
+                              ("NodeSnapFraction", "--node-snap", "0.46", "0.45"),
+                              ("MaximumResolution", "--max-resolution", "1048577", "1048576"),
+                              ("NumberOfThreads", "--threads", "257", "256")):
+    check(same(good, table[name][2]), "%s end %s is the table's %s" % (flag, good, table[name][2]))
+    r = subprocess.run([exe, "--surface", "plane", "--resolution", "2", "2", flag, bad],
+                       capture_output=True, text=True)
+    check(r.returncode == 2 and flag in r.stderr, "CLI refuses %s %s: %s" % (flag, bad, r.stderr))
+    r = subprocess.run([exe, "--surface", "plane", "--resolution", "2", "2", flag, good],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, "CLI takes %s %s: %s" % (flag, good, r.stderr))
 
 # README: the filter options table and the CLI table give the same defaults.
 readme = open(source + "/README.md").read()
 for name, (default, lo, hi) in table.items():
-    m = re.search(r"^\| `%s` \| ([0-9.e+-]+)" % name, readme, re.M)
+    m = re.search(r"^\| `%s` \| ([0-9.e+-]+)(.*)$" % name, readme, re.M)
     check(m is not None and same(m.group(1), default),
           "README filter option %s default %s, table %s" % (name, m.group(1) if m else None, default))
+    if m and not unbounded(hi) and name != "NumberOfThreads":
+        r = re.search(r"[(; ]([0-9.e+-]+) \.\. ([0-9.e+-]+)\)", m.group(2))
+        check(r is not None and same(r.group(1), lo) and same(r.group(2), hi),
+              "README filter option %s range %s, table [%s, %s]" % (name, r.groups() if r else None, lo, hi))
 for name, flag in cli.items():
     m = re.search(r"^\| `%s[^|]*\|[^|]*default ([0-9.e+-]+)" % re.escape(flag), readme, re.M)
     check(m is not None and same(m.group(1), table[name][0]),
@@ -99,8 +126,15 @@ proxies = {p.get("name").lower() for p in group.findall("./Proxy")}
 listed = {p.get("name").lower() for p in proxy.findall(".//ProxyListDomain/Proxy")}
 check(proxies == analytic | {"nurbs"}, "plugin proxies %s vs catalog %s" % (sorted(proxies), sorted(analytic)))
 check(listed == proxies, "plugin list %s vs proxies %s" % (sorted(listed), sorted(proxies)))
-shapes = group.findall("./Proxy[@name='NURBS']//EnumerationDomain/Entry")
-check(len(shapes) == len(nurbs_presets), "plugin NURBS shapes %d vs catalog presets %s" % (len(shapes), sorted(nurbs_presets)))
+shapes = [e.get("text").split()[0].lower() for e in
+          group.findall("./Proxy[@name='NURBS']//EnumerationDomain/Entry")]
+# The plugin's shape texts start with the shape: "Free-form bicubic patch", "Sphere (rational)".
+preset_words = {"patch": "free-form", "sphere": "sphere", "torus": "torus",
+                "cylinder": "cylinder", "vase": "surface"}
+check(sorted(shapes) == sorted(preset_words[n[len("nurbs-"):]] for n in nurbs_presets
+                               if n[len("nurbs-"):] in preset_words)
+      and len(shapes) == len(nurbs_presets),
+      "plugin NURBS shapes %s vs catalog presets %s" % (shapes, sorted(nurbs_presets)))
 row = re.search(r"^\| `--surface NAME` \|(.*)$", readme, re.M)
 readme_names = set(re.findall(r"`([a-z0-9-]+)`", row.group(1))) if row else set()
 check(readme_names == names, "README surfaces %s vs catalog %s" % (sorted(readme_names ^ names), ""))

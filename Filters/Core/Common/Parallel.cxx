@@ -27,7 +27,8 @@ ParallelFor ThreadParallelFor(int threads)
     {
       const std::size_t begin = std::min(n, t * chunk);
       const std::size_t end = std::min(n, begin + chunk);
-      pool.emplace_back([&body, begin, end] { body(begin, end); });
+      if (begin < end)
+        pool.emplace_back([&body, begin, end] { body(begin, end); });
     }
     for (std::thread& th : pool)
     {

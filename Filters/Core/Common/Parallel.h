@@ -1,8 +1,10 @@
 // The one parallel loop of the core. Stages that can run in parallel take a ParallelFor from
-// their caller, so the core stays free of any threading library: the VTK layer backs it with
-// vtkSMPTools (VTK's and ParaView's thread settings then apply), the core's own fallback uses
-// std::thread. Every parallel stage writes disjoint output ranges or combines per-block results
-// in block order, so its result does not depend on the thread count or the split.
+// their caller (MeshOptions::ParallelFor; empty = serial), so the core stays free of any
+// threading library: the VTK filter backs it with vtkSMPTools (VTK's and ParaView's thread
+// settings then apply, NumberOfThreads mapping onto them), and ThreadParallelFor is a plain
+// std::thread one for callers without VTK (the core tests). Every parallel stage writes disjoint
+// output ranges or combines per-block results in block order, so its result does not depend on the
+// thread count or the split.
 #ifndef LatticeTriangulation_Parallel_h
 #define LatticeTriangulation_Parallel_h
 
@@ -15,8 +17,8 @@ namespace lattice
 /// Work on the index range [begin, end).
 using RangeBody = std::function<void(std::size_t begin, std::size_t end)>;
 
-/// Calls body on disjoint ranges that cover [0, n), each of at least `grain` indices where n
-/// allows, possibly concurrently; returns when all are done.
+/// Calls body on disjoint, non-empty ranges that cover [0, n), sized from `grain` (a hint),
+/// possibly concurrently; returns when all are done.
 using ParallelFor = std::function<void(std::size_t n, std::size_t grain, const RangeBody& body)>;
 
 /// The core's own ParallelFor: `threads` std::threads (0 = all hardware threads; 1 = serial).

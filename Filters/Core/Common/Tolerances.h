@@ -1,6 +1,7 @@
-// Every tolerance of the core in one place: the rounding level of computed (u,v) coordinates,
-// at which points count as on a lattice line, on a segment or as one point, and the relative
-// tolerances of the area checks.
+// Every geometric tolerance of the core in one place: the rounding level of computed (u,v)
+// coordinates, at which points count as on a lattice line, on a segment or as one point, the
+// relative tolerances of the area checks, trim-curve sampling and degenerate normals. (The
+// stopping rules of numerical searches, such as the density's bisections, stay with them.)
 #ifndef LatticeTriangulation_Tolerances_h
 #define LatticeTriangulation_Tolerances_h
 
@@ -21,10 +22,11 @@ inline double LatticeRounding(double cellSize, double lo, double hi)
   return 1e-12 * cellSize + 1e-14 * (std::abs(lo) + std::abs(hi));
 }
 
-/// An upper bound of LatticeRounding over every lattice on the domain [u0, u1] x [v0, v1], in
-/// both directions, with a factor 2 to spare (the coarsest cell is the domain itself). Loop
-/// preparation takes vertices this close to a segment as on it, so that what it leaves apart
-/// the lattice stages do not make one.
+/// At least LatticeRounding of every lattice on the domain [u0, u1] x [v0, v1], in both
+/// directions (the coarsest cell is the domain itself; the cell-size term has a factor 2 to
+/// spare, the magnitude term none when |lo| and |hi| are alike). Loop preparation takes
+/// vertices this close to a segment as on it, so that what it leaves apart the lattice stages
+/// do not make one. Tested against LatticeRounding (Testing/Core/TestPipeline.cxx).
 inline double DomainRounding(double u0, double u1, double v0, double v1)
 {
   return 2.0 *

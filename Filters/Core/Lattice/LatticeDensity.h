@@ -20,8 +20,8 @@ namespace lattice
 
 struct DensityRequest
 {
-  double ChordalTolerance = 0.0;   // > 0: the mesh stays within this distance of the surface
-  double MaximumEdgeLength = 0.0;  // > 0: no triangle edge longer than this in 3D
+  double ChordalTolerance = 0.0;  // > 0: the mesh stays within this distance of the surface
+  double MaximumEdgeLength = 0.0; // > 0: no triangle edge longer than this in 3D
   /// The triangulation's, which widens the bound a little.
   double NodeSnapFraction = parameters::NodeSnapFraction.Default;
   int MaximumResolution = parameters::MaximumResolution.Default; // per direction

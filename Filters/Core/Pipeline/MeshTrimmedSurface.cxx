@@ -84,6 +84,11 @@ bool MeshWithIndex(const Surface& surface, const std::vector<Loop>& loops,
     planar.Clear();
     return false;
   }
+  if (options.Progress && !options.Progress(0.7))
+  {
+    report.Messages.Errors.push_back("aborted");
+    return false;
+  }
   if (options.ChordalDeviation)
   {
     // Measured on the (u,v) mesh, from the surface itself.
@@ -95,9 +100,10 @@ bool MeshWithIndex(const Surface& surface, const std::vector<Loop>& loops,
   }
   EvaluateSurface(surface, planar, options, mesh);
   clock.Done("evaluate surface");
-  if (options.Progress)
+  if (options.Progress && !options.Progress(0.9))
   {
-    options.Progress(0.9);
+    report.Messages.Errors.push_back("aborted");
+    return false;
   }
   if (options.MinimumAngle)
   {

@@ -83,7 +83,8 @@ void EvaluateSurface(const Surface& surface, const BasicPlanarMesh<Index>& plana
   const MeshOptions& options, SurfaceMesh& mesh);
 
 /// The whole pipeline. Returns false on bad input (errors in report.Messages; `mesh` is then
-/// empty) or when progress asked to abort.
+/// empty) or when progress asked to abort (checked every ~1 % of the lattice rows while
+/// triangulating, and between the later stages; error "aborted").
 bool MeshTrimmedSurface(const Surface& surface, const TrimInput& trims, const MeshOptions& options,
   SurfaceMesh& mesh, MeshReport& report);
 
