@@ -322,6 +322,8 @@ TEST(MeshFingerprints, UnchangedByRefactoring)
     ++compared;
     EXPECT_EQ(c.Hash, it->second) << c.Name << " changed";
   }
-  // The earcut cases only run where the corpus is (../shared/corpus).
-  EXPECT_GE(compared, 60u);
+  // Every case has its fingerprint: the 38 of Data/ and the NURBS presets always, the 164
+  // earcut cases where the corpus is (../shared/corpus).
+  EXPECT_EQ(compared, Results().size());
+  EXPECT_GE(compared, 38u);
 }
