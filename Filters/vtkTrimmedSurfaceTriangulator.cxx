@@ -139,18 +139,11 @@ lattice::ParallelFor SMPParallelFor(int threads)
   };
 }
 
-template<typename ArrayT>
-vtkSmartPointer<ArrayT> NamedArray(const char* name)
-{
-  auto array = vtkSmartPointer<ArrayT>::New();
-  array->SetName(name);
-  return array;
-}
-
 template<typename ArrayT, typename T>
 vtkSmartPointer<ArrayT> AdoptNamed(const char* name, lattice::Buffer<T>& buffer, int components)
 {
-  auto array = NamedArray<ArrayT>(name);
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName(name);
   Adopt(array.Get(), buffer, components);
   return array;
 }
@@ -363,31 +356,25 @@ void vtkTrimmedSurfaceTriangulator::KeepReport(const lattice::MeshReport& report
   this->MeasuredDeviation[0] = report.DeviationMeasured ? report.Deviation.Max : 0.0;
   this->MeasuredDeviation[1] = report.DeviationMeasured ? report.Deviation.Mean : 0.0;
   this->MeasuredLongestEdge = report.DeviationMeasured ? report.Deviation.MaxEdgeLength : 0.0;
-  this->StageNames.clear();
-  this->StageSeconds.clear();
-  for (const auto& stage : report.StageSeconds)
-  {
-    this->StageNames.push_back(stage.first);
-    this->StageSeconds.push_back(stage.second);
-  }
+  this->Stages = report.StageSeconds;
 }
 
 int vtkTrimmedSurfaceTriangulator::GetNumberOfStages()
 {
-  return static_cast<int>(this->StageNames.size());
+  return static_cast<int>(this->Stages.size());
 }
 
 const char* vtkTrimmedSurfaceTriangulator::GetStageName(int stage)
 {
   return stage >= 0 && stage < this->GetNumberOfStages()
-    ? this->StageNames[static_cast<std::size_t>(stage)].c_str()
+    ? this->Stages[static_cast<std::size_t>(stage)].first.c_str()
     : nullptr;
 }
 
 double vtkTrimmedSurfaceTriangulator::GetStageSeconds(int stage)
 {
   return stage >= 0 && stage < this->GetNumberOfStages()
-    ? this->StageSeconds[static_cast<std::size_t>(stage)]
+    ? this->Stages[static_cast<std::size_t>(stage)].second
     : 0.0;
 }
 
@@ -428,8 +415,8 @@ void vtkTrimmedSurfaceTriangulator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MeasuredDeviation: " << this->MeasuredDeviation[0] << " (max), "
      << this->MeasuredDeviation[1] << " (mean)\n";
   os << indent << "MeasuredLongestEdge: " << this->MeasuredLongestEdge << "\n";
-  for (std::size_t k = 0; k < this->StageNames.size(); ++k)
+  for (const auto& stage : this->Stages)
   {
-    os << indent << "Stage " << this->StageNames[k] << ": " << this->StageSeconds[k] << " s\n";
+    os << indent << "Stage " << stage.first << ": " << stage.second << " s\n";
   }
 }

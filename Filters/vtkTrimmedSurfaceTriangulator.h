@@ -39,8 +39,9 @@
 #include "MeshParameters.h"                    // defaults and ranges
 #include "vtkPolyDataAlgorithm.h"
 
-#include <string> // for the stage names
-#include <vector> // for the stage names
+#include <string>  // for the stages
+#include <utility> // for the stages
+#include <vector>  // for the stages
 
 class vtkParametricFunction;
 namespace lattice
@@ -226,8 +227,8 @@ protected:
   int ResolutionUsed[2] = { 0, 0 };
   double MeasuredDeviation[2] = { 0.0, 0.0 };
   double MeasuredLongestEdge = 0.0;
-  std::vector<std::string> StageNames;
-  std::vector<double> StageSeconds;
+  std::vector<std::pair<std::string, double>> Stages; // name, seconds
+
   vtkTypeBool GenerateChordalDeviation = false;
   vtkTypeBool GenerateNormals = 1;
   vtkTypeBool GenerateTextureCoordinates = 1;

@@ -277,39 +277,41 @@ std::size_t CountValues(const Option& o)
     : static_cast<std::size_t>(std::count(o.Values.begin(), o.Values.end(), ' ') + 1);
 }
 
+// Setters for the option table: an option's value into a text field, or a flag set on.
+std::function<int(Settings&, const std::vector<std::string>&)> Text(std::string Settings::*field)
+{
+  return [field](Settings& s, const std::vector<std::string>& v)
+  {
+    s.*field = v[0];
+    return 0;
+  };
+}
+std::function<int(Settings&, const std::vector<std::string>&)> Flag(bool Settings::*field)
+{
+  return [field](Settings& s, const std::vector<std::string>&)
+  {
+    s.*field = true;
+    return 0;
+  };
+}
+
 const std::vector<Option>& Options()
 {
   using Values = std::vector<std::string>;
   static const std::vector<Option> options = {
     { { "--surface" }, "NAME",
       "surface (default torus); one of:\n" + std::string(vtkParametricFunctionCatalog::GetNames()),
-      [](Settings& s, const Values& v)
-      {
-        s.SurfaceName = v[0];
-        return 0;
-      } },
+      Text(&Settings::SurfaceName) },
     { { "--input" }, "FILE.vtm",
       "a trimmed NURBS surface file (README, \"Trimmed NURBS files\"): its surface replaces "
       "--surface, its trims replace --trims",
-      [](Settings& s, const Values& v)
-      {
-        s.InputPath = v[0];
-        return 0;
-      } },
+      Text(&Settings::InputPath) },
     { { "--trims" }, "FILE",
       "trimming loops: polylines/polygons in a .vtp or .vtk polydata file, (x, y) = (u, v); the "
       "region is even-odd over all loops (default: no trims, the whole domain)",
-      [](Settings& s, const Values& v)
-      {
-        s.TrimsPath = v[0];
-        return 0;
-      } },
+      Text(&Settings::TrimsPath) },
     { { "--normalized-trims" }, "", "trim coordinates are in [0,1] x [0,1], mapped onto the domain",
-      [](Settings& s, const Values&)
-      {
-        s.Normalized = true;
-        return 0;
-      } },
+      Flag(&Settings::Normalized) },
     { { "--domain" }, "U0 U1 V0 V1",
       "(u,v) domain (default: the surface's own); loops leaving it are clipped",
       [](Settings& s, const Values& v)
@@ -363,11 +365,7 @@ const std::vector<Option>& Options()
     { { "--deviation" }, "",
       "measure each triangle's chordal deviation (cell array ChordalDeviation; with --stats, "
       "its max and mean are printed)",
-      [](Settings& s, const Values&)
-      {
-        s.Deviation = true;
-        return 0;
-      } },
+      Flag(&Settings::Deviation) },
     { { "--node-snap" }, "F",
       "move lattice nodes closer than F cells to a trim point on their edges onto it, against "
       "slivers (default " +
@@ -387,47 +385,22 @@ const std::vector<Option>& Options()
         return 0;
       } },
     { { "--single-precision" }, "", "write float points (default double)",
-      [](Settings& s, const Values&)
-      {
-        s.SinglePrecision = true;
-        return 0;
-      } },
+      Flag(&Settings::SinglePrecision) },
     { { "-o", "--output" }, "FILE", "write the mesh: .vtp, .stl, .ply or .obj (by extension)",
-      [](Settings& s, const Values& v)
-      {
-        s.OutputPath = v[0];
-        return 0;
-      } },
+      Text(&Settings::OutputPath) },
     { { "--screenshot" }, "FILE", "render the mesh to a PNG (needs an X display: use xvfb-run -a)",
-      [](Settings& s, const Values& v)
-      {
-        s.ScreenshotPath = v[0];
-        return 0;
-      } },
+      Text(&Settings::ScreenshotPath) },
     { { "--stats" }, "",
       "print the resolution used, triangle and point counts, time, triangles per second, the "
       "time of each pipeline stage and the minimum-angle distribution (degrees, measured on the "
       "output); with --tolerance, --max-edge-length or --deviation also the measured chordal "
       "deviation (max, mean) and longest edge",
-      [](Settings& s, const Values&)
-      {
-        s.Stats = true;
-        return 0;
-      } },
+      Flag(&Settings::Stats) },
     { { "--compare-vtk" }, "",
       "also time vtkParametricFunctionSource (untrimmed, same surface and resolution) and print "
       "both rates, for side-by-side benchmarks",
-      [](Settings& s, const Values&)
-      {
-        s.CompareVtk = true;
-        return 0;
-      } },
-    { { "-h", "--help" }, "", "this text",
-      [](Settings& s, const Values&)
-      {
-        s.Help = true;
-        return 0;
-      } },
+      Flag(&Settings::CompareVtk) },
+    { { "-h", "--help" }, "", "this text", Flag(&Settings::Help) },
   };
   return options;
 }

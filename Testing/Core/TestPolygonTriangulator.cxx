@@ -161,12 +161,19 @@ bool InsideRings(
   return in;
 }
 
-std::vector<std::pair<std::int64_t, std::int64_t>> RingEdges(const std::vector<std::int64_t>& ring)
+// The directed edges of every ring, ring after ring.
+std::vector<std::pair<std::int64_t, std::int64_t>> RingEdges(
+  const std::vector<std::vector<std::int64_t>>& rings)
 {
   std::vector<std::pair<std::int64_t, std::int64_t>> edges;
-  for (std::size_t k = 0; k < ring.size(); ++k)
-    edges.emplace_back(ring[k], ring[(k + 1) % ring.size()]);
+  for (const std::vector<std::int64_t>& ring : rings)
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      edges.emplace_back(ring[k], ring[(k + 1) % ring.size()]);
   return edges;
+}
+std::vector<std::pair<std::int64_t, std::int64_t>> RingEdges(const std::vector<std::int64_t>& ring)
+{
+  return RingEdges(std::vector<std::vector<std::int64_t>>{ ring });
 }
 }
 
@@ -469,9 +476,7 @@ TEST(PolygonTriangulator, RandomHolesTouchingOnce)
           r.push_back({ id, pts[static_cast<std::size_t>(id)] });
         return r;
       };
-      auto edges = RingEdges(outerIds);
-      for (const auto& e : RingEdges(holeIds))
-        edges.push_back(e);
+      const auto edges = RingEdges({ outerIds, holeIds });
       const double expected = 0.5 * expectedTwice / (grid * grid);
       const auto inside = [&](const Vec2& q) { return InsideRings(pts, { outerIds, holeIds }, q); };
       std::ostringstream what;
@@ -751,10 +756,7 @@ TEST(PolygonTriangulator, RandomNestedPinches)
     }
     else
       ++withHoles;
-    std::vector<std::pair<std::int64_t, std::int64_t>> edges;
-    for (const auto& ring : rings)
-      for (const auto& e : RingEdges(ring))
-        edges.push_back(e);
+    const auto edges = RingEdges(rings);
     for (const double grid : { 1.0, 4.0, 12.0, 10.0 })
     {
       std::vector<Vec2> pts;
@@ -990,9 +992,7 @@ TEST(PolygonTriangulator, HolePlacementTouchingHoleNeedsNoRetry)
   const std::vector<std::int64_t> outer = { 0, 1, 2, 3 }, hole = { 0, 4, 5, 6 };
   const double expected = RingsArea(pts, { outer, hole });
   EXPECT_EQ(expected, 10.0);
-  auto edges = RingEdges(outer);
-  for (const auto& e : RingEdges(hole))
-    edges.push_back(e);
+  const auto edges = RingEdges({ outer, hole });
   const StrategyRun run = RunStrategy(pts, outer, { hole });
   EXPECT_EQ(CheckCover(pts, run.Out, run.Count, edges, expected,
               [&](const Vec2& q) {
@@ -1015,9 +1015,7 @@ TEST(PolygonTriangulator, HolePlacementJoinWhereTouchingCrossingHole)
   const std::vector<std::int64_t> outer = { 0, 1, 2 }, hole = { 3, 2, 4, 5 };
   const double expected = RingsArea(pts, { outer, hole });
   EXPECT_EQ(expected, 4.5);
-  auto edges = RingEdges(outer);
-  for (const auto& e : RingEdges(hole))
-    edges.push_back(e);
+  const auto edges = RingEdges({ outer, hole });
   const StrategyRun run = RunStrategy(pts, outer, { hole });
   EXPECT_EQ(
     CheckCover(pts, run.Out, run.Count, edges, expected, [](const Vec2&) { return true; }), "");
@@ -1043,9 +1041,7 @@ TEST(PolygonTriangulator, HolePlacementBridgeAlwaysWinsForCrossingRings)
   const std::vector<std::int64_t> outer = { 0, 1, 2, 3 }, hole = { 2, 4, 5, 6 };
   const double expected = RingsArea(pts, { outer, hole });
   EXPECT_EQ(expected, 11.5);
-  auto edges = RingEdges(outer);
-  for (const auto& e : RingEdges(hole))
-    edges.push_back(e);
+  const auto edges = RingEdges({ outer, hole });
   const StrategyRun run = RunStrategy(pts, outer, { hole });
   EXPECT_EQ(
     CheckCover(pts, run.Out, run.Count, edges, expected, [](const Vec2&) { return true; }), "");

@@ -81,13 +81,7 @@ bool MeshWithIndex(const Surface& surface, const std::vector<Loop>& loops,
   clock.Done("triangulate domain");
   if (!report.Messages.Ok())
   {
-    planar.Clear();
-    return false;
-  }
-  if (options.Progress && !options.Progress(0.7))
-  {
-    report.Messages.Errors.push_back("aborted");
-    return false;
+    return false; // the caller empties the mesh
   }
   if (options.ChordalDeviation)
   {
@@ -130,16 +124,6 @@ std::size_t SurfaceMesh::NumberOfTriangles() const
 std::size_t SurfaceMesh::NumberOfPoints() const
 {
   return std::visit([](const auto& planar) { return planar.Points.size(); }, this->Planar);
-}
-
-double MeshReport::Seconds(const std::string& stage) const
-{
-  double total = 0.0;
-  for (const auto& s : this->StageSeconds)
-  {
-    total += stage.empty() || s.first == stage ? s.second : 0.0;
-  }
-  return total;
 }
 
 bool SampleTrimCurves(const Surface& surface, const std::vector<CurveLoop>& curveLoops,

@@ -61,7 +61,6 @@ struct MeshReport
   DeviationSummary Deviation; // when DeviationMeasured
   /// Wall-clock seconds of each stage that ran, in order.
   std::vector<std::pair<std::string, double>> StageSeconds;
-  double Seconds(const std::string& stage) const;
 };
 
 /// Stage "sample trim curves": the curve loops as polylines that follow the curves on the

@@ -46,13 +46,8 @@ public:
     }
     return this->Callback(static_cast<double>(j) / this->Rows);
   }
-  void Done() const
-  {
-    if (this->Callback)
-    {
-      this->Callback(1.0);
-    }
-  }
+  // The last report; false when it asks to abort.
+  bool Done() const { return !this->Callback || this->Callback(1.0); }
 
 private:
   const std::function<bool(double)>& Callback;
@@ -153,8 +148,7 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
       c[0] = c[1] = static_cast<Index>(grid.CellIndex(i, j));
     }
   }
-  progress.Done();
-  return true;
+  return progress.Done();
 }
 
 template<typename Index>
@@ -214,8 +208,7 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
       }
     }
   }
-  progress.Done();
-  return true;
+  return progress.Done();
 }
 
 template<typename Index>
