@@ -21,6 +21,8 @@ endforeach ()
 
 # VTK data in: loops from polydata, the trimmed-NURBS multiblock format (internal).
 list(APPEND _lt_sources "${_lt_filters}/TrimInput.cxx")
+# The B-rep model format (docs/model-format.md), exported for the CAD reader module.
+list(APPEND _lt_sources "${_lt_filters}/ModelBlocks.cxx")
 # The parameter table (plain C++) is part of the public interface: the filter's clamping set
 # macros and defaults come from it.
 list(APPEND _lt_headers "${_lt_filters}/Core/Pipeline/MeshParameters.h")
@@ -29,7 +31,9 @@ vtk_module_add_module(LatticeTriangulation::Filters
   SOURCES ${_lt_sources}
   HEADERS ${_lt_headers})
 vtk_module_include(LatticeTriangulation::Filters
-  PUBLIC "$<BUILD_INTERFACE:${_lt_filters}>" "$<BUILD_INTERFACE:${_lt_filters}/Core/Pipeline>")
+  PUBLIC "$<BUILD_INTERFACE:${_lt_filters}>" "$<BUILD_INTERFACE:${_lt_filters}/Core/Pipeline>"
+  "$<BUILD_INTERFACE:${_lt_filters}/Core/Model>" "$<BUILD_INTERFACE:${_lt_filters}/Core/Surface>"
+  "$<BUILD_INTERFACE:${_lt_filters}/Core/Common>" "$<BUILD_INTERFACE:${_lt_filters}/Core/Lattice>")
 vtk_module_link(LatticeTriangulation::Filters
   PRIVATE LatticeTriangulation::Core)
 vtk_module_compile_options(LatticeTriangulation::Filters

@@ -6,7 +6,8 @@
 #   Cells/    loop tracing, node snapping, cell clipping, polygon triangulation
 #   Surface/  surface evaluation, NURBS, measures of the lifted mesh
 #   Pipeline/ options and parameters, the planar stages and the whole pipeline
-set(_lt_core_folders Common Loops Lattice Cells Surface Pipeline)
+#   Model/    B-rep models (faces sharing edges) and their watertight meshing
+set(_lt_core_folders Common Loops Lattice Cells Surface Pipeline Model)
 add_library(LatticeTriangulationCore STATIC
   Common/Parallel.cxx
   Common/Predicates.cxx
