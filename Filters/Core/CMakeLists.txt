@@ -26,7 +26,8 @@ add_library(LatticeTriangulationCore STATIC
   Surface/Surface.cxx
   Pipeline/MeshOptions.cxx
   Pipeline/MeshTrimmedSurface.cxx
-  Pipeline/TriangulateDomain.cxx)
+  Pipeline/TriangulateDomain.cxx
+  Model/MeshModel.cxx)
 add_library(LatticeTriangulation::Core ALIAS LatticeTriangulationCore)
 foreach (folder IN LISTS _lt_core_folders)
   target_include_directories(LatticeTriangulationCore PUBLIC

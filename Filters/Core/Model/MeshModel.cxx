@@ -1,0 +1,927 @@
+#include "MeshModel.h"
+
+#include "Lattice.h"
+#include "MeshTrimmedSurface.h"
+#include "Nurbs.h"
+#include "Tolerances.h"
+#include "TriangulateDomain.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <unordered_map>
+
+namespace lattice
+{
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+struct UseRef
+{
+  std::size_t Face;
+  std::size_t Loop;
+  std::size_t Use;
+  bool operator==(const UseRef& o) const
+  {
+    return this->Face == o.Face && this->Loop == o.Loop && this->Use == o.Use;
+  }
+};
+
+// A face ready to mesh: its evaluators, and what the stages decide for it.
+struct FaceState
+{
+  const ModelFace* Face = nullptr;
+  std::unique_ptr<NurbsSurface> Surface;
+  std::vector<std::vector<NurbsCurve>> Curves; // per loop, per use
+  bool Ok = true;
+  Domain Dom;
+  double UvTolerance = 0.0;
+  int NU = 1;
+  int NV = 1;
+  Diagnostics Messages; // this face's, prefixed when merged into the report
+};
+
+// A point of an edge's discretisation: its parameter, and the exact (u,v) it has on the faces
+// whose lattice lines it is a crossing of (so that it lies on those lines bitwise).
+struct EdgeSample
+{
+  double T;
+  bool Base; // a sample of the edge itself (else a lattice crossing)
+  std::vector<std::pair<UseRef, Vec2>> OnLine;
+};
+
+struct EdgeState
+{
+  double T0 = 0.0;
+  double T1 = 1.0;
+  std::vector<UseRef> Uses;
+  std::vector<double> BaseT;             // the edge's own samples
+  std::vector<std::vector<Vec2>> BaseUV; // per use: the curve at BaseT
+  std::vector<EdgeSample> Samples;       // base samples and every face's crossings, by T
+  std::int64_t FirstKey = 0;             // key of Samples[1]; Samples[0] and .back() are vertices
+};
+
+std::string FaceLabel(const ModelFace& face)
+{
+  std::string s = "face " + std::to_string(face.Id);
+  if (!face.Name.empty())
+    s += " (" + face.Name + ")";
+  return s;
+}
+
+void SurfacePoint(const NurbsSurface& s, const Vec2& uv, double p[3])
+{
+  s.Evaluate2(uv.u, uv.v, p, nullptr, nullptr, nullptr, nullptr, nullptr);
+}
+
+Vec2 CurvePoint(const NurbsCurve& c, double t)
+{
+  return c.Evaluate(std::min(std::max(t, c.First()), c.Last()));
+}
+
+double Distance3(const double a[3], const double b[3])
+{
+  return std::sqrt(
+    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// Stage "check the model": evaluators for every face; faces with invalid surfaces, curves or
+// edge references are reported and left out. Fills each edge's uses, in face order.
+void CheckModel(const Model& model, std::vector<FaceState>& faces, std::vector<EdgeState>& edges,
+  Diagnostics& messages)
+{
+  faces.resize(model.Faces.size());
+  edges.resize(model.Edges.size());
+  for (std::size_t f = 0; f < model.Faces.size(); ++f)
+  {
+    FaceState& fs = faces[f];
+    fs.Face = &model.Faces[f];
+    fs.Surface = std::make_unique<NurbsSurface>(model.Faces[f].Surface);
+    std::string why = fs.Surface->Error();
+    for (std::size_t l = 0; l < fs.Face->Loops.size() && why.empty(); ++l)
+    {
+      fs.Curves.emplace_back();
+      for (std::size_t u = 0; u < fs.Face->Loops[l].Uses.size() && why.empty(); ++u)
+      {
+        const EdgeUse& use = fs.Face->Loops[l].Uses[u];
+        if (use.Edge < 1 || use.Edge > static_cast<int>(model.Edges.size()))
+          why = "trim curve " + std::to_string(u) + " of loop " + std::to_string(l) +
+            " refers to edge " + std::to_string(use.Edge) + ", which does not exist";
+        fs.Curves.back().emplace_back(use.Curve);
+        if (why.empty() && !fs.Curves.back().back().Error().empty())
+          why = "trim curve " + std::to_string(u) + " of loop " + std::to_string(l) + ": " +
+            fs.Curves.back().back().Error();
+      }
+    }
+    if (!why.empty())
+    {
+      fs.Ok = false;
+      messages.Warnings.push_back(FaceLabel(*fs.Face) + " is left out: " + why);
+      continue;
+    }
+    for (std::size_t l = 0; l < fs.Face->Loops.size(); ++l)
+      for (std::size_t u = 0; u < fs.Face->Loops[l].Uses.size(); ++u)
+        edges[static_cast<std::size_t>(fs.Face->Loops[l].Uses[u].Edge - 1)].Uses.push_back(
+          { f, l, u });
+  }
+  for (std::size_t e = 0; e < model.Edges.size(); ++e)
+  {
+    const ModelEdge& me = model.Edges[e];
+    EdgeState& es = edges[e];
+    es.T0 = me.T0;
+    es.T1 = me.T1;
+    if (!(std::isfinite(me.T0) && std::isfinite(me.T1) && me.T1 > me.T0) && !es.Uses.empty())
+    {
+      // A bad range: the first curve's own.
+      const UseRef& r = es.Uses.front();
+      const NurbsCurve& c = faces[r.Face].Curves[r.Loop][r.Use];
+      es.T0 = c.First();
+      es.T1 = c.Last();
+    }
+  }
+}
+
+// The model's bounding-box diagonal, from its vertices and its faces' boundaries.
+double ModelDiagonal(const Model& model, const std::vector<FaceState>& faces)
+{
+  double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max() };
+  double hi[3] = { -lo[0], -lo[1], -lo[2] };
+  auto add = [&](const double p[3])
+  {
+    for (int c = 0; c < 3; ++c)
+      if (std::isfinite(p[c]))
+      {
+        lo[c] = std::min(lo[c], p[c]);
+        hi[c] = std::max(hi[c], p[c]);
+      }
+  };
+  for (const auto& v : model.Vertices)
+    add(v.data());
+  for (const FaceState& fs : faces)
+  {
+    if (!fs.Ok)
+      continue;
+    for (const auto& loop : fs.Curves)
+      for (const NurbsCurve& c : loop)
+        for (int k = 0; k <= 8; ++k)
+        {
+          double p[3];
+          SurfacePoint(*fs.Surface, CurvePoint(c, c.First() + (c.Last() - c.First()) * k / 8.0), p);
+          add(p);
+        }
+  }
+  const double d = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  return std::isfinite(d) && d > 0.0 ? d : 1.0;
+}
+
+// Stage "sample edges": the parameters of an edge's own samples, such that on every face
+// along it the straight (u,v) segments stay within the tolerance of the curve on the surface
+// (and within the face's (u,v) tolerance), and no segment is longer than maxLength in 3D.
+void SampleEdge(EdgeState& es, const std::vector<FaceState>& faces, double tol, double maxLength)
+{
+  es.BaseT.clear();
+  es.BaseUV.assign(es.Uses.size(), {});
+  if (es.Uses.empty())
+    return;
+  auto close = [&](double a, double b)
+  {
+    for (const UseRef& r : es.Uses)
+    {
+      const FaceState& fs = faces[r.Face];
+      const NurbsCurve& c = fs.Curves[r.Loop][r.Use];
+      const Vec2 ca = CurvePoint(c, a);
+      const Vec2 cb = CurvePoint(c, b);
+      double pa[3], pb[3];
+      SurfacePoint(*fs.Surface, ca, pa);
+      SurfacePoint(*fs.Surface, cb, pb);
+      if (maxLength > 0.0 && Distance3(pa, pb) > maxLength)
+        return false;
+      for (double s : { 0.25, 0.5, 0.75 })
+      {
+        const Vec2 onCurve = CurvePoint(c, a + s * (b - a));
+        const Vec2 onChord{ ca.u + s * (cb.u - ca.u), ca.v + s * (cb.v - ca.v) };
+        if (std::hypot(onCurve.u - onChord.u, onCurve.v - onChord.v) > fs.UvTolerance)
+          return false;
+        double p[3], q[3];
+        SurfacePoint(*fs.Surface, onCurve, p);
+        SurfacePoint(*fs.Surface, onChord, q);
+        if (Distance3(p, q) > tol)
+          return false;
+      }
+    }
+    return true;
+  };
+  // 4 x 2^14 segments per initial piece at the most, whatever the tolerance.
+  std::vector<std::pair<double, double>> stack;
+  const NurbsCurve& first = faces[es.Uses[0].Face].Curves[es.Uses[0].Loop][es.Uses[0].Use];
+  const int spans =
+    std::max(1, first.Data().Basis.NumberOfControlPoints() - first.Data().Basis.Degree);
+  const int pieces = std::min(4096, std::max(8, 2 * spans));
+  es.BaseT.push_back(es.T0);
+  for (int k = 0; k < pieces; ++k)
+  {
+    const double a = es.T0 + (es.T1 - es.T0) * k / pieces;
+    const double b = k + 1 == pieces ? es.T1 : es.T0 + (es.T1 - es.T0) * (k + 1) / pieces;
+    // Depth-first, left to right, so that samples come out in order.
+    struct Piece
+    {
+      double A, B;
+      int Depth;
+    };
+    std::vector<Piece> todo{ { a, b, 0 } };
+    while (!todo.empty())
+    {
+      const Piece p = todo.back();
+      todo.pop_back();
+      if (p.Depth >= 14 || close(p.A, p.B))
+      {
+        es.BaseT.push_back(p.B);
+        continue;
+      }
+      const double m = 0.5 * (p.A + p.B);
+      todo.push_back({ m, p.B, p.Depth + 1 });
+      todo.push_back({ p.A, m, p.Depth + 1 });
+    }
+  }
+  for (std::size_t r = 0; r < es.Uses.size(); ++r)
+  {
+    const UseRef& ref = es.Uses[r];
+    const NurbsCurve& c = faces[ref.Face].Curves[ref.Loop][ref.Use];
+    es.BaseUV[r].reserve(es.BaseT.size());
+    for (double t : es.BaseT)
+      es.BaseUV[r].push_back(CurvePoint(c, t));
+  }
+}
+
+// The (u,v) of an edge parameter t on use r: linear along the use's sampled polyline, so that
+// inserting it changes neither the polyline nor its lattice crossings.
+Vec2 InterpolateUV(const EdgeState& es, std::size_t r, double t)
+{
+  const auto it = std::upper_bound(es.BaseT.begin(), es.BaseT.end(), t);
+  std::size_t k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - es.BaseT.begin()));
+  k = std::min(k, es.BaseT.size() - 1);
+  const double a = es.BaseT[k - 1];
+  const double b = es.BaseT[k];
+  const double s = b > a ? (t - a) / (b - a) : 0.0;
+  const Vec2& p = es.BaseUV[r][k - 1];
+  const Vec2& q = es.BaseUV[r][k];
+  return { p.u + s * (q.u - p.u), p.v + s * (q.v - p.v) };
+}
+
+// Stage "cross edges with the lattices": every crossing of each use's polyline with its
+// face's lattice lines becomes a sample of the edge, so that both faces carry it. Samples
+// closer than a rounding-level step in t to a crossing give way to it.
+void CrossEdge(EdgeState& es, const std::vector<FaceState>& faces)
+{
+  std::vector<EdgeSample> all;
+  for (double t : es.BaseT)
+    all.push_back({ t, true, {} });
+  for (std::size_t r = 0; r < es.Uses.size(); ++r)
+  {
+    const FaceState& fs = faces[es.Uses[r].Face];
+    if (!fs.Ok)
+      continue;
+    const Lattice grid(fs.Dom, fs.NU, fs.NV);
+    const std::vector<Vec2>& uv = es.BaseUV[r];
+    for (std::size_t k = 0; k + 1 < uv.size(); ++k)
+    {
+      const Vec2 a = uv[k];
+      const Vec2 b = uv[k + 1];
+      const double ta = es.BaseT[k];
+      const double tb = es.BaseT[k + 1];
+      const double ulo = std::min(a.u, b.u), uhi = std::max(a.u, b.u);
+      for (int i = std::max(0, grid.Column(ulo) + 1); i <= grid.NU() && grid.U(i) < uhi; ++i)
+      {
+        if (!(grid.U(i) > ulo))
+          continue;
+        const double s = (grid.U(i) - a.u) / (b.u - a.u);
+        all.push_back(
+          { ta + s * (tb - ta), false, { { es.Uses[r], { grid.U(i), a.v + s * (b.v - a.v) } } } });
+      }
+      const double vlo = std::min(a.v, b.v), vhi = std::max(a.v, b.v);
+      for (int j = std::max(0, grid.Row(vlo) + 1); j <= grid.NV() && grid.V(j) < vhi; ++j)
+      {
+        if (!(grid.V(j) > vlo))
+          continue;
+        const double s = (grid.V(j) - a.v) / (b.v - a.v);
+        all.push_back(
+          { ta + s * (tb - ta), false, { { es.Uses[r], { a.u + s * (b.u - a.u), grid.V(j) } } } });
+      }
+    }
+  }
+  std::stable_sort(
+    all.begin(), all.end(), [](const EdgeSample& x, const EdgeSample& y) { return x.T < y.T; });
+  const double step = 1e-10 * (es.T1 - es.T0);
+  es.Samples.clear();
+  for (std::size_t k = 0; k < all.size(); ++k)
+  {
+    EdgeSample& x = all[k];
+    const bool endpoint = k == 0 || k + 1 == all.size();
+    if (!es.Samples.empty())
+    {
+      EdgeSample& last = es.Samples.back();
+      const bool lastIsEnd = es.Samples.size() == 1;
+      if (x.T == last.T && !x.Base)
+      {
+        last.OnLine.insert(last.OnLine.end(), x.OnLine.begin(), x.OnLine.end());
+        continue;
+      }
+      if (x.T - last.T <= step && !endpoint && !lastIsEnd)
+      {
+        if (last.Base && !x.Base)
+        {
+          last = x; // the crossing is where the faces must agree
+          continue;
+        }
+        if (x.Base && !last.Base)
+          continue;
+      }
+    }
+    es.Samples.push_back(std::move(x));
+  }
+}
+
+// The mesh of one face, in its own points: the key of each (an edge point or vertex, shared
+// with the other faces along it; -1 for the face's own points).
+struct FaceResult
+{
+  std::vector<double> Points;
+  std::vector<float> Normals;
+  std::vector<float> TCoords;
+  std::vector<std::int64_t> Keys;
+  std::vector<std::int64_t> Triangles;
+  std::vector<float> Deviation;
+  double MaxDeviation = 0.0;
+  std::size_t UnsharedBoundaryPoints = 0;
+};
+
+struct KeyedPoint
+{
+  Vec2 UV;
+  std::int64_t Key;
+};
+
+// Stage "mesh faces", one face: its loops from the shared edge samples, the planar stages,
+// the edge points recognised in the result, lifted through the surface.
+bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vector<EdgeState>& edges,
+  const std::vector<std::array<double, 3>>& keyPositions, const MeshOptions& base, FaceResult& out)
+{
+  const ModelFace& face = *fs.Face;
+  std::vector<Loop> loops;
+  std::vector<KeyedPoint> keyed;
+  for (std::size_t l = 0; l < face.Loops.size(); ++l)
+  {
+    Loop loop;
+    for (std::size_t u = 0; u < face.Loops[l].Uses.size(); ++u)
+    {
+      const EdgeUse& use = face.Loops[l].Uses[u];
+      const std::size_t e = static_cast<std::size_t>(use.Edge - 1);
+      const EdgeState& es = edges[e];
+      const ModelEdge& me = model.Edges[e];
+      const UseRef self{ f, l, u };
+      const std::size_t r =
+        static_cast<std::size_t>(std::find(es.Uses.begin(), es.Uses.end(), self) - es.Uses.begin());
+      const std::size_t n = es.Samples.size();
+      for (std::size_t q = 0; q + 1 < n; ++q)
+      {
+        const std::size_t k = use.Reversed ? n - 1 - q : q;
+        const EdgeSample& sample = es.Samples[k];
+        Vec2 uv;
+        auto own = std::find_if(sample.OnLine.begin(), sample.OnLine.end(),
+          [&](const std::pair<UseRef, Vec2>& o) { return o.first == self; });
+        if (own != sample.OnLine.end())
+          uv = own->second;
+        else
+          uv = InterpolateUV(es, r, sample.T);
+        std::int64_t key;
+        if (me.Degenerated || k == 0)
+          key = me.StartVertex - 1;
+        else if (k == n - 1)
+          key = me.EndVertex - 1;
+        else
+          key = es.FirstKey + static_cast<std::int64_t>(k) - 1;
+        loop.Points.push_back(uv);
+        keyed.push_back({ uv, key });
+      }
+    }
+    loops.push_back(std::move(loop));
+  }
+
+  MeshOptions options = base;
+  options.Domain = fs.Dom;
+  options.NU = fs.NU;
+  options.NV = fs.NV;
+  options.ChordalTolerance = 0.0;
+  options.MaximumEdgeLength = 0.0;
+  options.ParallelFor = ParallelFor();
+  options.Progress = {};
+  PlanarMesh planar;
+  TriangulateDomain(options, loops, planar, fs.Messages);
+  if (!fs.Messages.Ok())
+    return false;
+
+  // Which planar points are edge points: equal (up to the rounding by which the loop stages
+  // may move a point onto a lattice line) to a loop point.
+  std::sort(keyed.begin(), keyed.end(),
+    [](const KeyedPoint& a, const KeyedPoint& b) { return a.UV.u < b.UV.u; });
+  const double eps = 2.0 * tolerance::DomainRounding(fs.Dom.u0, fs.Dom.u1, fs.Dom.v0, fs.Dom.v1);
+  const std::size_t np = planar.Points.size();
+  std::vector<std::int64_t> planarKey(np, -1);
+  for (std::size_t p = 0; p < np; ++p)
+  {
+    const Vec2 x = planar.Points[p];
+    auto it = std::lower_bound(keyed.begin(), keyed.end(), x.u - eps,
+      [](const KeyedPoint& a, double u) { return a.UV.u < u; });
+    double best = eps;
+    for (; it != keyed.end() && it->UV.u <= x.u + eps; ++it)
+    {
+      const double d = std::max(std::abs(it->UV.u - x.u), std::abs(it->UV.v - x.v));
+      if (d <= best)
+      {
+        best = d;
+        planarKey[p] = it->Key;
+      }
+    }
+  }
+
+  // Cracks: points on the face's boundary that are no edge point.
+  {
+    std::vector<std::pair<std::int64_t, std::int64_t>> sides;
+    const std::size_t nt = planar.NumberOfTriangles();
+    sides.reserve(3 * nt);
+    for (std::size_t t = 0; t < nt; ++t)
+      for (int c = 0; c < 3; ++c)
+      {
+        const std::int64_t a = planar.Triangles[3 * t + c];
+        const std::int64_t b = planar.Triangles[3 * t + (c + 1) % 3];
+        sides.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    std::sort(sides.begin(), sides.end());
+    std::vector<char> flagged(np, 0);
+    for (std::size_t s = 0; s < sides.size();)
+    {
+      std::size_t e = s + 1;
+      while (e < sides.size() && sides[e] == sides[s])
+        ++e;
+      if (e - s == 1)
+        for (std::int64_t p : { sides[s].first, sides[s].second })
+          if (planarKey[static_cast<std::size_t>(p)] < 0 && !flagged[static_cast<std::size_t>(p)])
+          {
+            flagged[static_cast<std::size_t>(p)] = 1;
+            ++out.UnsharedBoundaryPoints;
+          }
+      s = e;
+    }
+  }
+
+  std::vector<float> deviation;
+  if (base.ChordalDeviation)
+  {
+    deviation.resize(planar.NumberOfTriangles());
+    out.MaxDeviation =
+      MeasureChordalDeviation(*fs.Surface, fs.Dom, planar, deviation.data(), ParallelFor()).Max;
+  }
+
+  // One face point per key (seams and poles collapse), triangles that collapse dropped.
+  std::vector<std::int64_t> local(np);
+  std::unordered_map<std::int64_t, std::int64_t> byKey;
+  std::vector<Vec2> uv;
+  for (std::size_t p = 0; p < np; ++p)
+  {
+    const std::int64_t key = planarKey[p];
+    if (key >= 0)
+    {
+      auto ins = byKey.emplace(key, static_cast<std::int64_t>(uv.size()));
+      if (ins.second)
+      {
+        uv.push_back(planar.Points[p]);
+        out.Keys.push_back(key);
+      }
+      local[p] = ins.first->second;
+    }
+    else
+    {
+      local[p] = static_cast<std::int64_t>(uv.size());
+      uv.push_back(planar.Points[p]);
+      out.Keys.push_back(-1);
+    }
+  }
+  for (std::size_t t = 0; t < planar.NumberOfTriangles(); ++t)
+  {
+    std::int64_t a = local[static_cast<std::size_t>(planar.Triangles[3 * t])];
+    std::int64_t b = local[static_cast<std::size_t>(planar.Triangles[3 * t + 1])];
+    std::int64_t c = local[static_cast<std::size_t>(planar.Triangles[3 * t + 2])];
+    if (a == b || b == c || a == c)
+      continue;
+    if (face.Reversed)
+      std::swap(b, c);
+    out.Triangles.insert(out.Triangles.end(), { a, b, c });
+    if (!deviation.empty())
+      out.Deviation.push_back(deviation[t]);
+  }
+
+  const std::size_t n = uv.size();
+  out.Points.resize(3 * n);
+  out.Normals.resize(3 * n);
+  out.TCoords.resize(2 * n);
+  SurfacePointBuffers<double> buffers;
+  buffers.Points = out.Points.data();
+  buffers.Normals = out.Normals.data();
+  buffers.TCoords = out.TCoords.data();
+  AssembleSurfacePoints(
+    *fs.Surface, Span<const Vec2>(uv.data(), n), fs.Dom, buffers, ParallelFor());
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    if (out.Keys[p] >= 0)
+    {
+      const auto& x = keyPositions[static_cast<std::size_t>(out.Keys[p])];
+      std::copy(x.begin(), x.end(), out.Points.begin() + static_cast<std::ptrdiff_t>(3 * p));
+    }
+    if (face.Reversed)
+      for (int c = 0; c < 3; ++c)
+        out.Normals[3 * p + c] = -out.Normals[3 * p + c];
+  }
+  return true;
+}
+
+void CountOpenEdges(
+  const ModelMesh& mesh, const std::vector<std::int64_t>& sharedId, ModelReport& report)
+{
+  std::vector<std::pair<std::int64_t, std::int64_t>> sides;
+  sides.reserve(mesh.Triangles.size());
+  for (std::size_t t = 0; t < mesh.NumberOfTriangles(); ++t)
+    for (int c = 0; c < 3; ++c)
+    {
+      const std::int64_t a = sharedId[static_cast<std::size_t>(mesh.Triangles[3 * t + c])];
+      const std::int64_t b =
+        sharedId[static_cast<std::size_t>(mesh.Triangles[3 * t + (c + 1) % 3])];
+      sides.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  std::sort(sides.begin(), sides.end());
+  for (std::size_t s = 0; s < sides.size();)
+  {
+    std::size_t e = s + 1;
+    while (e < sides.size() && sides[e] == sides[s])
+      ++e;
+    report.BoundaryEdges += e - s == 1 ? 1 : 0;
+    report.NonManifoldEdges += e - s > 2 ? 1 : 0;
+    s = e;
+  }
+}
+
+} // namespace
+
+bool MeshModel(
+  const Model& model, const ModelMeshOptions& options, ModelMesh& mesh, ModelReport& report)
+{
+  mesh = ModelMesh();
+  report = ModelReport();
+  auto start = Clock::now();
+  auto stage = [&](const char* name)
+  {
+    const auto now = Clock::now();
+    report.StageSeconds.emplace_back(name, std::chrono::duration<double>(now - start).count());
+    start = now;
+  };
+  const MeshOptions& base = options.Face;
+  {
+    MeshOptions check = base;
+    check.Domain = Domain();
+    if (!check.Validate(report.Messages))
+      return false;
+    if (!(options.RelativeTolerance >= 0.0 && options.RelativeTolerance <= 1.0))
+    {
+      report.Messages.Errors.push_back(
+        "relative tolerance must be in [0, 1], got " + std::to_string(options.RelativeTolerance));
+      return false;
+    }
+  }
+  if (model.Faces.empty())
+  {
+    report.Messages.Errors.push_back("the model has no faces");
+    return false;
+  }
+  std::vector<FaceState> faces;
+  std::vector<EdgeState> edges;
+  CheckModel(model, faces, edges, report.Messages);
+  report.Diagonal = ModelDiagonal(model, faces);
+  double tol = base.ChordalTolerance;
+  if (options.RelativeTolerance > 0.0)
+    tol = options.RelativeTolerance * report.Diagonal;
+  else if (tol <= 0.0 && base.MaximumEdgeLength <= 0.0)
+    tol = ModelMeshOptions::DefaultRelativeTolerance * report.Diagonal;
+  report.Tolerance = tol;
+  // Trim curves are followed to the tolerance, or (edge length alone) to the default share.
+  const double curveTol = tol > 0.0 ? tol : tolerance::TrimCurveDefault * report.Diagonal;
+  for (FaceState& fs : faces)
+  {
+    if (!fs.Ok)
+      continue;
+    const Domain d = fs.Surface->ParameterDomain();
+    fs.UvTolerance = tolerance::TrimCurveParametric * std::hypot(d.u1 - d.u0, d.v1 - d.v0);
+  }
+  stage("check model");
+
+  const ParallelFor& parallel = base.ParallelFor;
+  RunParallel(parallel, edges.size(), 16,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t k = b; k < e; ++k)
+        SampleEdge(edges[k], faces, curveTol, base.MaximumEdgeLength);
+    });
+  stage("sample edges");
+
+  // Each face's domain is its boundary's (u,v) box; its lattice follows from its surface.
+  RunParallel(parallel, faces.size(), 1,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t f = b; f < e; ++f)
+      {
+        FaceState& fs = faces[f];
+        if (!fs.Ok)
+          continue;
+        if (fs.Face->Loops.empty())
+          fs.Dom = fs.Surface->ParameterDomain();
+        else
+        {
+          fs.Dom = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+            std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
+          for (const EdgeState& es : edges)
+            for (std::size_t r = 0; r < es.Uses.size(); ++r)
+              if (es.Uses[r].Face == f)
+                for (const Vec2& p : es.BaseUV[r])
+                {
+                  fs.Dom.u0 = std::min(fs.Dom.u0, p.u);
+                  fs.Dom.u1 = std::max(fs.Dom.u1, p.u);
+                  fs.Dom.v0 = std::min(fs.Dom.v0, p.v);
+                  fs.Dom.v1 = std::max(fs.Dom.v1, p.v);
+                }
+        }
+        if (!(fs.Dom.u1 > fs.Dom.u0 && fs.Dom.v1 > fs.Dom.v0 &&
+              std::isfinite(fs.Dom.u1 - fs.Dom.u0) && std::isfinite(fs.Dom.v1 - fs.Dom.v0)))
+        {
+          fs.Ok = false;
+          fs.Messages.Errors.push_back("its boundary encloses no area in (u,v)");
+          continue;
+        }
+        MeshOptions choose = base;
+        choose.Domain = fs.Dom;
+        choose.ChordalTolerance = tol;
+        choose.ParallelFor = ParallelFor();
+        MeshReport r;
+        ChooseLattice(*fs.Surface, choose, true, r);
+        fs.NU = r.NU;
+        fs.NV = r.NV;
+        for (const std::string& w : r.Messages.Warnings)
+          fs.Messages.Warnings.push_back(w);
+      }
+    });
+  stage("choose face lattices");
+
+  RunParallel(parallel, edges.size(), 16,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t k = b; k < e; ++k)
+        CrossEdge(edges[k], faces);
+    });
+  // Keys: vertices first, then each edge's inner samples, in edge order. Edge points lie
+  // where the lowest-numbered face along the edge puts them.
+  std::vector<std::array<double, 3>> keyPositions(model.Vertices.begin(), model.Vertices.end());
+  for (std::size_t e = 0; e < edges.size(); ++e)
+  {
+    EdgeState& es = edges[e];
+    es.FirstKey = static_cast<std::int64_t>(keyPositions.size());
+    if (model.Edges[e].Degenerated || es.Samples.size() < 2)
+      continue;
+    const std::size_t r = 0;
+    const FaceState& fs = faces[es.Uses[r].Face];
+    for (std::size_t k = 1; k + 1 < es.Samples.size(); ++k)
+    {
+      const EdgeSample& s = es.Samples[k];
+      auto own = std::find_if(s.OnLine.begin(), s.OnLine.end(),
+        [&](const std::pair<UseRef, Vec2>& o) { return o.first == es.Uses[r]; });
+      const Vec2 uv = own != s.OnLine.end() ? own->second : InterpolateUV(es, r, s.T);
+      std::array<double, 3> p;
+      SurfacePoint(*fs.Surface, uv, p.data());
+      keyPositions.push_back(p);
+    }
+  }
+  for (const ModelEdge& me : model.Edges)
+  {
+    if (me.StartVertex < 1 || me.StartVertex > static_cast<int>(model.Vertices.size()) ||
+      me.EndVertex < 1 || me.EndVertex > static_cast<int>(model.Vertices.size()))
+    {
+      report.Messages.Errors.push_back("an edge refers to a vertex that does not exist");
+      return false;
+    }
+  }
+  report.EdgePoints = keyPositions.size();
+  stage("place edge points");
+
+  // Faces in batches, so that progress and abort are handled on the calling thread.
+  std::vector<FaceResult> results(faces.size());
+  const std::size_t batch = std::max<std::size_t>(1, faces.size() / 20);
+  for (std::size_t b0 = 0; b0 < faces.size(); b0 += batch)
+  {
+    const std::size_t b1 = std::min(faces.size(), b0 + batch);
+    RunParallel(parallel, b1 - b0, 1,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t f = b0 + b; f < b0 + e; ++f)
+          if (faces[f].Ok)
+            faces[f].Ok = MeshFace(model, f, faces[f], edges, keyPositions, base, results[f]);
+      });
+    if (base.Progress && !base.Progress(0.05 + 0.85 * static_cast<double>(b1) / faces.size()))
+    {
+      report.Messages.Errors.push_back("aborted");
+      return false;
+    }
+  }
+  stage("mesh faces");
+
+  // Assembly, in face order.
+  report.Faces.resize(faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    FaceMeshReport& fr = report.Faces[f];
+    fr.Id = model.Faces[f].Id;
+    fr.Meshed = faces[f].Ok;
+    fr.NU = faces[f].NU;
+    fr.NV = faces[f].NV;
+    fr.Triangles = results[f].Triangles.size() / 3;
+    fr.MaxDeviation = results[f].MaxDeviation;
+    fr.UnsharedBoundaryPoints = results[f].UnsharedBoundaryPoints;
+    report.FacesMeshed += fr.Meshed ? 1 : 0;
+    for (const std::string& w : faces[f].Messages.Warnings)
+      report.Messages.Warnings.push_back(FaceLabel(model.Faces[f]) + ": " + w);
+    if (!faces[f].Ok && !faces[f].Messages.Errors.empty())
+      report.Messages.Warnings.push_back(
+        FaceLabel(model.Faces[f]) + " is not meshed: " + faces[f].Messages.Errors.front());
+  }
+  if (report.FacesMeshed == 0)
+  {
+    report.Messages.Errors.push_back("no face of the model could be meshed");
+    return false;
+  }
+
+  const std::size_t nkeys = keyPositions.size();
+  std::vector<std::int64_t> keyPoint(nkeys, -1); // global point of a key (first face's copy)
+  std::vector<std::int64_t> sharedId;            // per global point: one id per location
+  std::int64_t nextShared = static_cast<std::int64_t>(nkeys);
+  std::size_t points = 0, triangles = 0;
+  for (const FaceResult& r : results)
+  {
+    points += r.Keys.size();
+    triangles += r.Triangles.size() / 3;
+  }
+  if (options.SharedPoints)
+  {
+    std::vector<char> used(nkeys, 0);
+    for (const FaceResult& r : results)
+      for (std::int64_t k : r.Keys)
+        if (k >= 0)
+          used[static_cast<std::size_t>(k)] = 1;
+    std::int64_t next = 0;
+    for (std::size_t k = 0; k < nkeys; ++k)
+      if (used[k])
+        keyPoint[k] = next++;
+    points = static_cast<std::size_t>(next);
+    for (const FaceResult& r : results)
+      for (std::int64_t k : r.Keys)
+        points += k < 0 ? 1 : 0;
+  }
+  mesh.Points.resize(3 * points);
+  if (base.Normals)
+    mesh.Normals.resize(3 * points);
+  if (base.TextureCoordinates)
+    mesh.TCoords.resize(2 * points);
+  mesh.Triangles.resize(3 * triangles);
+  mesh.TriangleFaces.resize(triangles);
+  if (base.ChordalDeviation)
+    mesh.ChordalDeviation.resize(triangles);
+  sharedId.resize(points);
+  std::int64_t nextPoint =
+    options.SharedPoints ? *std::max_element(keyPoint.begin(), keyPoint.end()) + 1 : 0;
+  if (nextPoint < 0)
+    nextPoint = 0;
+  std::vector<char> written(options.SharedPoints ? static_cast<std::size_t>(nextPoint) : 0, 0);
+  std::size_t tri = 0;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    const FaceResult& r = results[f];
+    std::vector<std::int64_t> global(r.Keys.size());
+    for (std::size_t p = 0; p < r.Keys.size(); ++p)
+    {
+      const std::int64_t key = r.Keys[p];
+      std::int64_t g;
+      bool write = true;
+      if (options.SharedPoints && key >= 0)
+      {
+        g = keyPoint[static_cast<std::size_t>(key)];
+        write = !written[static_cast<std::size_t>(g)];
+        written[static_cast<std::size_t>(g)] = 1;
+      }
+      else
+      {
+        g = nextPoint++;
+        if (key >= 0 && keyPoint[static_cast<std::size_t>(key)] < 0)
+          keyPoint[static_cast<std::size_t>(key)] = g;
+      }
+      global[p] = g;
+      const std::size_t gi = static_cast<std::size_t>(g);
+      sharedId[gi] = key >= 0 ? key : nextShared++;
+      if (!write)
+        continue;
+      std::copy_n(r.Points.begin() + static_cast<std::ptrdiff_t>(3 * p), 3,
+        mesh.Points.begin() + static_cast<std::ptrdiff_t>(3 * gi));
+      if (base.Normals)
+        std::copy_n(r.Normals.begin() + static_cast<std::ptrdiff_t>(3 * p), 3,
+          mesh.Normals.begin() + static_cast<std::ptrdiff_t>(3 * gi));
+      if (base.TextureCoordinates)
+        std::copy_n(r.TCoords.begin() + static_cast<std::ptrdiff_t>(2 * p), 2,
+          mesh.TCoords.begin() + static_cast<std::ptrdiff_t>(2 * gi));
+    }
+    for (std::size_t t = 0; t < r.Triangles.size() / 3; ++t, ++tri)
+    {
+      for (int c = 0; c < 3; ++c)
+        mesh.Triangles[3 * tri + c] = global[static_cast<std::size_t>(r.Triangles[3 * t + c])];
+      mesh.TriangleFaces[tri] = static_cast<std::int32_t>(f);
+      if (base.ChordalDeviation)
+        mesh.ChordalDeviation[tri] = r.Deviation[t];
+    }
+  }
+  CountOpenEdges(mesh, sharedId, report);
+
+  if (base.ChordalDeviation)
+  {
+    report.DeviationMeasured = true;
+    report.Deviation.Triangles = triangles;
+    double sum = 0.0;
+    for (std::size_t t = 0; t < triangles; ++t)
+    {
+      report.Deviation.Max = std::max(report.Deviation.Max, double(mesh.ChordalDeviation[t]));
+      sum += mesh.ChordalDeviation[t];
+    }
+    report.Deviation.Mean = triangles ? sum / triangles : 0.0;
+  }
+  for (std::size_t t = 0; t < triangles; ++t)
+    for (int c = 0; c < 3; ++c)
+    {
+      const double* a = &mesh.Points[3 * static_cast<std::size_t>(mesh.Triangles[3 * t + c])];
+      const double* b =
+        &mesh.Points[3 * static_cast<std::size_t>(mesh.Triangles[3 * t + (c + 1) % 3])];
+      report.Deviation.MaxEdgeLength = std::max(report.Deviation.MaxEdgeLength, Distance3(a, b));
+    }
+  if (base.MinimumAngle)
+  {
+    mesh.MinimumAngle.resize(triangles);
+    MeasureMinimumAngles(
+      mesh.Points.data(), mesh.Triangles.data(), triangles, mesh.MinimumAngle.data());
+  }
+
+  if (options.FeatureEdges)
+  {
+    for (std::size_t e = 0; e < edges.size(); ++e)
+    {
+      const EdgeState& es = edges[e];
+      const ModelEdge& me = model.Edges[e];
+      const bool seam = es.Uses.size() == 2 && es.Uses[0].Face == es.Uses[1].Face;
+      if (me.Degenerated || seam || es.Samples.size() < 2)
+        continue;
+      std::vector<std::int64_t> line;
+      for (std::size_t k = 0; k < es.Samples.size(); ++k)
+      {
+        const std::int64_t key = k == 0 ? me.StartVertex - 1
+          : k + 1 == es.Samples.size()  ? me.EndVertex - 1
+                                        : es.FirstKey + static_cast<std::int64_t>(k) - 1;
+        const std::int64_t g = keyPoint[static_cast<std::size_t>(key)];
+        if (g < 0)
+        {
+          line.clear();
+          break;
+        }
+        line.push_back(g);
+      }
+      if (line.size() >= 2)
+      {
+        mesh.EdgeLines.push_back(std::move(line));
+        mesh.EdgeLineIds.push_back(static_cast<int>(e) + 1);
+      }
+    }
+  }
+  stage("assemble");
+  if (base.Progress)
+    base.Progress(1.0);
+  return true;
+}
+
+} // namespace lattice

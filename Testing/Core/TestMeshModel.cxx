@@ -1,0 +1,341 @@
+// The model pipeline (MeshModel): faces that share edges share their points, so closed solids
+// give closed meshes; seams close, poles collapse to one point; reversed faces face outwards;
+// bad faces are left out with a warning naming them.
+#include "MeshModel.h"
+#include "NurbsShapes.h"
+#include "Parallel.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <tuple>
+
+using lattice::Model;
+using lattice::ModelMesh;
+using lattice::ModelMeshOptions;
+using lattice::ModelReport;
+
+namespace
+{
+using P3 = std::array<double, 3>;
+
+lattice::NurbsCurveData Line2(lattice::Vec2 a, lattice::Vec2 b, double t0, double t1)
+{
+  lattice::NurbsCurveData c;
+  c.Basis.Degree = 1;
+  c.Basis.Knots = { t0, t0, t1, t1 };
+  c.Points = { a, b };
+  return c;
+}
+
+// A box [0,a] x [0,b] x [0,c]: six bilinear faces, each parametrised over [0,1]^2 with
+// S_u x S_v outward (or inward and Reversed, for `reversedFaces`).
+Model Box(double a, double b, double c, bool reversedFaces = false)
+{
+  Model m;
+  for (int k = 0; k < 8; ++k)
+    m.Vertices.push_back({ (k & 1) * a, ((k >> 1) & 1) * b, ((k >> 2) & 1) * c });
+  // Corners counter-clockwise seen from outside.
+  const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  std::map<std::pair<int, int>, int> edgeOf;
+  for (int f = 0; f < 6; ++f)
+  {
+    int q[4];
+    std::copy(quads[f], quads[f] + 4, q);
+    if (reversedFaces)
+      std::swap(q[1], q[3]);
+    lattice::ModelFace face;
+    face.Id = f + 1;
+    face.Reversed = reversedFaces;
+    face.SurfaceType = "Plane";
+    face.Surface.U.Degree = face.Surface.V.Degree = 1;
+    face.Surface.U.Knots = face.Surface.V.Knots = { 0, 0, 1, 1 };
+    for (int corner : { q[0], q[1], q[3], q[2] }) // (0,0) (1,0) (0,1) (1,1)
+      face.Surface.Points.insert(face.Surface.Points.end(),
+        m.Vertices[static_cast<std::size_t>(corner)].begin(),
+        m.Vertices[static_cast<std::size_t>(corner)].end());
+    const lattice::Vec2 uv[4] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+    lattice::ModelLoop loop;
+    for (int s = 0; s < 4; ++s)
+    {
+      const int v0 = q[s], v1 = q[(s + 1) % 4];
+      const auto key = std::make_pair(std::min(v0, v1), std::max(v0, v1));
+      if (!edgeOf.count(key))
+      {
+        lattice::ModelEdge e;
+        e.StartVertex = key.first + 1;
+        e.EndVertex = key.second + 1;
+        m.Edges.push_back(e);
+        edgeOf[key] = static_cast<int>(m.Edges.size());
+      }
+      lattice::EdgeUse use;
+      use.Edge = edgeOf[key];
+      use.Reversed = v0 != key.first;
+      // The curve runs from the edge's start vertex to its end vertex.
+      use.Curve =
+        use.Reversed ? Line2(uv[(s + 1) % 4], uv[s], 0, 1) : Line2(uv[s], uv[(s + 1) % 4], 0, 1);
+      loop.Uses.push_back(use);
+    }
+    face.Loops.push_back(loop);
+    m.Faces.push_back(face);
+  }
+  return m;
+}
+
+// A sphere as one face: the seam twice, the poles as degenerated edges.
+Model Sphere(double r, bool reversed)
+{
+  Model m;
+  lattice::ModelFace face;
+  face.Id = 1;
+  face.Reversed = reversed;
+  face.Surface = lattice::NurbsSphere(r);
+  const lattice::NurbsSurface s(face.Surface);
+  const lattice::Domain d = s.ParameterDomain();
+  P3 south, north;
+  s.Evaluate2(d.u0, d.v0, south.data(), nullptr, nullptr, nullptr, nullptr, nullptr);
+  s.Evaluate2(d.u0, d.v1, north.data(), nullptr, nullptr, nullptr, nullptr, nullptr);
+  m.Vertices = { south, north };
+  lattice::ModelEdge bottom, top, seam;
+  bottom.StartVertex = bottom.EndVertex = 1;
+  bottom.T0 = d.u0;
+  bottom.T1 = d.u1;
+  bottom.Degenerated = true;
+  top = bottom;
+  top.StartVertex = top.EndVertex = 2;
+  seam.StartVertex = 1;
+  seam.EndVertex = 2;
+  seam.T0 = d.v0;
+  seam.T1 = d.v1;
+  m.Edges = { bottom, top, seam };
+  lattice::ModelLoop loop;
+  loop.Uses.push_back({ 1, false, Line2({ d.u0, d.v0 }, { d.u1, d.v0 }, d.u0, d.u1) });
+  loop.Uses.push_back({ 3, false, Line2({ d.u1, d.v0 }, { d.u1, d.v1 }, d.v0, d.v1) });
+  loop.Uses.push_back({ 2, true, Line2({ d.u0, d.v1 }, { d.u1, d.v1 }, d.u0, d.u1) });
+  loop.Uses.push_back({ 3, true, Line2({ d.u0, d.v0 }, { d.u0, d.v1 }, d.v0, d.v1) });
+  face.Loops.push_back(loop);
+  m.Faces.push_back(face);
+  return m;
+}
+
+struct Measures
+{
+  double Area = 0.0;
+  double Volume = 0.0; // signed, divergence theorem: positive when triangles face outwards
+  double MinArea = 1e300;
+  std::size_t OpenEdgesByPosition = 0; // after merging bitwise-equal positions
+};
+
+Measures Measure(const ModelMesh& mesh)
+{
+  Measures m;
+  std::map<std::tuple<double, double, double>, std::int64_t> byPosition;
+  std::vector<std::int64_t> merged(mesh.NumberOfPoints());
+  for (std::size_t p = 0; p < mesh.NumberOfPoints(); ++p)
+  {
+    const auto key =
+      std::make_tuple(mesh.Points[3 * p], mesh.Points[3 * p + 1], mesh.Points[3 * p + 2]);
+    merged[p] = byPosition.emplace(key, static_cast<std::int64_t>(byPosition.size())).first->second;
+  }
+  std::map<std::pair<std::int64_t, std::int64_t>, int> sides;
+  for (std::size_t t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    const double* a = &mesh.Points[3 * static_cast<std::size_t>(mesh.Triangles[3 * t])];
+    const double* b = &mesh.Points[3 * static_cast<std::size_t>(mesh.Triangles[3 * t + 1])];
+    const double* c = &mesh.Points[3 * static_cast<std::size_t>(mesh.Triangles[3 * t + 2])];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    m.Area += area;
+    m.MinArea = std::min(m.MinArea, area);
+    m.Volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                  a[2] * (b[0] * c[1] - b[1] * c[0])) /
+      6.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int64_t x = merged[static_cast<std::size_t>(mesh.Triangles[3 * t + k])];
+      const std::int64_t y = merged[static_cast<std::size_t>(mesh.Triangles[3 * t + (k + 1) % 3])];
+      ++sides[{ std::min(x, y), std::max(x, y) }];
+    }
+  }
+  for (const auto& s : sides)
+    m.OpenEdgesByPosition += s.second != 2 ? 1 : 0;
+  return m;
+}
+
+ModelMeshOptions Options(bool shared)
+{
+  ModelMeshOptions o;
+  o.SharedPoints = shared;
+  o.Face.ChordalDeviation = true;
+  return o;
+}
+
+} // namespace
+
+TEST(MeshModel, BoxIsClosedWithSharedPointsAndWithPerFacePoints)
+{
+  const Model box = Box(1.0, 2.0, 3.0);
+  for (bool shared : { true, false })
+  {
+    ModelMeshOptions o = Options(shared);
+    // Different lattices on faces that share an edge: each edge carries both faces' crossings.
+    o.Face.MaximumEdgeLength = 0.37;
+    ModelMesh mesh;
+    ModelReport report;
+    ASSERT_TRUE(lattice::MeshModel(box, o, mesh, report)) << report.Messages.Errors.front();
+    EXPECT_TRUE(report.Messages.Warnings.empty());
+    EXPECT_EQ(report.FacesMeshed, 6u);
+    EXPECT_EQ(report.BoundaryEdges, 0u);
+    EXPECT_EQ(report.NonManifoldEdges, 0u);
+    const Measures m = Measure(mesh);
+    EXPECT_EQ(m.OpenEdgesByPosition, 0u) << "positions of shared points must be bitwise equal";
+    EXPECT_NEAR(m.Area, 2 * (1 * 2 + 2 * 3 + 1 * 3), 1e-12);
+    EXPECT_NEAR(m.Volume, 6.0, 1e-12);
+    EXPECT_LE(report.Deviation.MaxEdgeLength, 0.37 * (1 + 1e-9));
+    for (const auto& f : report.Faces)
+    {
+      EXPECT_TRUE(f.Meshed);
+      EXPECT_EQ(f.UnsharedBoundaryPoints, 0u) << "face " << f.Id;
+    }
+    // Faces of different sizes got different lattices (else the test would not test sharing).
+    EXPECT_NE(report.Faces[0].NU * 1000 + report.Faces[0].NV,
+      report.Faces[2].NU * 1000 + report.Faces[2].NV);
+    // Shared: each edge point once; per face: once per face along it.
+    static std::size_t sharedPoints = 0;
+    if (shared)
+    {
+      sharedPoints = mesh.NumberOfPoints();
+    }
+    else
+    {
+      EXPECT_GT(mesh.NumberOfPoints(), sharedPoints);
+    }
+  }
+}
+
+TEST(MeshModel, ReversedFacesGiveOutwardTrianglesAndNormals)
+{
+  ModelMeshOptions o = Options(false);
+  o.Face.MaximumEdgeLength = 0.5;
+  ModelMesh mesh;
+  ModelReport report;
+  ASSERT_TRUE(lattice::MeshModel(Box(1.0, 1.0, 1.0, true), o, mesh, report));
+  const Measures m = Measure(mesh);
+  EXPECT_NEAR(m.Volume, 1.0, 1e-12);
+  // Every normal points away from the box's centre.
+  for (std::size_t p = 0; p < mesh.NumberOfPoints(); ++p)
+  {
+    double dot = 0.0;
+    for (int c = 0; c < 3; ++c)
+      dot += (mesh.Points[3 * p + c] - 0.5) * mesh.Normals[3 * p + c];
+    EXPECT_GT(dot, 0.0);
+  }
+}
+
+TEST(MeshModel, SphereSeamClosesAndPolesCollapse)
+{
+  const double r = 2.0;
+  for (bool reversed : { false, true })
+  {
+    ModelMeshOptions o = Options(true);
+    o.RelativeTolerance = 1e-3;
+    ModelMesh mesh;
+    ModelReport report;
+    ASSERT_TRUE(lattice::MeshModel(Sphere(r, reversed), o, mesh, report));
+    EXPECT_EQ(report.BoundaryEdges, 0u);
+    EXPECT_EQ(report.NonManifoldEdges, 0u);
+    EXPECT_EQ(report.Faces[0].UnsharedBoundaryPoints, 0u);
+    const Measures m = Measure(mesh);
+    EXPECT_EQ(m.OpenEdgesByPosition, 0u);
+    EXPECT_GT(m.MinArea, 0.0) << "no zero-area triangle at the poles";
+    const double pi = 3.14159265358979323846;
+    EXPECT_NEAR(m.Area, 4 * pi * r * r, 4 * pi * r * r * 1e-3);
+    // One orientation faces outwards, the other inwards: the flag flips the triangles.
+    EXPECT_NEAR(std::abs(m.Volume), 4.0 / 3.0 * pi * r * r * r, 4.0 / 3.0 * pi * r * r * r * 1e-3);
+    EXPECT_LE(report.Deviation.Max, report.Tolerance);
+    EXPECT_GT(report.Tolerance, 0.0);
+    static double firstVolume = 0.0;
+    if (!reversed)
+      firstVolume = m.Volume;
+    else
+      EXPECT_NEAR(m.Volume, -firstVolume, 1e-9);
+  }
+}
+
+TEST(MeshModel, SameMeshForAnyThreadCount)
+{
+  const Model box = Box(1.0, 2.0, 3.0);
+  ModelMeshOptions o = Options(false);
+  o.Face.MaximumEdgeLength = 0.3;
+  ModelMesh serial, threaded;
+  ModelReport r1, r2;
+  ASSERT_TRUE(lattice::MeshModel(box, o, serial, r1));
+  o.Face.ParallelFor = lattice::ThreadParallelFor(3);
+  ASSERT_TRUE(lattice::MeshModel(box, o, threaded, r2));
+  ASSERT_EQ(serial.Points.size(), threaded.Points.size());
+  ASSERT_EQ(serial.Triangles.size(), threaded.Triangles.size());
+  EXPECT_EQ(0,
+    std::memcmp(
+      serial.Points.data(), threaded.Points.data(), serial.Points.size() * sizeof(double)));
+  EXPECT_EQ(0,
+    std::memcmp(serial.Triangles.data(), threaded.Triangles.data(),
+      serial.Triangles.size() * sizeof(std::int64_t)));
+}
+
+TEST(MeshModel, BadFaceIsLeftOutAndNamed)
+{
+  Model box = Box(1.0, 1.0, 1.0);
+  box.Faces[3].Name = "lid";
+  box.Faces[3].Surface.U.Knots = { 0, 1 }; // invalid knot vector
+  ModelMeshOptions o = Options(true);
+  ModelMesh mesh;
+  ModelReport report;
+  ASSERT_TRUE(lattice::MeshModel(box, o, mesh, report));
+  EXPECT_EQ(report.FacesMeshed, 5u);
+  ASSERT_FALSE(report.Messages.Warnings.empty());
+  EXPECT_NE(report.Messages.Warnings.front().find("face 4 (lid)"), std::string::npos)
+    << report.Messages.Warnings.front();
+  EXPECT_GT(report.BoundaryEdges, 0u); // the hole where the face is missing
+  for (std::size_t t = 0; t < mesh.NumberOfTriangles(); ++t)
+    EXPECT_NE(mesh.TriangleFaces[t], 3);
+
+  // A model whose every face is bad is an error; so is an edge reference out of range.
+  Model bad = Box(1.0, 1.0, 1.0);
+  for (auto& f : bad.Faces)
+    f.Loops[0].Uses[0].Edge = 99;
+  EXPECT_FALSE(lattice::MeshModel(bad, o, mesh, report));
+  EXPECT_EQ(mesh.NumberOfTriangles(), 0u);
+  EXPECT_FALSE(report.Messages.Errors.empty());
+  EXPECT_FALSE(lattice::MeshModel(Model(), o, mesh, report));
+}
+
+TEST(MeshModel, FeatureEdgesFollowTheEdges)
+{
+  ModelMeshOptions o = Options(false);
+  o.FeatureEdges = true;
+  o.Face.MaximumEdgeLength = 0.25;
+  ModelMesh mesh;
+  ModelReport report;
+  ASSERT_TRUE(lattice::MeshModel(Box(1.0, 1.0, 1.0), o, mesh, report));
+  ASSERT_EQ(mesh.EdgeLines.size(), 12u);
+  for (const auto& line : mesh.EdgeLines)
+  {
+    double length = 0.0;
+    for (std::size_t k = 0; k + 1 < line.size(); ++k)
+    {
+      const double* a = &mesh.Points[3 * static_cast<std::size_t>(line[k])];
+      const double* b = &mesh.Points[3 * static_cast<std::size_t>(line[k + 1])];
+      length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+        (a[2] - b[2]) * (a[2] - b[2]));
+    }
+    EXPECT_NEAR(length, 1.0, 1e-12);
+    EXPECT_GE(line.size(), 5u);
+  }
+}
