@@ -256,9 +256,10 @@ TEST(MeshModel, SphereSeamClosesAndPolesCollapse)
     EXPECT_EQ(m.OpenEdgesByPosition, 0u);
     EXPECT_GT(m.MinArea, 0.0) << "no zero-area triangle at the poles";
     const double pi = 3.14159265358979323846;
-    EXPECT_NEAR(m.Area, 4 * pi * r * r, 4 * pi * r * r * 1e-3);
+    EXPECT_NEAR(m.Area, 4 * pi * r * r, 4 * pi * r * r * 2 * report.Tolerance / r);
     // One orientation faces outwards, the other inwards: the flag flips the triangles.
-    EXPECT_NEAR(std::abs(m.Volume), 4.0 / 3.0 * pi * r * r * r, 4.0 / 3.0 * pi * r * r * r * 1e-3);
+    // A mesh within tolerance d of the surface encloses the volume to within area x d.
+    EXPECT_NEAR(std::abs(m.Volume), 4.0 / 3.0 * pi * r * r * r, 4 * pi * r * r * report.Tolerance);
     EXPECT_LE(report.Deviation.Max, report.Tolerance);
     EXPECT_GT(report.Tolerance, 0.0);
     static double firstVolume = 0.0;
