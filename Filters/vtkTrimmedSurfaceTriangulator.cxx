@@ -1,6 +1,8 @@
 #include "vtkTrimmedSurfaceTriangulator.h"
 
+#include "MeshModel.h"
 #include "MeshTrimmedSurface.h"
+#include "ModelBlocks.h"
 #include "Nurbs.h"
 #include "TrimInput.h"
 
@@ -24,9 +26,11 @@
 #include "vtkSmartPointer.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVersion.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -205,6 +209,123 @@ void MoveToPolyData(lattice::SurfaceMesh& mesh, const lattice::MeshReport& repor
     output->GetFieldData()->AddArray(bound);
   }
 }
+
+// A cell array over the feature-edge lines (first, as vtkPolyData orders lines before polys)
+// and then the triangles.
+template<typename ArrayT, typename LineValue, typename TriangleValue>
+vtkSmartPointer<ArrayT> CellArray(
+  const char* name, vtkIdType lines, vtkIdType triangles, LineValue line, TriangleValue triangle)
+{
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(lines + triangles);
+  for (vtkIdType c = 0; c < lines; ++c)
+    a->SetValue(c, line(c));
+  for (vtkIdType t = 0; t < triangles; ++t)
+    a->SetValue(lines + t, triangle(t));
+  return a;
+}
+
+// The model's mesh into `output`: points, normals and texture coordinates adopted; FaceId,
+// SolidId, PartId (and FaceColor, where the file has colours) per triangle; feature edges as
+// lines with EdgeId.
+void MoveModelToPolyData(lattice::ModelMesh& mesh, const lattice::Model& model,
+  const lattice::ModelReport& report, const lattice::MeshOptions& options, bool singlePrecision,
+  vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  if (singlePrecision)
+  {
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.NumberOfPoints()));
+    auto* f = static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0);
+    for (std::size_t k = 0; k < mesh.Points.size(); ++k)
+      f[k] = static_cast<float>(mesh.Points[k]);
+  }
+  else
+  {
+    vtkNew<vtkDoubleArray> data;
+    Adopt(data.Get(), mesh.Points, 3);
+    points->SetData(data);
+  }
+  output->SetPoints(points);
+  if (options.Normals)
+    output->GetPointData()->SetNormals(AdoptNamed<vtkFloatArray>("Normals", mesh.Normals, 3));
+  if (options.TextureCoordinates)
+    output->GetPointData()->SetTCoords(AdoptNamed<vtkFloatArray>("TCoords", mesh.TCoords, 2));
+
+  const vtkIdType nt = static_cast<vtkIdType>(mesh.NumberOfTriangles());
+  const vtkIdType nl = static_cast<vtkIdType>(mesh.EdgeLines.size());
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(nt + 1);
+  for (vtkIdType t = 0; t <= nt; ++t)
+    offsets->SetValue(t, 3 * t);
+  vtkNew<vtkIdTypeArray> connectivity;
+  Adopt(connectivity.Get(), mesh.Triangles, 1);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+  output->SetPolys(polys);
+  if (nl > 0)
+  {
+    vtkNew<vtkCellArray> lines;
+    for (const auto& line : mesh.EdgeLines)
+    {
+      lines->InsertNextCell(static_cast<vtkIdType>(line.size()));
+      for (std::int64_t p : line)
+        lines->InsertCellPoint(p);
+    }
+    output->SetLines(lines);
+  }
+  const auto& faces = mesh.TriangleFaces;
+  auto face = [&](vtkIdType t) -> const lattice::ModelFace&
+  { return model.Faces[static_cast<std::size_t>(faces[static_cast<std::size_t>(t)])]; };
+  auto zero = [](vtkIdType) { return 0; };
+  vtkCellData* cd = output->GetCellData();
+  cd->AddArray(
+    CellArray<vtkIntArray>("FaceId", nl, nt, zero, [&](vtkIdType t) { return face(t).Id; }));
+  cd->AddArray(
+    CellArray<vtkIntArray>("SolidId", nl, nt, zero, [&](vtkIdType t) { return face(t).SolidId; }));
+  cd->AddArray(
+    CellArray<vtkIntArray>("PartId", nl, nt, zero, [&](vtkIdType t) { return face(t).PartId; }));
+  if (nl > 0)
+    cd->AddArray(CellArray<vtkIntArray>(
+      "EdgeId", nl, nt, [&](vtkIdType c) { return mesh.EdgeLineIds[static_cast<std::size_t>(c)]; },
+      zero));
+  const bool colours = std::any_of(
+    model.Faces.begin(), model.Faces.end(), [](const lattice::ModelFace& f) { return f.HasColor; });
+  if (colours)
+  {
+    vtkNew<vtkUnsignedCharArray> rgb;
+    rgb->SetName("FaceColor");
+    rgb->SetNumberOfComponents(3);
+    rgb->SetNumberOfTuples(nl + nt);
+    for (vtkIdType c = 0; c < nl + nt; ++c)
+    {
+      const lattice::ModelFace* f = c < nl ? nullptr : &face(c - nl);
+      for (int k = 0; k < 3; ++k)
+      {
+        const double x = f && f->HasColor ? f->Color[static_cast<std::size_t>(k)] : 0.8;
+        rgb->SetTypedComponent(
+          c, k, static_cast<unsigned char>(std::lround(255.0 * std::min(1.0, std::max(0.0, x)))));
+      }
+    }
+    cd->AddArray(rgb);
+  }
+  auto perTriangle = [&](const char* name, lattice::Buffer<float>& values)
+  {
+    cd->AddArray(CellArray<vtkFloatArray>(
+      name, nl, nt, [](vtkIdType) { return 0.0f; },
+      [&](vtkIdType t) { return values[static_cast<std::size_t>(t)]; }));
+  };
+  if (options.ChordalDeviation)
+    perTriangle("ChordalDeviation", mesh.ChordalDeviation);
+  if (options.MinimumAngle)
+    perTriangle("MinimumAngle", mesh.MinimumAngle);
+  vtkNew<vtkDoubleArray> tolerance;
+  tolerance->SetName("ChordalTolerance");
+  tolerance->InsertNextValue(report.Tolerance);
+  output->GetFieldData()->AddArray(tolerance);
+}
 }
 
 vtkTrimmedSurfaceTriangulator::vtkTrimmedSurfaceTriangulator()
@@ -251,6 +372,10 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
   lattice::TrimInput trims;
   if (auto* blocks = vtkMultiBlockDataSet::SafeDownCast(input))
   {
+    if (lattice::input::IsModel(blocks))
+    {
+      return this->RequestModel(blocks, output);
+    }
     std::string error;
     if (!lattice::input::ReadTrimmedSurfaceBlocks(
           blocks, fileSurface, trimLines, trims.CurveLoops, error))
@@ -304,10 +429,63 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
   return 1;
 }
 
+int vtkTrimmedSurfaceTriangulator::RequestModel(vtkMultiBlockDataSet* blocks, vtkPolyData* output)
+{
+  lattice::Model model;
+  std::string error;
+  if (!lattice::input::ModelFromBlocks(blocks, model, error))
+  {
+    vtkErrorMacro("Bad model input: " << error << ".");
+    return 0;
+  }
+  this->NumberOfFaces = static_cast<int>(model.Faces.size());
+  lattice::ModelMeshOptions options;
+  options.Face = this->MakeOptions(nullptr);
+  options.RelativeTolerance = this->RelativeTolerance;
+  options.SharedPoints = this->SharedPoints != 0;
+  options.FeatureEdges = this->GenerateFeatureEdges != 0;
+  lattice::ModelMesh mesh;
+  lattice::ModelReport report;
+  const bool ok = lattice::MeshModel(model, options, mesh, report);
+  for (const std::string& w : report.Messages.Warnings)
+  {
+    vtkWarningMacro(<< w);
+  }
+  for (const std::string& e : report.Messages.Errors)
+  {
+    vtkErrorMacro(<< e);
+  }
+  this->NumberOfFacesMeshed = static_cast<int>(report.FacesMeshed);
+  this->ToleranceUsed = report.Tolerance;
+  this->NumberOfBoundaryEdges = static_cast<vtkIdType>(report.BoundaryEdges);
+  this->NumberOfNonManifoldEdges = static_cast<vtkIdType>(report.NonManifoldEdges);
+  this->ResolutionUsed[0] = this->ResolutionUsed[1] = 0;
+  for (const auto& f : report.Faces)
+  {
+    this->ResolutionUsed[0] = std::max(this->ResolutionUsed[0], f.NU);
+    this->ResolutionUsed[1] = std::max(this->ResolutionUsed[1], f.NV);
+  }
+  this->MeasuredDeviation[0] = report.DeviationMeasured ? report.Deviation.Max : 0.0;
+  this->MeasuredDeviation[1] = report.DeviationMeasured ? report.Deviation.Mean : 0.0;
+  this->MeasuredLongestEdge = report.DeviationMeasured ? report.Deviation.MaxEdgeLength : 0.0;
+  this->Stages = report.StageSeconds;
+  if (!ok)
+  {
+    return 0;
+  }
+  MoveModelToPolyData(
+    mesh, model, report, options.Face, this->OutputPointsPrecision == SINGLE_PRECISION, output);
+  return 1;
+}
+
 lattice::MeshOptions vtkTrimmedSurfaceTriangulator::MakeOptions(vtkParametricFunction* function)
 {
   lattice::MeshOptions options;
-  if (this->UseFunctionDomain)
+  if (!function)
+  {
+    // A model: each face's domain is its own.
+  }
+  else if (this->UseFunctionDomain)
   {
     options.Domain = { function->GetMinimumU(), function->GetMaximumU(), function->GetMinimumV(),
       function->GetMaximumV() };
@@ -408,6 +586,14 @@ void vtkTrimmedSurfaceTriangulator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ChordalTolerance: " << this->ChordalTolerance << "\n";
   os << indent << "MaximumEdgeLength: " << this->MaximumEdgeLength << "\n";
   os << indent << "MaximumResolution: " << this->MaximumResolution << "\n";
+  os << indent << "RelativeTolerance: " << this->RelativeTolerance << "\n";
+  os << indent << "SharedPoints: " << (this->SharedPoints ? "On" : "Off") << "\n";
+  os << indent << "GenerateFeatureEdges: " << (this->GenerateFeatureEdges ? "On" : "Off") << "\n";
+  os << indent << "NumberOfFaces: " << this->NumberOfFaces << " (" << this->NumberOfFacesMeshed
+     << " meshed)\n";
+  os << indent << "ToleranceUsed: " << this->ToleranceUsed << "\n";
+  os << indent << "NumberOfBoundaryEdges: " << this->NumberOfBoundaryEdges << "\n";
+  os << indent << "NumberOfNonManifoldEdges: " << this->NumberOfNonManifoldEdges << "\n";
   os << indent << "ResolutionUsed: " << this->ResolutionUsed[0] << " x " << this->ResolutionUsed[1]
      << "\n";
   os << indent << "GenerateChordalDeviation: " << (this->GenerateChordalDeviation ? "On" : "Off")

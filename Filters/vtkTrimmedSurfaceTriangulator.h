@@ -43,7 +43,9 @@
 #include <utility> // for the stages
 #include <vector>  // for the stages
 
+class vtkMultiBlockDataSet;
 class vtkParametricFunction;
+class vtkPolyData;
 namespace lattice
 {
 struct MeshOptions;
@@ -123,6 +125,47 @@ public:
   vtkSetClampMacro(MaximumEdgeLength, double, lattice::parameters::MaximumEdgeLength.Minimum,
     lattice::parameters::MaximumEdgeLength.Maximum);
   vtkGetMacro(MaximumEdgeLength, double);
+  ///@}
+
+  ///@{
+  /// B-rep models (a multiblock in the model format, e.g. from vtkCADReader): the chordal
+  /// tolerance as a fraction of the model's bounding-box diagonal (0 = off, the default; with
+  /// no accuracy limit at all a model is meshed at 1e-3 of its diagonal). Overrides
+  /// ChordalTolerance for models; ignored for single surfaces.
+  vtkSetClampMacro(RelativeTolerance, double, lattice::parameters::RelativeTolerance.Minimum,
+    lattice::parameters::RelativeTolerance.Maximum);
+  vtkGetMacro(RelativeTolerance, double);
+  ///@}
+
+  ///@{
+  /// B-rep models: with SharedPoints on, one point per location, so that a closed solid has no
+  /// boundary and no non-manifold edge (for export, volume meshing, printing); its edge points
+  /// take the normal and texture coordinates of the lowest-numbered face. Off (the default),
+  /// each face has its own copies of its edge points, bitwise equal in position, with its own
+  /// normals: crisp shading where faces meet at an angle, and vtkCleanPolyData with tolerance
+  /// 0 merges them into the shared mesh.
+  vtkSetMacro(SharedPoints, vtkTypeBool);
+  vtkGetMacro(SharedPoints, vtkTypeBool);
+  vtkBooleanMacro(SharedPoints, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// B-rep models: also output every B-rep edge (not seams or poles) as a polyline through its
+  /// mesh points, with cell data EdgeId (default off).
+  vtkSetMacro(GenerateFeatureEdges, vtkTypeBool);
+  vtkGetMacro(GenerateFeatureEdges, vtkTypeBool);
+  vtkBooleanMacro(GenerateFeatureEdges, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// B-rep models, from the last update: faces in the model and meshed, the absolute chordal
+  /// tolerance used, and, over one point per location, the edges of one triangle (boundary)
+  /// and of more than two (non-manifold). A closed solid gives 0 and 0.
+  vtkGetMacro(NumberOfFaces, int);
+  vtkGetMacro(NumberOfFacesMeshed, int);
+  vtkGetMacro(ToleranceUsed, double);
+  vtkGetMacro(NumberOfBoundaryEdges, vtkIdType);
+  vtkGetMacro(NumberOfNonManifoldEdges, vtkIdType);
   ///@}
 
   ///@{
@@ -212,6 +255,8 @@ protected:
   lattice::MeshOptions MakeOptions(vtkParametricFunction* function);
   /// Reports the run's messages and keeps what the Get...Used/Measured methods return.
   void KeepReport(const lattice::MeshReport& report);
+  /// Meshes a B-rep model (the model format) into `output`.
+  int RequestModel(vtkMultiBlockDataSet* blocks, vtkPolyData* output);
 
   vtkParametricFunction* ParametricFunction = nullptr;
   int Resolution[2] = { lattice::parameters::Resolution.Default,
@@ -224,6 +269,14 @@ protected:
   double ChordalTolerance = lattice::parameters::ChordalTolerance.Default;
   double MaximumEdgeLength = lattice::parameters::MaximumEdgeLength.Default;
   int MaximumResolution = lattice::parameters::MaximumResolution.Default;
+  double RelativeTolerance = lattice::parameters::RelativeTolerance.Default;
+  vtkTypeBool SharedPoints = 0;
+  vtkTypeBool GenerateFeatureEdges = 0;
+  int NumberOfFaces = 0;
+  int NumberOfFacesMeshed = 0;
+  double ToleranceUsed = 0.0;
+  vtkIdType NumberOfBoundaryEdges = 0;
+  vtkIdType NumberOfNonManifoldEdges = 0;
   int ResolutionUsed[2] = { 0, 0 };
   double MeasuredDeviation[2] = { 0.0, 0.0 };
   double MeasuredLongestEdge = 0.0;

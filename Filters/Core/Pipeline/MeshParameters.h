@@ -36,6 +36,8 @@ constexpr RealParameter LoopTolerance{ "LoopTolerance", 1e-10, 0.0, 1e-3 };
 constexpr RealParameter NodeSnapFraction{ "NodeSnapFraction", 0.1, 0.0, 0.45 };
 /// Distance the mesh may stray from the surface (0 = off).
 constexpr RealParameter ChordalTolerance{ "ChordalTolerance", 0.0, 0.0, 1e300 };
+/// Chordal tolerance of a B-rep model as a fraction of its bounding-box diagonal (0 = off).
+constexpr RealParameter RelativeTolerance{ "RelativeTolerance", 0.0, 0.0, 1.0 };
 /// Longest triangle edge in 3D (0 = off).
 constexpr RealParameter MaximumEdgeLength{ "MaximumEdgeLength", 0.0, 0.0, 1e300 };
 /// Most lattice cells per direction that the accuracy limits may ask for.
