@@ -176,8 +176,8 @@ vtkSmartPointer<vtkPolyData> EdgePolyData(const Model& model)
   pd->SetPoints(points);
   pd->SetLines(lines);
   pd->GetPointData()->AddArray(weights);
-  for (vtkDataArray* a :
-    { start.Get(), end.Get(), range.Get(), degenerated.Get(), degree.Get(), offset.Get() })
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{
+         start.Get(), end.Get(), range.Get(), degenerated.Get(), degree.Get(), offset.Get() })
     pd->GetCellData()->AddArray(a);
   pd->GetFieldData()->AddArray(knots);
   return pd;

@@ -321,6 +321,12 @@ void MoveModelToPolyData(lattice::ModelMesh& mesh, const lattice::Model& model,
     perTriangle("ChordalDeviation", mesh.ChordalDeviation);
   if (options.MinimumAngle)
     perTriangle("MinimumAngle", mesh.MinimumAngle);
+  vtkNew<vtkIntArray> lattices;
+  lattices->SetName("FaceLatticeResolution");
+  lattices->SetNumberOfComponents(2);
+  for (const auto& f : report.Faces)
+    lattices->InsertNextTuple2(f.NU, f.NV);
+  output->GetFieldData()->AddArray(lattices);
   vtkNew<vtkDoubleArray> tolerance;
   tolerance->SetName("ChordalTolerance");
   tolerance->InsertNextValue(report.Tolerance);
@@ -361,6 +367,9 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
+  this->NumberOfFaces = this->NumberOfFacesMeshed = 0;
+  this->NumberOfBoundaryEdges = this->NumberOfNonManifoldEdges = 0;
+  this->ToleranceUsed = 0.0;
   vtkDataObject* input = inputVector[0]->GetNumberOfInformationObjects() > 0
     ? vtkDataObject::GetData(inputVector[0], 0)
     : nullptr;

@@ -6,6 +6,11 @@ target_link_libraries(lattice-triangulate PRIVATE
   VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::IOImage VTK::IOLegacy
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 target_compile_options(lattice-triangulate PRIVATE ${LT_WARNING_FLAGS})
+# CAD files (.step, .iges, .brep) through the CAD reader module, when it is built.
+if (TARGET LatticeTriangulation::IOCAD)
+  target_link_libraries(lattice-triangulate PRIVATE LatticeTriangulation::IOCAD)
+  target_compile_definitions(lattice-triangulate PRIVATE LT_WITH_CAD)
+endif ()
 vtk_module_autoinit(TARGETS lattice-triangulate MODULES
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 install(TARGETS lattice-triangulate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

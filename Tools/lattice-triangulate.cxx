@@ -31,8 +31,12 @@
 #include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLMultiBlockDataReader.h"
+#include "vtkXMLMultiBlockDataWriter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
+#ifdef LT_WITH_CAD
+#include "vtkCADReader.h"
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -219,13 +223,21 @@ struct Settings
   double NodeSnap = parameters::NodeSnapFraction.Default;
   double Tolerance = 0.0;
   double MaxEdge = 0.0;
+  double RelativeTolerance = 0.0;
+  bool SharedPoints = false;
+  bool FeatureEdges = false;
+  bool NoHeal = false;
+  std::string SaveGeometryPath;
   int MaxResolution = parameters::MaximumResolution.Default;
   bool SinglePrecision = false;
   bool Stats = false;
   bool CompareVtk = false;
   bool Deviation = false;
   bool Help = false;
-  bool AccuracyDriven() const { return this->Tolerance > 0.0 || this->MaxEdge > 0.0; }
+  bool AccuracyDriven() const
+  {
+    return this->Tolerance > 0.0 || this->MaxEdge > 0.0 || this->RelativeTolerance > 0.0;
+  }
 };
 
 std::string Number(double x)
@@ -302,10 +314,32 @@ const std::vector<Option>& Options()
     { { "--surface" }, "NAME",
       "surface (default torus); one of:\n" + std::string(vtkParametricFunctionCatalog::GetNames()),
       Text(&Settings::SurfaceName) },
-    { { "--input" }, "FILE.vtm",
-      "a trimmed NURBS surface file (README, \"Trimmed NURBS files\"): its surface replaces "
-      "--surface, its trims replace --trims",
+    { { "--input" }, "FILE",
+      "a trimmed NURBS surface file (.vtm, README \"Trimmed NURBS files\"): its surface "
+      "replaces --surface, its trims replace --trims; or a CAD model: .step/.stp/.iges/.igs/.brep "
+      "(read with OCCT) or a model .vtm (README \"CAD models\"), meshed face by face, watertight",
       Text(&Settings::InputPath) },
+    { { "--relative-tolerance" }, "R",
+      "CAD models: chordal tolerance R x the model's bounding-box diagonal (default 1e-3 when no "
+      "--tolerance or --max-edge-length is given)",
+      [](Settings& s, const Values& v)
+      {
+        return ReadReal(
+          "--relative-tolerance", v[0], parameters::RelativeTolerance, s.RelativeTolerance);
+      } },
+    { { "--shared-points" }, "",
+      "CAD models: one point per location (closed solids have no boundary edge); default for "
+      ".stl/.ply/.obj output; .vtp gets per-face points with equal positions (crisp shading)",
+      Flag(&Settings::SharedPoints) },
+    { { "--feature-edges" }, "",
+      "CAD models: also output the B-rep edges as lines (cell data EdgeId)",
+      Flag(&Settings::FeatureEdges) },
+    { { "--no-heal" }, "", "CAD files: skip OCCT's shape healing (on by default)",
+      Flag(&Settings::NoHeal) },
+    { { "--save-geometry" }, "FILE.vtm",
+      "CAD files: write the exact geometry read (the model format) to FILE.vtm, which meshes "
+      "later without OCCT",
+      Text(&Settings::SaveGeometryPath) },
     { { "--trims" }, "FILE",
       "trimming loops: polylines/polygons in a .vtp or .vtk polydata file, (x, y) = (u, v); the "
       "region is even-odd over all loops (default: no trims, the whole domain)",
@@ -509,6 +543,16 @@ void Configure(vtkTrimmedSurfaceTriangulator* t, vtkParametricFunction* surface,
   t->SetMaximumEdgeLength(s.MaxEdge);
   t->SetMaximumResolution(s.MaxResolution);
   t->SetGenerateChordalDeviation(s.Deviation || (s.Stats && s.AccuracyDriven()));
+  t->SetRelativeTolerance(s.RelativeTolerance);
+  // Mesh formats without per-face normals get one point per location: watertight files.
+  t->SetSharedPoints(s.SharedPoints || (!s.OutputPath.empty() && Extension(s.OutputPath) != "vtp"));
+  t->SetGenerateFeatureEdges(s.FeatureEdges);
+}
+
+bool IsCADFile(const std::string& path)
+{
+  const std::string ext = Extension(path);
+  return ext == "step" || ext == "stp" || ext == "iges" || ext == "igs" || ext == "brep";
 }
 
 // The polydata of a .vtp/.vtk trims file, or the multiblock of a .vtm trimmed NURBS file.
@@ -523,7 +567,19 @@ int ReadInput(const Settings& s, ErrorCollector& errors, vtkSmartPointer<vtkData
     return Fail("cannot open " + what + " '" + path + "'");
   const std::string ext = Extension(path);
   vtkSmartPointer<vtkAlgorithm> reader;
-  if (nurbs && ext == "vtm")
+  if (nurbs && IsCADFile(path))
+  {
+#ifdef LT_WITH_CAD
+    auto r = vtkSmartPointer<vtkCADReader>::New();
+    r->SetFileName(path.c_str());
+    r->SetHeal(!s.NoHeal);
+    reader = r;
+#else
+    return Fail("input file '" + path +
+      "' is a CAD file, but this build has no CAD reader (OpenCASCADE was not found)");
+#endif
+  }
+  else if (nurbs && ext == "vtm")
   {
     auto r = vtkSmartPointer<vtkXMLMultiBlockDataReader>::New();
     r->SetFileName(path.c_str());
@@ -543,7 +599,9 @@ int ReadInput(const Settings& s, ErrorCollector& errors, vtkSmartPointer<vtkData
   }
   else
   {
-    return Fail(nurbs ? "input file '" + path + "' must be a .vtm trimmed NURBS file"
+    return Fail(nurbs ? "input file '" + path +
+          "' must be a .vtm (trimmed NURBS surface or model) or a CAD file "
+          "(.step, .stp, .iges, .igs, .brep)"
                       : "trims file '" + path + "' must be .vtp or .vtk polydata");
   }
   errors.Watch(reader);
@@ -573,14 +631,37 @@ void PrintAngles(vtkDataArray* angles)
             << 100.0 * static_cast<double>(under10) / static_cast<double>(a.size()) << " %\n";
 }
 
+// Faces, lattices, tolerance, open edges and the reading time of a B-rep model.
+void PrintModelStats(vtkTrimmedSurfaceTriangulator* t, double readSeconds)
+{
+  vtkPolyData* mesh = t->GetOutput();
+  std::cout << "faces              " << t->GetNumberOfFaces() << " (" << t->GetNumberOfFacesMeshed()
+            << " meshed)\n";
+  if (vtkDataArray* lattices = mesh->GetFieldData()->GetArray("FaceLatticeResolution"))
+  {
+    std::vector<double> cells;
+    for (vtkIdType f = 0; f < lattices->GetNumberOfTuples(); ++f)
+      cells.push_back(lattices->GetComponent(f, 0) * lattices->GetComponent(f, 1));
+    std::sort(cells.begin(), cells.end());
+    if (!cells.empty())
+      std::cout << "face lattices      cells per face: min " << cells.front() << ", median "
+                << cells[cells.size() / 2] << ", max " << cells.back() << "\n";
+  }
+  std::cout << "tolerance used     " << t->GetToleranceUsed() << "\n"
+            << "boundary edges     " << t->GetNumberOfBoundaryEdges() << "\n"
+            << "non-manifold edges " << t->GetNumberOfNonManifoldEdges() << "\n"
+            << "read time (s)      " << readSeconds << "\n";
+}
+
 void PrintStats(vtkTrimmedSurfaceTriangulator* t, const Settings& s, double seconds)
 {
   vtkPolyData* mesh = t->GetOutput();
-  const double triangles = static_cast<double>(mesh->GetNumberOfCells());
+  const double triangles = static_cast<double>(mesh->GetNumberOfPolys());
   std::cout << "surface            " << (s.InputPath.empty() ? s.SurfaceName : s.InputPath) << "\n"
             << "resolution         " << t->GetResolutionUsed()[0] << " x "
-            << t->GetResolutionUsed()[1] << (s.AccuracyDriven() ? " (chosen)" : "") << "\n"
-            << "triangles          " << mesh->GetNumberOfCells() << "\n"
+            << t->GetResolutionUsed()[1] << (s.AccuracyDriven() ? " (chosen)" : "")
+            << (t->GetNumberOfFaces() > 0 ? " (largest per direction over the faces)" : "") << "\n"
+            << "triangles          " << mesh->GetNumberOfPolys() << "\n"
             << "points             " << mesh->GetNumberOfPoints() << "\n"
             << "time (s)           " << seconds << "\n"
             << "triangles/s        " << (seconds > 0 ? triangles / seconds : 0.0) << "\n";
@@ -634,6 +715,24 @@ double MeshingSeconds(vtkTrimmedSurfaceTriangulator* t, double updateSeconds)
   return updateSeconds;
 }
 
+// The model read from a CAD file, as a .vtm in the model format.
+int SaveGeometry(vtkDataObject* input, const std::string& path, ErrorCollector& errors)
+{
+  auto* blocks = vtkMultiBlockDataSet::SafeDownCast(input);
+  if (!blocks || !blocks->GetFieldData()->GetArray("LatticeModel"))
+    return Fail("--save-geometry needs a CAD model as --input (.step, .stp, .iges, .igs, .brep)");
+  if (Extension(path) != "vtm")
+    return Fail("--save-geometry writes a .vtm file, not '" + path + "'");
+  vtkNew<vtkXMLMultiBlockDataWriter> writer;
+  errors.Watch(writer);
+  writer->SetInputData(blocks);
+  writer->SetFileName(path.c_str());
+  const int before = errors.Count;
+  if (!writer->Write() || errors.Count != before)
+    return Fail("could not write '" + path + "'");
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -657,10 +756,16 @@ int main(int argc, char* argv[])
   errors.Watch(triangulator);
   Configure(triangulator, surface, settings);
   vtkSmartPointer<vtkDataObject> input;
+  const auto readStart = std::chrono::steady_clock::now();
   if (int rc = ReadInput(settings, errors, input))
     return rc;
+  const double readSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - readStart).count();
   if (input)
     triangulator->SetInputData(input);
+  if (!settings.SaveGeometryPath.empty())
+    if (int rc = SaveGeometry(input, settings.SaveGeometryPath, errors))
+      return rc;
 
   const auto start = std::chrono::steady_clock::now();
   triangulator->Update();
@@ -670,7 +775,11 @@ int main(int argc, char* argv[])
     triangulator, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 
   if (settings.Stats)
+  {
     PrintStats(triangulator, settings, seconds);
+    if (triangulator->GetNumberOfFaces() > 0)
+      PrintModelStats(triangulator, readSeconds);
+  }
   if (settings.CompareVtk)
     CompareWithVtk(surface, triangulator, settings, seconds);
   if (!settings.OutputPath.empty())
