@@ -344,6 +344,15 @@ void CrossEdge(EdgeState& es, const std::vector<FaceState>& faces)
         }
         if (x.Base && !last.Base)
           continue;
+        // Crossings of different faces at one place up to rounding (faces whose lattice lines
+        // meet the edge at the same points): one point, exactly on each face's line.
+        const bool otherUses = std::none_of(last.OnLine.begin(), last.OnLine.end(),
+          [&](const std::pair<UseRef, Vec2>& o) { return o.first == x.OnLine.front().first; });
+        if (!x.Base && !last.Base && otherUses)
+        {
+          last.OnLine.insert(last.OnLine.end(), x.OnLine.begin(), x.OnLine.end());
+          continue;
+        }
       }
     }
     es.Samples.push_back(std::move(x));
@@ -761,6 +770,10 @@ bool MeshModel(
     fr.MaxDeviation = results[f].MaxDeviation;
     fr.UnsharedBoundaryPoints = results[f].UnsharedBoundaryPoints;
     report.FacesMeshed += fr.Meshed ? 1 : 0;
+    if (fr.UnsharedBoundaryPoints > 0)
+      report.Messages.Warnings.push_back(FaceLabel(model.Faces[f]) + ": " +
+        std::to_string(fr.UnsharedBoundaryPoints) +
+        " points on its mesh boundary are not on its edges (the mesh may crack there)");
     for (const std::string& w : faces[f].Messages.Warnings)
       report.Messages.Warnings.push_back(FaceLabel(model.Faces[f]) + ": " + w);
     if (!faces[f].Ok && !faces[f].Messages.Errors.empty())
