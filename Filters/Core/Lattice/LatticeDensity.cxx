@@ -46,10 +46,10 @@ double Kink(const Sampled& s, double hu, double hv, double snap)
     (s.JumpV == 0.0 ? 0.0 : s.JumpV * g * hv / 4.0);
 }
 
-Sampled Sample(const Surface& surface, const Domain& d)
+Sampled Sample(const Surface& surface, const Domain& d, int minimum)
 {
-  const int su = std::min(512, std::max(64, surface.SuggestedSamples(false)));
-  const int sv = std::min(512, std::max(64, surface.SuggestedSamples(true)));
+  const int su = std::min(512, std::max(minimum, surface.SuggestedSamples(false)));
+  const int sv = std::min(512, std::max(minimum, surface.SuggestedSamples(true)));
   Sampled s;
   std::vector<Surface::SecondDerivativeBound> atPoint;
   s.Guaranteed = surface.SecondDerivativeBounds(s.Second) && !s.Second.M.empty() &&
@@ -350,7 +350,7 @@ double LargestCellHeight(const Sampled& s, double rho, double height, const Dens
       if (!std::isfinite(safe))
         safe = 0.0;
       double lo = std::min(hv, safe), hi = hv;
-      for (int k = 0; k < 40 && hi - lo > 1e-6 * hi; ++k)
+      for (int k = 0; k < 40 && hi - lo > request.HeightPrecision * hi; ++k)
       {
         const double mid = 0.5 * (lo + hi);
         (bound(mid) <= tol ? lo : hi) = mid;
@@ -439,7 +439,7 @@ DensityChoice ChooseDensity(
   DensityChoice choice;
   const double width = domain.u1 - domain.u0;
   const double height = domain.v1 - domain.v0;
-  const Sampled s = Sample(surface, domain);
+  const Sampled s = Sample(surface, domain, std::max(4, request.MinimumSamples));
   choice.Guaranteed = s.Guaranteed;
   const double rho = CellAspect(s, width, height);
   choice.CellAspect = rho;

@@ -30,6 +30,11 @@ struct DensityRequest
   /// the deviation sampled densely over each triangle plus a Lipschitz remainder, which is much
   /// tighter where a handful of cells suffice.
   bool Untrimmed = false;
+  /// Fewest derivative samples per direction (the surface may ask for more, up to 512), and
+  /// the relative precision of the search for the cell height (the height found is always on
+  /// the safe side). Many small, simple faces (a CAD model) can do with less than one large one.
+  int MinimumSamples = 64;
+  double HeightPrecision = 1e-6;
 };
 
 struct DensityChoice

@@ -1,6 +1,7 @@
 #include "MeshModel.h"
 
 #include "Lattice.h"
+#include "LatticeDensity.h"
 #include "MeshTrimmedSurface.h"
 #include "Nurbs.h"
 #include "Tolerances.h"
@@ -370,6 +371,8 @@ struct FaceResult
   std::vector<std::int64_t> Triangles;
   std::vector<float> Deviation;
   double MaxDeviation = 0.0;
+  PlanarMesh Planar;             // kept for measuring the deviation, then released
+  std::vector<std::size_t> Kept; // the planar triangle of each output triangle
   std::size_t UnsharedBoundaryPoints = 0;
 };
 
@@ -492,14 +495,6 @@ bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vecto
     }
   }
 
-  std::vector<float> deviation;
-  if (base.ChordalDeviation)
-  {
-    deviation.resize(planar.NumberOfTriangles());
-    out.MaxDeviation =
-      MeasureChordalDeviation(*fs.Surface, fs.Dom, planar, deviation.data(), ParallelFor()).Max;
-  }
-
   // One face point per key (seams and poles collapse), triangles that collapse dropped.
   std::vector<std::int64_t> local(np);
   std::unordered_map<std::int64_t, std::int64_t> byKey;
@@ -534,8 +529,7 @@ bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vecto
     if (face.Reversed)
       std::swap(b, c);
     out.Triangles.insert(out.Triangles.end(), { a, b, c });
-    if (!deviation.empty())
-      out.Deviation.push_back(deviation[t]);
+    out.Kept.push_back(t);
   }
 
   const std::size_t n = uv.size();
@@ -559,7 +553,21 @@ bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vecto
       for (int c = 0; c < 3; ++c)
         out.Normals[3 * p + c] = -out.Normals[3 * p + c];
   }
+  if (base.ChordalDeviation)
+    out.Planar = std::move(planar);
   return true;
+}
+
+// Stage "measure chordal deviation", one face: each output triangle's, on its (u,v) triangle.
+void MeasureFaceDeviation(const FaceState& fs, FaceResult& out)
+{
+  std::vector<float> deviation(out.Planar.NumberOfTriangles());
+  out.MaxDeviation =
+    MeasureChordalDeviation(*fs.Surface, fs.Dom, out.Planar, deviation.data(), ParallelFor()).Max;
+  out.Deviation.clear();
+  for (std::size_t t : out.Kept)
+    out.Deviation.push_back(deviation[t]);
+  out.Planar.Clear();
 }
 
 void CountOpenEdges(
@@ -682,16 +690,26 @@ bool MeshModel(
           fs.Messages.Errors.push_back("its boundary encloses no area in (u,v)");
           continue;
         }
-        MeshOptions choose = base;
-        choose.Domain = fs.Dom;
-        choose.ChordalTolerance = tol;
-        choose.ParallelFor = ParallelFor();
-        MeshReport r;
-        ChooseLattice(*fs.Surface, choose, true, r);
-        fs.NU = r.NU;
-        fs.NV = r.NV;
-        for (const std::string& w : r.Messages.Warnings)
-          fs.Messages.Warnings.push_back(w);
+        DensityRequest request;
+        request.ChordalTolerance = tol;
+        request.MaximumEdgeLength = base.MaximumEdgeLength;
+        request.NodeSnapFraction = base.NodeSnapFraction;
+        request.MaximumResolution = base.MaximumResolution;
+        // CAD faces are many, small and simple: 8 samples per knot span, at least 16, and the
+        // cell height to 0.1 % (the height found is on the safe side either way).
+        request.MinimumSamples = 16;
+        request.HeightPrecision = 1e-3;
+        const DensityChoice choice = ChooseDensity(*fs.Surface, fs.Dom, request);
+        fs.NU = choice.NU;
+        fs.NV = choice.NV;
+        if (choice.Capped)
+        {
+          std::ostringstream msg;
+          msg << "the tolerance needs more than MaximumResolution = " << base.MaximumResolution
+              << " cells per direction: capped at " << choice.NU << " x " << choice.NV
+              << ", where the deviation bound is " << choice.DeviationBound;
+          fs.Messages.Warnings.push_back(msg.str());
+        }
       }
     });
   stage("choose face lattices");
@@ -756,6 +774,17 @@ bool MeshModel(
     }
   }
   stage("mesh faces");
+  if (base.ChordalDeviation)
+  {
+    RunParallel(parallel, faces.size(), 1,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t f = b; f < e; ++f)
+          if (faces[f].Ok)
+            MeasureFaceDeviation(faces[f], results[f]);
+      });
+    stage("measure chordal deviation");
+  }
 
   // Assembly, in face order.
   report.Faces.resize(faces.size());
