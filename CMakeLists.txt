@@ -16,6 +16,7 @@ set(LT_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 option(LT_WITH_PARAVIEW "Build against ParaView's VTK and build the ParaView plugin" ON)
 option(LT_BUILD_TESTING "Build the tests" ON)
 option(LT_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
+option(LT_WITH_CAD "Build the CAD reader (IO/CAD, module LatticeTriangulation::IOCAD) when OpenCASCADE is found" ON)
 set(LT_SANITIZE "" CACHE STRING "Sanitizers for the project's code, e.g. address,undefined")
 
 set(LT_WARNING_FLAGS -Wall -Wextra -Wshadow)
@@ -62,9 +63,24 @@ set(_lt_module_dir "${CMAKE_BINARY_DIR}/LatticeTriangulationModule")
 configure_file(vtk.module "${_lt_module_dir}/vtk.module" COPYONLY)
 file(CONFIGURE OUTPUT "${_lt_module_dir}/CMakeLists.txt"
   CONTENT "include(\"${LT_SOURCE_DIR}/Filters/CMakeLists.txt\")\n")
+set(_lt_module_files "${_lt_module_dir}/vtk.module")
+set(_lt_request_modules LatticeTriangulation::Filters)
+# The CAD reader (IO/CAD, OCCT) is a module of its own, so that Filters stays free of OCCT.
+set(LT_CAD_MODULE OFF)
+if (LT_WITH_CAD)
+  find_package(OpenCASCADE QUIET)
+  if (OpenCASCADE_FOUND)
+    set(LT_CAD_MODULE ON)
+    list(APPEND _lt_module_files "${CMAKE_CURRENT_SOURCE_DIR}/IO/CAD/vtk.module")
+    list(APPEND _lt_request_modules LatticeTriangulation::IOCAD)
+    message(STATUS "LatticeTriangulation: CAD reader with OpenCASCADE ${OpenCASCADE_VERSION}")
+  else ()
+    message(STATUS "LatticeTriangulation: OpenCASCADE not found, no CAD reader")
+  endif ()
+endif ()
 vtk_module_scan(
-  MODULE_FILES "${_lt_module_dir}/vtk.module"
-  REQUEST_MODULES LatticeTriangulation::Filters
+  MODULE_FILES ${_lt_module_files}
+  REQUEST_MODULES ${_lt_request_modules}
   PROVIDES_MODULES lt_modules
   ENABLE_TESTS OFF)
 set(BUILD_SHARED_LIBS ON)

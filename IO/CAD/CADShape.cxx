@@ -1,0 +1,1275 @@
+// Reading CAD files with OCCT and converting the B-rep into a lattice::Model (CADShape.h).
+#include "CADShape.h"
+
+#include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_Copy.hxx>
+#include <BRepBuilderAPI_NurbsConvert.hxx>
+#include <BRepLib.hxx>
+#include <BRepTools.hxx>
+#include <BRepTools_WireExplorer.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <Geom2dConvert.hxx>
+#include <Geom2dConvert_ApproxCurve.hxx>
+#include <Geom2d_BSplineCurve.hxx>
+#include <Geom2d_BezierCurve.hxx>
+#include <Geom2d_Line.hxx>
+#include <Geom2d_TrimmedCurve.hxx>
+#include <GeomConvert.hxx>
+#include <GeomConvert_ApproxSurface.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Geom_BezierCurve.hxx>
+#include <Geom_BezierSurface.hxx>
+#include <Geom_Circle.hxx>
+#include <Geom_ConicalSurface.hxx>
+#include <Geom_CylindricalSurface.hxx>
+#include <Geom_ElementarySurface.hxx>
+#include <Geom_Ellipse.hxx>
+#include <Geom_Hyperbola.hxx>
+#include <Geom_Line.hxx>
+#include <Geom_OffsetSurface.hxx>
+#include <Geom_Parabola.hxx>
+#include <Geom_Plane.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <Geom_SphericalSurface.hxx>
+#include <Geom_SurfaceOfLinearExtrusion.hxx>
+#include <Geom_SurfaceOfRevolution.hxx>
+#include <Geom_SweptSurface.hxx>
+#include <Geom_ToroidalSurface.hxx>
+#include <Geom_TrimmedCurve.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <IGESCAFControl_Reader.hxx>
+#include <IGESControl_Reader.hxx>
+#include <Message_ListOfMsg.hxx>
+#include <Quantity_Color.hxx>
+#include <STEPCAFControl_Reader.hxx>
+#include <STEPControl_Reader.hxx>
+#include <ShapeAnalysis_Surface.hxx>
+#include <ShapeBuild_ReShape.hxx>
+#include <ShapeExtend_DataMapOfShapeListOfMsg.hxx>
+#include <ShapeExtend_DataMapOfTransientListOfMsg.hxx>
+#include <ShapeExtend_MsgRegistrator.hxx>
+#include <ShapeFix_Shape.hxx>
+#include <Standard_Failure.hxx>
+#include <TCollection_AsciiString.hxx>
+#include <TDF_Label.hxx>
+#include <TDF_LabelSequence.hxx>
+#include <TDataStd_Name.hxx>
+#include <TDocStd_Document.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_DataMapOfShapeInteger.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Iterator.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <TopoDS_Wire.hxx>
+#include <XCAFApp_Application.hxx>
+#include <XCAFDoc_ColorTool.hxx>
+#include <XCAFDoc_ColorType.hxx>
+#include <XCAFDoc_DocumentTool.hxx>
+#include <XCAFDoc_ShapeTool.hxx>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace lattice
+{
+namespace cad
+{
+namespace
+{
+
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+enum class FileFormat
+{
+  Unknown,
+  Step,
+  Iges,
+  Brep
+};
+
+FileFormat FormatOf(const std::string& path)
+{
+  const std::string ext = Lower(std::filesystem::path(path).extension().string());
+  if (ext == ".step" || ext == ".stp")
+    return FileFormat::Step;
+  if (ext == ".iges" || ext == ".igs")
+    return FileFormat::Iges;
+  if (ext == ".brep" || ext == ".brp")
+    return FileFormat::Brep;
+  return FileFormat::Unknown;
+}
+
+std::string Number(double value)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3g", value);
+  return buffer;
+}
+
+std::string FailureText(const Standard_Failure& failure)
+{
+  const char* message = failure.GetMessageString();
+  std::string text = failure.DynamicType()->Name();
+  if (message && *message)
+    text += std::string(": ") + message;
+  return text;
+}
+
+// ---- XCAF: parts, names and colours ----------------------------------------------------
+
+struct Attributed
+{
+  TopoDS_Shape Shape; // located as in the document's free shapes
+  int PartId = 0;
+  std::string Name;
+  bool HasColor = false;
+  std::array<double, 3> Color{ { 0.0, 0.0, 0.0 } };
+};
+
+std::string LabelName(const TDF_Label& label)
+{
+  Handle(TDataStd_Name) name;
+  if (!label.FindAttribute(TDataStd_Name::GetID(), name))
+    return std::string();
+  return TCollection_AsciiString(name->Get()).ToCString();
+}
+
+class XcafWalker
+{
+public:
+  XcafWalker(const Handle(TDocStd_Document) & doc)
+    : Shapes(XCAFDoc_DocumentTool::ShapeTool(doc->Main()))
+    , Colors(XCAFDoc_DocumentTool::ColorTool(doc->Main()))
+  {
+  }
+
+  /// The free shapes: one shape, or a compound of them.
+  TopoDS_Shape Walk()
+  {
+    TDF_LabelSequence roots;
+    this->Shapes->GetFreeShapes(roots);
+    TopoDS_Compound compound;
+    BRep_Builder builder;
+    builder.MakeCompound(compound);
+    TopoDS_Shape single;
+    for (Standard_Integer i = 1; i <= roots.Length(); ++i)
+    {
+      const TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(roots.Value(i));
+      if (shape.IsNull())
+        continue;
+      this->Visit(roots.Value(i), TopLoc_Location(), Attributed());
+      builder.Add(compound, shape);
+      single = (roots.Length() == 1) ? shape : TopoDS_Shape();
+    }
+    return single.IsNull() ? TopoDS_Shape(compound) : single;
+  }
+
+  std::vector<Attributed> Parts;     // one per simple shape instance, PartId = index + 1
+  std::vector<Attributed> SubShapes; // named or coloured sub-shapes of parts
+
+private:
+  bool Color(const TDF_Label& label, std::array<double, 3>& rgb) const
+  {
+    Quantity_Color color;
+    if (!this->Colors->GetColor(label, XCAFDoc_ColorSurf, color) &&
+      !this->Colors->GetColor(label, XCAFDoc_ColorGen, color))
+      return false;
+    color.Values(rgb[0], rgb[1], rgb[2], Quantity_TOC_sRGB);
+    return true;
+  }
+
+  void Visit(const TDF_Label& label, const TopLoc_Location& location, Attributed inherited)
+  {
+    std::array<double, 3> rgb;
+    if (this->Color(label, rgb))
+    {
+      inherited.HasColor = true;
+      inherited.Color = rgb;
+    }
+    if (XCAFDoc_ShapeTool::IsAssembly(label))
+    {
+      TDF_LabelSequence components;
+      XCAFDoc_ShapeTool::GetComponents(label, components);
+      for (Standard_Integer i = 1; i <= components.Length(); ++i)
+      {
+        const TDF_Label& component = components.Value(i);
+        TDF_Label referred;
+        if (!XCAFDoc_ShapeTool::GetReferredShape(component, referred))
+          continue;
+        Attributed instance = inherited;
+        if (this->Color(component, rgb))
+        {
+          instance.HasColor = true;
+          instance.Color = rgb;
+        }
+        this->Visit(referred, location * XCAFDoc_ShapeTool::GetLocation(component), instance);
+      }
+      return;
+    }
+    const TopoDS_Shape shape = XCAFDoc_ShapeTool::GetShape(label);
+    if (shape.IsNull())
+      return;
+    Attributed part = inherited;
+    part.Shape = shape.Moved(location);
+    part.PartId = static_cast<int>(this->Parts.size()) + 1;
+    part.Name = LabelName(label);
+    this->Parts.push_back(part);
+
+    TDF_LabelSequence subs;
+    XCAFDoc_ShapeTool::GetSubShapes(label, subs);
+    for (Standard_Integer i = 1; i <= subs.Length(); ++i)
+    {
+      Attributed sub;
+      sub.PartId = part.PartId;
+      sub.Name = LabelName(subs.Value(i));
+      sub.HasColor = this->Color(subs.Value(i), sub.Color);
+      const TopoDS_Shape subShape = XCAFDoc_ShapeTool::GetShape(subs.Value(i));
+      if (subShape.IsNull() || (sub.Name.empty() && !sub.HasColor))
+        continue;
+      sub.Shape = subShape.Moved(location);
+      this->SubShapes.push_back(sub);
+    }
+  }
+
+  Handle(XCAFDoc_ShapeTool) Shapes;
+  Handle(XCAFDoc_ColorTool) Colors;
+};
+
+// Reads through an XCAF document; false (shape null) when the file reads but does not
+// transfer, error set when the file cannot be read at all.
+template<typename CafReader>
+bool ReadXcaf(const std::string& path, TopoDS_Shape& shape, std::vector<Attributed>& parts,
+  std::vector<Attributed>& subShapes, std::string& error)
+{
+  Handle(XCAFApp_Application) application = XCAFApp_Application::GetApplication();
+  Handle(TDocStd_Document) doc;
+  application->NewDocument("MDTV-XCAF", doc);
+  bool ok = false;
+  {
+    CafReader reader;
+    reader.SetColorMode(Standard_True);
+    reader.SetNameMode(Standard_True);
+    reader.SetLayerMode(Standard_False);
+    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+    {
+      error = "cannot read " + path + " (not a valid file of its format)";
+    }
+    else if (reader.Transfer(doc))
+    {
+      XcafWalker walker(doc);
+      shape = walker.Walk();
+      parts = std::move(walker.Parts);
+      subShapes = std::move(walker.SubShapes);
+      ok = !shape.IsNull();
+    }
+  }
+  application->Close(doc);
+  return ok;
+}
+
+template<typename Reader>
+bool ReadPlain(const std::string& path, TopoDS_Shape& shape, std::string& error)
+{
+  Reader reader;
+  if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+  {
+    error = "cannot read " + path + " (not a valid file of its format)";
+    return false;
+  }
+  reader.TransferRoots();
+  shape = reader.OneShape();
+  return !shape.IsNull();
+}
+
+int CountFaces(const TopoDS_Shape& shape)
+{
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(shape, TopAbs_FACE, faces);
+  return faces.Extent();
+}
+
+// Faces of `shape` (after healing: context->Apply(shape)) get the attributes of `from`.
+void Assign(const Attributed& from, const TopoDS_Shape& shape,
+  const TopTools_IndexedMapOfShape& faces, std::vector<FaceAttributes>& out, bool partLevel)
+{
+  for (TopExp_Explorer e(shape, TopAbs_FACE); e.More(); e.Next())
+  {
+    const int index = faces.FindIndex(e.Current());
+    if (index <= 0)
+      continue;
+    FaceAttributes& a = out[static_cast<std::size_t>(index - 1)];
+    if (partLevel)
+      a.PartId = from.PartId;
+    if (!from.Name.empty())
+      a.Name = from.Name;
+    if (from.HasColor)
+    {
+      a.HasColor = true;
+      a.Color = from.Color;
+    }
+  }
+}
+
+} // namespace
+
+bool IsCADFileName(const std::string& path)
+{
+  return FormatOf(path) != FileFormat::Unknown;
+}
+
+bool LoadShape(
+  const std::string& path, const LoadOptions& options, LoadedShape& out, std::string& error)
+{
+  const auto start = std::chrono::steady_clock::now();
+  out = LoadedShape();
+  out.SourceFile = path;
+  error.clear();
+  const FileFormat format = FormatOf(path);
+  if (format == FileFormat::Unknown)
+  {
+    error =
+      "cannot read " + path + ": unknown extension (expected .step, .stp, .iges, .igs or .brep)";
+    return false;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec) || !std::ifstream(path).good())
+  {
+    error = "cannot open " + path + ": no such readable file";
+    return false;
+  }
+
+  TopoDS_Shape shape;
+  std::vector<Attributed> parts;
+  std::vector<Attributed> subShapes;
+  try
+  {
+    switch (format)
+    {
+      case FileFormat::Step:
+      case FileFormat::Iges:
+        out.Format = format == FileFormat::Step ? "STEP" : "IGES";
+        if (options.UseXCAF)
+        {
+          const bool ok = format == FileFormat::Step
+            ? ReadXcaf<STEPCAFControl_Reader>(path, shape, parts, subShapes, error)
+            : ReadXcaf<IGESCAFControl_Reader>(path, shape, parts, subShapes, error);
+          if (!error.empty())
+            return false;
+          out.FromXCAF = ok && CountFaces(shape) > 0;
+          if (!out.FromXCAF)
+          {
+            out.Warnings.push_back(
+              "the XCAF reader gave no shape; read again without names and colours");
+            parts.clear();
+            subShapes.clear();
+          }
+        }
+        if (!out.FromXCAF)
+        {
+          const bool ok = format == FileFormat::Step
+            ? ReadPlain<STEPControl_Reader>(path, shape, error)
+            : ReadPlain<IGESControl_Reader>(path, shape, error);
+          if (!error.empty())
+            return false;
+          if (!ok)
+            shape.Nullify();
+        }
+        break;
+      case FileFormat::Brep:
+      {
+        out.Format = "BREP";
+        BRep_Builder builder;
+        if (!BRepTools::Read(shape, path.c_str(), builder))
+        {
+          error = "cannot read " + path + " (not a valid BREP file)";
+          return false;
+        }
+        break;
+      }
+      case FileFormat::Unknown:
+        break;
+    }
+  }
+  catch (const Standard_Failure& failure)
+  {
+    error = "cannot read " + path + ": " + FailureText(failure);
+    return false;
+  }
+  if (shape.IsNull() || CountFaces(shape) == 0)
+  {
+    error = "cannot read " + path + ": the file holds no faces";
+    return false;
+  }
+
+  Handle(ShapeBuild_ReShape) context;
+  if (options.Heal)
+  {
+    try
+    {
+      Handle(ShapeFix_Shape) fixer = new ShapeFix_Shape(shape);
+      Handle(ShapeExtend_MsgRegistrator) messages = new ShapeExtend_MsgRegistrator;
+      fixer->SetMsgRegistrator(messages);
+      fixer->Perform();
+      TopoDS_Shape healed = fixer->Shape();
+      int fixes = 0;
+      for (ShapeExtend_DataMapOfShapeListOfMsg::Iterator it(messages->MapShape()); it.More();
+           it.Next())
+        fixes += it.Value().Extent();
+      for (ShapeExtend_DataMapOfTransientListOfMsg::Iterator it(messages->MapTransient());
+           it.More(); it.Next())
+        fixes += it.Value().Extent();
+      if (fixes == 0 && fixer->Status(ShapeExtend_DONE))
+        fixes = 1;
+      if (healed.IsNull() || CountFaces(healed) == 0)
+      {
+        out.Warnings.push_back("shape healing gave an empty shape; the shape is used as read");
+      }
+      else
+      {
+        out.HealingFixes = fixes;
+        context = fixer->Context();
+        shape = healed;
+      }
+    }
+    catch (const Standard_Failure& failure)
+    {
+      out.Warnings.push_back(
+        "shape healing failed (" + FailureText(failure) + "); the shape is used as read");
+      context.Nullify();
+    }
+  }
+  out.Shape = shape;
+
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(shape, TopAbs_FACE, faces);
+  out.Faces.assign(static_cast<std::size_t>(faces.Extent()), FaceAttributes());
+  if (out.FromXCAF)
+  {
+    out.NumberOfParts = static_cast<int>(parts.size());
+    auto healedOf = [&](const TopoDS_Shape& s) { return context.IsNull() ? s : context->Apply(s); };
+    for (const Attributed& part : parts)
+      Assign(part, healedOf(part.Shape), faces, out.Faces, true);
+    // Larger sub-shapes (solids, shells) first, so that a face's own name and colour win.
+    std::stable_sort(subShapes.begin(), subShapes.end(),
+      [](const Attributed& a, const Attributed& b)
+      { return a.Shape.ShapeType() < b.Shape.ShapeType(); });
+    for (const Attributed& sub : subShapes)
+      Assign(sub, healedOf(sub.Shape), faces, out.Faces, false);
+    int orphans = 0;
+    for (const FaceAttributes& a : out.Faces)
+      orphans += a.PartId == 0 ? 1 : 0;
+    if (orphans > 0)
+      out.Warnings.push_back(std::to_string(orphans) + " faces belong to no XCAF part (PartId 0)");
+  }
+  else
+  {
+    out.NumberOfParts = 1;
+    for (FaceAttributes& a : out.Faces)
+      a.PartId = 1;
+  }
+  out.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return true;
+}
+
+// ---- conversion into the model -------------------------------------------------------
+
+namespace
+{
+
+Handle(Geom_Surface) BasisSurface(Handle(Geom_Surface) surface)
+{
+  while (!surface.IsNull())
+  {
+    Handle(Geom_RectangularTrimmedSurface) trimmed =
+      Handle(Geom_RectangularTrimmedSurface)::DownCast(surface);
+    if (trimmed.IsNull())
+      break;
+    surface = trimmed->BasisSurface();
+  }
+  return surface;
+}
+
+Handle(Geom_Curve) BasisCurve(Handle(Geom_Curve) curve)
+{
+  while (!curve.IsNull())
+  {
+    Handle(Geom_TrimmedCurve) trimmed = Handle(Geom_TrimmedCurve)::DownCast(curve);
+    if (trimmed.IsNull())
+      break;
+    curve = trimmed->BasisCurve();
+  }
+  return curve;
+}
+
+std::string TypeName(const Handle(Geom_Surface) & s)
+{
+  if (s.IsNull())
+    return "None";
+  if (s->IsKind(STANDARD_TYPE(Geom_Plane)))
+    return "Plane";
+  if (s->IsKind(STANDARD_TYPE(Geom_CylindricalSurface)))
+    return "Cylinder";
+  if (s->IsKind(STANDARD_TYPE(Geom_ConicalSurface)))
+    return "Cone";
+  if (s->IsKind(STANDARD_TYPE(Geom_SphericalSurface)))
+    return "Sphere";
+  if (s->IsKind(STANDARD_TYPE(Geom_ToroidalSurface)))
+    return "Torus";
+  if (s->IsKind(STANDARD_TYPE(Geom_SurfaceOfRevolution)))
+    return "SurfaceOfRevolution";
+  if (s->IsKind(STANDARD_TYPE(Geom_SurfaceOfLinearExtrusion)))
+    return "SurfaceOfExtrusion";
+  if (s->IsKind(STANDARD_TYPE(Geom_BSplineSurface)))
+    return "BSpline";
+  if (s->IsKind(STANDARD_TYPE(Geom_BezierSurface)))
+    return "Bezier";
+  if (s->IsKind(STANDARD_TYPE(Geom_OffsetSurface)))
+    return "Offset";
+  std::string name = s->DynamicType()->Name();
+  if (name.rfind("Geom_", 0) == 0)
+    name = name.substr(5);
+  return name;
+}
+
+// Whether GeomConvert turns the surface into a NURBS exactly (no approximation).
+bool ConvertsExactly(const Handle(Geom_Surface) & s)
+{
+  if (s->IsKind(STANDARD_TYPE(Geom_ElementarySurface)) ||
+    s->IsKind(STANDARD_TYPE(Geom_BSplineSurface)) || s->IsKind(STANDARD_TYPE(Geom_BezierSurface)))
+    return true;
+  Handle(Geom_Curve) basis;
+  if (s->IsKind(STANDARD_TYPE(Geom_SweptSurface)))
+    basis = BasisCurve(Handle(Geom_SweptSurface)::DownCast(s)->BasisCurve());
+  if (basis.IsNull())
+    return false;
+  return basis->IsKind(STANDARD_TYPE(Geom_Line)) || basis->IsKind(STANDARD_TYPE(Geom_Circle)) ||
+    basis->IsKind(STANDARD_TYPE(Geom_Ellipse)) || basis->IsKind(STANDARD_TYPE(Geom_Hyperbola)) ||
+    basis->IsKind(STANDARD_TYPE(Geom_Parabola)) ||
+    basis->IsKind(STANDARD_TYPE(Geom_BSplineCurve)) ||
+    basis->IsKind(STANDARD_TYPE(Geom_BezierCurve));
+}
+
+void Knots(const TColStd_Array1OfReal& flat, BSplineBasis& basis)
+{
+  basis.Knots.assign(flat.begin(), flat.end());
+}
+
+// Makes the U knot range of `s` cover the face's range [lo, hi] with the parameter kept, and
+// `s` non-periodic. A periodic (or closed) direction whose first period does not hold [lo, hi]
+// (a seam at u = 0.15 gives u in [0.15, 0.15 + 2 pi]) gets its origin moved to a knot
+// inserted at lo (modulo the period); `shift` (a multiple of the period) is then to be added to
+// the knots. False when [lo, hi] leaves the range of an open direction.
+bool CoverU(Handle(Geom_BSplineSurface) & s, double lo, double hi, double& shift)
+{
+  shift = 0.0;
+  double k0, k1, v0, v1;
+  s->Bounds(k0, k1, v0, v1);
+  const double tol = 1e-9 * std::max(1.0, std::abs(k1 - k0));
+  if (lo >= k0 - tol && hi <= k1 + tol)
+  {
+    if (s->IsUPeriodic())
+      s->SetUNotPeriodic();
+    return true;
+  }
+  if (!s->IsUPeriodic())
+  {
+    if (!s->IsUClosed())
+      return false;
+    s->SetUPeriodic();
+  }
+  const double period = s->UPeriod();
+  s->Bounds(k0, k1, v0, v1);
+  const double a = hi - lo > period ? 0.5 * (lo + hi - period) : lo;
+  const double turns = std::floor((a - k0) / period);
+  double origin = a - turns * period;
+  if (origin >= k0 + period - tol)
+    origin -= period;
+  s->InsertUKnot(origin, s->UDegree(), tol, Standard_False);
+  int index = 0;
+  double best = HUGE_VAL;
+  for (int i = 1; i <= s->NbUKnots(); ++i)
+    if (std::abs(s->UKnot(i) - origin) < best)
+    {
+      best = std::abs(s->UKnot(i) - origin);
+      index = i;
+    }
+  s->SetUOrigin(index);
+  s->SetUNotPeriodic();
+  s->Bounds(k0, k1, v0, v1);
+  shift = std::round((lo - k0) / period) * period;
+  return lo + tol >= k0 + shift && hi - tol <= k1 + shift;
+}
+
+// Both directions (V through ExchangeUV). `note` says what could not be covered.
+void CoverDomain(Handle(Geom_BSplineSurface) & s, double u0, double u1, double v0, double v1,
+  double& shiftU, double& shiftV, std::string& note)
+{
+  s = Handle(Geom_BSplineSurface)::DownCast(s->Copy());
+  if (!CoverU(s, u0, u1, shiftU))
+    note = "its trim curves leave the surface's u range";
+  s->ExchangeUV();
+  if (!CoverU(s, v0, v1, shiftV))
+    note += std::string(note.empty() ? "" : "; ") + "its trim curves leave the surface's v range";
+  s->ExchangeUV();
+}
+
+bool SurfaceData(const Handle(Geom_BSplineSurface) & s, NurbsSurfaceData& out, std::string& why)
+{
+  const int nu = s->NbUPoles();
+  const int nv = s->NbVPoles();
+  out = NurbsSurfaceData();
+  out.U.Degree = s->UDegree();
+  out.V.Degree = s->VDegree();
+  TColStd_Array1OfReal uk(1, nu + out.U.Degree + 1);
+  TColStd_Array1OfReal vk(1, nv + out.V.Degree + 1);
+  s->UKnotSequence(uk);
+  s->VKnotSequence(vk);
+  Knots(uk, out.U);
+  Knots(vk, out.V);
+  const bool rational = s->IsURational() || s->IsVRational();
+  out.Points.resize(static_cast<std::size_t>(3 * nu * nv));
+  if (rational)
+    out.Weights.resize(static_cast<std::size_t>(nu * nv));
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i)
+    {
+      const gp_Pnt p = s->Pole(i + 1, j + 1);
+      const std::size_t k = static_cast<std::size_t>(j * nu + i);
+      out.Points[3 * k] = p.X();
+      out.Points[3 * k + 1] = p.Y();
+      out.Points[3 * k + 2] = p.Z();
+      if (rational)
+        out.Weights[k] = s->Weight(i + 1, j + 1);
+    }
+  why = out.U.Validate();
+  if (why.empty())
+    why = out.V.Validate();
+  return why.empty();
+}
+
+void CurveData(Handle(Geom2d_BSplineCurve) c, NurbsCurveData& out)
+{
+  out = NurbsCurveData();
+  out.Basis.Degree = c->Degree();
+  const int n = c->NbPoles();
+  TColStd_Array1OfReal flat(1, n + c->Degree() + 1);
+  c->KnotSequence(flat);
+  Knots(flat, out.Basis);
+  const bool rational = c->IsRational();
+  for (int i = 1; i <= n; ++i)
+  {
+    const gp_Pnt2d p = c->Pole(i);
+    out.Points.push_back(Vec2{ p.X(), p.Y() });
+    if (rational)
+      out.Weights.push_back(c->Weight(i));
+  }
+}
+
+void Curve3Data(Handle(Geom_BSplineCurve) c, NurbsCurve3Data& out)
+{
+  out = NurbsCurve3Data();
+  if (c->IsPeriodic())
+  {
+    c = Handle(Geom_BSplineCurve)::DownCast(c->Copy());
+    c->SetNotPeriodic();
+  }
+  out.Basis.Degree = c->Degree();
+  const int n = c->NbPoles();
+  TColStd_Array1OfReal flat(1, n + c->Degree() + 1);
+  c->KnotSequence(flat);
+  Knots(flat, out.Basis);
+  const bool rational = c->IsRational();
+  for (int i = 1; i <= n; ++i)
+  {
+    const gp_Pnt p = c->Pole(i);
+    out.Points.insert(out.Points.end(), { p.X(), p.Y(), p.Z() });
+    if (rational)
+      out.Weights.push_back(c->Weight(i));
+  }
+}
+
+// The pcurve over [t0, t1] as a non-periodic B-spline in the same parameter t. `error` is the
+// largest distance in (u,v) between pc(t) and the result at 17 samples; `approximated` when an
+// approximation had to be used.
+Handle(Geom2d_BSplineCurve) PCurveToBSpline(
+  const Handle(Geom2d_Curve) & pc, double t0, double t1, double& error, bool& approximated)
+{
+  approximated = false;
+  Handle(Geom2d_Curve) basis = pc;
+  while (basis->IsKind(STANDARD_TYPE(Geom2d_TrimmedCurve)))
+    basis = Handle(Geom2d_TrimmedCurve)::DownCast(basis)->BasisCurve();
+
+  Handle(Geom2d_BSplineCurve) b;
+  if (basis->IsKind(STANDARD_TYPE(Geom2d_BSplineCurve)))
+    b = Handle(Geom2d_BSplineCurve)::DownCast(basis->Copy());
+  else if (basis->IsKind(STANDARD_TYPE(Geom2d_BezierCurve)))
+    b = Geom2dConvert::CurveToBSplineCurve(basis);
+  else if (basis->IsKind(STANDARD_TYPE(Geom2d_Line)))
+  {
+    // Linear in t: the degree-1 segment through its end points keeps the parameter.
+    TColgp_Array1OfPnt2d poles(1, 2);
+    poles(1) = basis->Value(t0);
+    poles(2) = basis->Value(t1);
+    TColStd_Array1OfReal knots(1, 2);
+    knots(1) = t0;
+    knots(2) = t1;
+    TColStd_Array1OfInteger mults(1, 2);
+    mults.Init(2);
+    b = new Geom2d_BSplineCurve(poles, knots, mults, 1);
+  }
+  else
+    b = Geom2dConvert::CurveToBSplineCurve(new Geom2d_TrimmedCurve(basis, t0, t1));
+
+  const double span = t1 - t0;
+  const double eps = 1e-12 * std::max(1.0, std::max(std::abs(t0), std::abs(t1)));
+  if (!b.IsNull() && (b->FirstParameter() < t0 - eps || b->LastParameter() > t1 + eps))
+    b->Segment(t0, t1);
+  if (!b.IsNull() && b->IsPeriodic())
+    b->SetNotPeriodic();
+
+  auto measure = [&](const Handle(Geom2d_BSplineCurve) & c)
+  {
+    double e = 0.0;
+    for (int k = 0; k <= 16; ++k)
+    {
+      const double t = t0 + span * k / 16.0;
+      e = std::max(e, pc->Value(t).Distance(c->Value(t)));
+    }
+    return e;
+  };
+  double scale = 1.0;
+  for (int k = 0; k <= 4; ++k)
+    scale = std::max(scale, pc->Value(t0 + span * k / 4.0).XY().Modulus());
+  const double tolerance = 1e-9 * scale;
+  error = b.IsNull() ? HUGE_VAL : measure(b);
+  if (error <= tolerance)
+    return b;
+
+  // The conversion changed the parameter (e.g. a circle's rational form): approximate
+  // pc(t) itself over [t0, t1].
+  approximated = true;
+  Geom2dConvert_ApproxCurve approx(
+    new Geom2d_TrimmedCurve(pc, t0, t1), tolerance, GeomAbs_C2, 200, 14);
+  if (!approx.HasResult())
+    return b;
+  Handle(Geom2d_BSplineCurve) a = approx.Curve();
+  const double e = measure(a);
+  if (e < error)
+  {
+    error = e;
+    return a;
+  }
+  return b;
+}
+
+Handle(Geom_BSplineCurve) Curve3ToBSpline(const Handle(Geom_Curve) & c, double t0, double t1)
+{
+  Handle(Geom_Curve) basis = BasisCurve(c);
+  Handle(Geom_BSplineCurve) b;
+  if (basis->IsKind(STANDARD_TYPE(Geom_BSplineCurve)))
+  {
+    b = Handle(Geom_BSplineCurve)::DownCast(basis->Copy());
+    const double eps = 1e-12 * std::max(1.0, std::max(std::abs(t0), std::abs(t1)));
+    if (b->FirstParameter() < t0 - eps || b->LastParameter() > t1 + eps)
+      b->Segment(t0, t1);
+  }
+  else
+    b = GeomConvert::CurveToBSplineCurve(new Geom_TrimmedCurve(basis, t0, t1));
+  return b;
+}
+
+// The 3D points S_f(pc_f(t)) of every pcurve of `edge` on every face holding it, at `ts`.
+// A seam gives two pcurves on its face.
+void EdgeImages(const TopoDS_Edge& edge, const TopTools_ListOfShape& faces,
+  const std::vector<double>& ts, std::vector<std::vector<gp_Pnt>>& images)
+{
+  images.clear();
+  for (TopTools_ListIteratorOfListOfShape it(faces); it.More(); it.Next())
+  {
+    const TopoDS_Face face = TopoDS::Face(it.Value().Oriented(TopAbs_FORWARD));
+    const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
+    const bool seam = BRep_Tool::IsClosed(edge, face);
+    for (int side = 0; side < (seam ? 2 : 1); ++side)
+    {
+      const TopoDS_Edge e =
+        TopoDS::Edge(edge.Oriented(side == 0 ? TopAbs_FORWARD : TopAbs_REVERSED));
+      double f, l;
+      const Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(e, face, f, l);
+      if (pc.IsNull() || surface.IsNull())
+        continue;
+      std::vector<gp_Pnt> points;
+      for (double t : ts)
+      {
+        const gp_Pnt2d uv = pc->Value(t);
+        points.push_back(surface->Value(uv.X(), uv.Y()));
+      }
+      images.push_back(std::move(points));
+    }
+  }
+}
+
+double LargestDisagreement(const std::vector<std::vector<gp_Pnt>>& images, double& at, int& worst,
+  const std::vector<double>& ts)
+{
+  double largest = 0.0;
+  for (std::size_t a = 0; a < images.size(); ++a)
+    for (std::size_t b = a + 1; b < images.size(); ++b)
+      for (std::size_t k = 0; k < ts.size(); ++k)
+      {
+        const double d = images[a][k].Distance(images[b][k]);
+        if (d > largest)
+        {
+          largest = d;
+          at = ts[k];
+          worst = static_cast<int>(k);
+        }
+      }
+  return largest;
+}
+
+std::string FaceLabel(int id, const std::string& name, const std::string& type)
+{
+  return "face " + std::to_string(id) + " (" + (name.empty() ? type : name) + ")";
+}
+
+} // namespace
+
+std::string SurfaceTypeName(const TopoDS_Shape& face)
+{
+  if (face.IsNull() || face.ShapeType() != TopAbs_FACE)
+    return "None";
+  TopLoc_Location location;
+  return TypeName(BasisSurface(BRep_Tool::Surface(TopoDS::Face(face), location)));
+}
+
+bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnostics,
+  const std::function<void(double)>& progress)
+{
+  model = Model();
+  model.SourceFile = loaded.SourceFile;
+  model.HealingFixes = loaded.HealingFixes;
+  for (const std::string& w : loaded.Warnings)
+    diagnostics.Warnings.push_back(w);
+  if (loaded.Shape.IsNull())
+  {
+    diagnostics.Errors.push_back("no shape to convert");
+    return false;
+  }
+  const TopoDS_Shape& shape = loaded.Shape;
+  TopTools_IndexedMapOfShape faces, edges, vertices, solids, shells;
+  TopExp::MapShapes(shape, TopAbs_FACE, faces);
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  TopExp::MapShapes(shape, TopAbs_VERTEX, vertices);
+  TopExp::MapShapes(shape, TopAbs_SOLID, solids);
+  TopExp::MapShapes(shape, TopAbs_SHELL, shells);
+
+  for (int i = 1; i <= vertices.Extent(); ++i)
+  {
+    const gp_Pnt p = BRep_Tool::Pnt(TopoDS::Vertex(vertices(i)));
+    model.Vertices.push_back({ { p.X(), p.Y(), p.Z() } });
+  }
+  std::vector<int> faceSolid(static_cast<std::size_t>(faces.Extent()) + 1, 0);
+  std::vector<int> faceShell(faceSolid.size(), 0);
+  for (int s = 1; s <= solids.Extent(); ++s)
+    for (TopExp_Explorer e(solids(s), TopAbs_FACE); e.More(); e.Next())
+    {
+      int& id = faceSolid[static_cast<std::size_t>(faces.FindIndex(e.Current()))];
+      id = id == 0 ? s : id;
+    }
+  for (int s = 1; s <= shells.Extent(); ++s)
+    for (TopExp_Explorer e(shells(s), TopAbs_FACE); e.More(); e.Next())
+    {
+      int& id = faceShell[static_cast<std::size_t>(faces.FindIndex(e.Current()))];
+      id = id == 0 ? s : id;
+    }
+  faceSolid[0] = faceShell[0] = 0;
+
+  // The whole shape to NURBS at once, so that shared edges stay shared.
+  // The converter keeps the edges whose curves need no conversion, and the same-parameter
+  // repair below changes edges in place: convert a deep copy, so that `loaded` stays as it is.
+  std::unique_ptr<BRepBuilderAPI_Copy> copier;
+  std::unique_ptr<BRepBuilderAPI_NurbsConvert> converter;
+  TopoDS_Shape converted;
+  try
+  {
+    copier = std::make_unique<BRepBuilderAPI_Copy>(shape, Standard_True, Standard_False);
+    converter = std::make_unique<BRepBuilderAPI_NurbsConvert>(copier->Shape());
+    if (converter->IsDone())
+      converted = converter->Shape();
+  }
+  catch (const Standard_Failure& failure)
+  {
+    diagnostics.Errors.push_back(
+      "cannot convert " + loaded.SourceFile + " to NURBS: " + FailureText(failure));
+    return false;
+  }
+  if (converted.IsNull())
+  {
+    diagnostics.Errors.push_back("cannot convert " + loaded.SourceFile + " to NURBS");
+    return false;
+  }
+  auto modified = [&](const TopoDS_Shape& s) -> TopoDS_Shape
+  {
+    try
+    {
+      return converter->ModifiedShape(copier->ModifiedShape(s));
+    }
+    catch (const Standard_Failure&)
+    {
+      return TopoDS_Shape();
+    }
+  };
+
+  // Converted edges, and which original edge each one is.
+  std::vector<TopoDS_Edge> convertedEdges(static_cast<std::size_t>(edges.Extent()) + 1);
+  TopTools_DataMapOfShapeInteger edgeIds;
+  for (int i = 1; i <= edges.Extent(); ++i)
+  {
+    const TopoDS_Shape m = modified(edges(i));
+    if (m.IsNull() || m.ShapeType() != TopAbs_EDGE)
+    {
+      diagnostics.Warnings.push_back(
+        "edge " + std::to_string(i) + ": not found after the NURBS conversion");
+      continue;
+    }
+    convertedEdges[static_cast<std::size_t>(i)] = TopoDS::Edge(m);
+    edgeIds.Bind(m, i);
+  }
+  Bnd_Box box;
+  BRepBndLib::Add(shape, box);
+  const double size = box.IsVoid() ? 1.0 : std::sqrt(box.SquareExtent());
+  TopTools_IndexedDataMapOfShapeListOfShape edgeFaces;
+  TopExp::MapShapesAndAncestors(converted, TopAbs_EDGE, TopAbs_FACE, edgeFaces);
+
+  // Same parameter: the faces of an edge must give the same 3D point at the same t.
+  for (int i = 1; i <= edges.Extent(); ++i)
+  {
+    const TopoDS_Edge& edge = convertedEdges[static_cast<std::size_t>(i)];
+    if (edge.IsNull() || BRep_Tool::Degenerated(edge) || !edgeFaces.Contains(edge))
+      continue;
+    double t0, t1;
+    BRep_Tool::Range(edge, t0, t1);
+    std::vector<double> ts;
+    for (int k = 0; k <= 8; ++k)
+      ts.push_back(t0 + (t1 - t0) * k / 8.0);
+    // The edge tolerance, plus rounding of the conversion (1e-9 of the model size).
+    const double tolerance = BRep_Tool::Tolerance(TopoDS::Edge(edges(i))) + 1e-9 * size;
+    std::vector<std::vector<gp_Pnt>> images;
+    double at = t0;
+    int worst = 0;
+    try
+    {
+      // Face against face (what the mesher needs), and each face against the 3D curve.
+      auto measure = [&](double& curveGap, double& curveAt)
+      {
+        EdgeImages(edge, edgeFaces.FindFromKey(edge), ts, images);
+        const double g = LargestDisagreement(images, at, worst, ts);
+        curveGap = 0.0;
+        curveAt = t0;
+        double f, l;
+        const Handle(Geom_Curve) curve = BRep_Tool::Curve(edge, f, l);
+        if (!curve.IsNull())
+          for (const std::vector<gp_Pnt>& image : images)
+            for (std::size_t k = 0; k < ts.size(); ++k)
+            {
+              const double d = image[k].Distance(curve->Value(ts[k]));
+              if (d > curveGap)
+              {
+                curveGap = d;
+                curveAt = ts[k];
+              }
+            }
+        return g;
+      };
+      double curveGap, curveAt;
+      double gap = measure(curveGap, curveAt);
+      if (gap <= tolerance && curveGap <= tolerance)
+        continue;
+      // Recompute the pcurves to follow the 3D curve's parameter, then look again.
+      const double before = gap, curveBefore = curveGap;
+      BRep_Builder().SameParameter(edge, Standard_False);
+      BRepLib::SameParameter(edge, tolerance);
+      gap = measure(curveGap, curveAt);
+      const std::string edgeTolerance = Number(BRep_Tool::Tolerance(TopoDS::Edge(edges(i))));
+      if (gap > tolerance)
+        diagnostics.Warnings.push_back("edge " + std::to_string(i) +
+          ": its faces disagree at the same parameter by " + Number(gap) + " at t = " + Number(at) +
+          " (edge tolerance " + edgeTolerance + "; before BRepLib::SameParameter " +
+          Number(before) + ")");
+      else if (curveGap > tolerance)
+        diagnostics.Warnings.push_back("edge " + std::to_string(i) +
+          ": its (u,v) curves through their surfaces are " + Number(curveGap) +
+          " off its 3D curve at t = " + Number(curveAt) + " (edge tolerance " + edgeTolerance +
+          "; before BRepLib::SameParameter " + Number(curveBefore) + ")");
+    }
+    catch (const Standard_Failure& failure)
+    {
+      diagnostics.Warnings.push_back(
+        "edge " + std::to_string(i) + ": same-parameter check failed: " + FailureText(failure));
+    }
+  }
+
+  // Edges.
+  for (int i = 1; i <= edges.Extent(); ++i)
+  {
+    ModelEdge me;
+    const TopoDS_Edge original = TopoDS::Edge(edges(i).Oriented(TopAbs_FORWARD));
+    const TopoDS_Vertex v0 = TopExp::FirstVertex(original);
+    const TopoDS_Vertex v1 = TopExp::LastVertex(original);
+    me.StartVertex = v0.IsNull() ? 0 : vertices.FindIndex(v0);
+    me.EndVertex = v1.IsNull() ? 0 : vertices.FindIndex(v1);
+    const TopoDS_Edge& ce = convertedEdges[static_cast<std::size_t>(i)];
+    const TopoDS_Edge& e = ce.IsNull() ? original : ce;
+    BRep_Tool::Range(e, me.T0, me.T1);
+    me.Degenerated = BRep_Tool::Degenerated(e);
+    if (!me.Degenerated)
+    {
+      try
+      {
+        double f, l;
+        const Handle(Geom_Curve) curve = BRep_Tool::Curve(e, f, l);
+        if (curve.IsNull())
+          diagnostics.Warnings.push_back("edge " + std::to_string(i) + ": no 3D curve");
+        else
+        {
+          const Handle(Geom_BSplineCurve) b = Curve3ToBSpline(curve, f, l);
+          if (!b.IsNull())
+            Curve3Data(b, me.Curve);
+        }
+      }
+      catch (const Standard_Failure& failure)
+      {
+        diagnostics.Warnings.push_back(
+          "edge " + std::to_string(i) + ": no NURBS 3D curve: " + FailureText(failure));
+      }
+    }
+    model.Edges.push_back(std::move(me));
+  }
+
+  // Faces.
+  const int nf = faces.Extent();
+  for (int k = 1; k <= nf; ++k)
+  {
+    if (progress && (k == 1 || k % 16 == 0))
+      progress(static_cast<double>(k - 1) / nf);
+    const TopoDS_Face& original = TopoDS::Face(faces(k));
+    ModelFace mf;
+    mf.Id = k;
+    mf.Reversed = original.Orientation() == TopAbs_REVERSED;
+    mf.SolidId = faceSolid[static_cast<std::size_t>(k)];
+    mf.ShellId = faceShell[static_cast<std::size_t>(k)];
+    mf.PartId = 1;
+    if (static_cast<std::size_t>(k) <= loaded.Faces.size())
+    {
+      const FaceAttributes& a = loaded.Faces[static_cast<std::size_t>(k - 1)];
+      mf.PartId = a.PartId;
+      mf.Name = a.Name;
+      mf.HasColor = a.HasColor;
+      mf.Color = a.Color;
+    }
+    TopLoc_Location location;
+    const Handle(Geom_Surface) originalSurface =
+      BasisSurface(BRep_Tool::Surface(original, location));
+    mf.SurfaceType = TypeName(originalSurface);
+    const std::string label = FaceLabel(k, mf.Name, mf.SurfaceType);
+    try
+    {
+      const TopoDS_Shape m = modified(original);
+      if (m.IsNull() || m.ShapeType() != TopAbs_FACE)
+        throw Standard_Failure("not found after the NURBS conversion");
+      const TopoDS_Face face = TopoDS::Face(m.Oriented(TopAbs_FORWARD));
+      Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
+      if (surface.IsNull())
+        throw Standard_Failure("no surface");
+      Handle(Geom_BSplineSurface) nurbs =
+        Handle(Geom_BSplineSurface)::DownCast(BasisSurface(surface));
+      double u0, u1, v0, v1;
+      BRepTools::UVBounds(face, u0, u1, v0, v1);
+      const bool keptByConverter = nurbs.IsNull();
+      if (nurbs.IsNull())
+      {
+        // Not converted (kept as it was): approximate in the same parameters over the face.
+        GeomConvert_ApproxSurface approx(
+          new Geom_RectangularTrimmedSurface(surface, u0, u1, v0, v1), 1e-6, GeomAbs_C2, GeomAbs_C2,
+          9, 9, 64, 0);
+        if (!approx.HasResult())
+          throw Standard_Failure("its surface has no NURBS form");
+        nurbs = approx.Surface();
+        diagnostics.Warnings.push_back(label + ": surface kept by the NURBS conversion (" +
+          surface->DynamicType()->Name() + "), approximated");
+      }
+      double shiftU = 0.0, shiftV = 0.0;
+      std::string note;
+      const Handle(Geom_BSplineSurface) asConverted = nurbs;
+      CoverDomain(nurbs, u0, u1, v0, v1, shiftU, shiftV, note);
+      if (!note.empty())
+        diagnostics.Warnings.push_back(label + ": " + note + " (face range [" + Number(u0) + ", " +
+          Number(u1) + "] x [" + Number(v0) + ", " + Number(v1) + "])");
+      std::string why;
+      if (!SurfaceData(nurbs, mf.Surface, why))
+        throw Standard_Failure(("bad NURBS surface: " + why).c_str());
+      for (double& knot : mf.Surface.U.Knots)
+        knot += shiftU;
+      for (double& knot : mf.Surface.V.Knots)
+        knot += shiftV;
+      if (shiftU != 0.0 || shiftV != 0.0 || asConverted->IsUPeriodic() ||
+        asConverted->IsVPeriodic() || asConverted->NbUKnots() != nurbs->NbUKnots() ||
+        asConverted->NbVKnots() != nurbs->NbVKnots())
+      {
+        // The re-cut surface must be the converted one, at the same (u,v).
+        double largest = 0.0;
+        for (int j = 0; j <= 4; ++j)
+          for (int i = 0; i <= 4; ++i)
+          {
+            const double u = u0 + (u1 - u0) * i / 4.0, v = v0 + (v1 - v0) * j / 4.0;
+            largest = std::max(
+              largest, asConverted->Value(u, v).Distance(nurbs->Value(u - shiftU, v - shiftV)));
+          }
+        if (largest > 1e-9 * size)
+          throw Standard_Failure(
+            ("its periodic surface could not be cut to the face's range (off by " +
+              Number(largest) + ")")
+              .c_str());
+      }
+
+      // Approximated conversions: measure the NURBS against the original surface.
+      if (!ConvertsExactly(originalSurface) || keptByConverter)
+      {
+        const Handle(Geom_Surface) located = BRep_Tool::Surface(original);
+        ShapeAnalysis_Surface analysis(located);
+        double largest = 0.0;
+        for (int j = 0; j < 20; ++j)
+          for (int i = 0; i < 20; ++i)
+          {
+            const gp_Pnt p =
+              nurbs->Value(u0 + (u1 - u0) * (i + 0.5) / 20.0, v0 + (v1 - v0) * (j + 0.5) / 20.0);
+            analysis.ValueOfUV(p, 1e-9);
+            largest = std::max(largest, analysis.Gap());
+          }
+        mf.ApproximationError = std::max(largest, 1e-300);
+        diagnostics.Warnings.push_back(label + ": " + mf.SurfaceType +
+          " surface approximated by NURBS, largest distance " + Number(largest) +
+          " at 20 x 20 points");
+      }
+
+      // Loops: the outer wire first, each wire's edges in order.
+      std::vector<TopoDS_Wire> wires;
+      const TopoDS_Wire outer = BRepTools::OuterWire(face);
+      if (!outer.IsNull())
+        wires.push_back(outer);
+      for (TopExp_Explorer e(face, TopAbs_WIRE); e.More(); e.Next())
+        if (outer.IsNull() || !e.Current().IsSame(outer))
+          wires.push_back(TopoDS::Wire(e.Current()));
+      for (const TopoDS_Wire& wire : wires)
+      {
+        ModelLoop loop;
+        int inWire = 0;
+        for (TopoDS_Iterator it(wire); it.More(); it.Next())
+          ++inWire;
+        for (BRepTools_WireExplorer we(wire, face); we.More(); we.Next())
+        {
+          const TopoDS_Edge& edge = we.Current();
+          if (!edgeIds.IsBound(edge))
+            throw Standard_Failure("an edge of its loops is not in the shape's edge map");
+          EdgeUse use;
+          use.Edge = edgeIds.Find(edge);
+          use.Reversed = edge.Orientation() == TopAbs_REVERSED;
+          const ModelEdge& me = model.Edges[static_cast<std::size_t>(use.Edge - 1)];
+          double f, l;
+          const Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(edge, face, f, l);
+          if (pc.IsNull())
+            throw Standard_Failure(
+              ("edge " + std::to_string(use.Edge) + " has no (u,v) curve").c_str());
+          if (std::abs(f - me.T0) > 1e-9 * std::max(1.0, std::abs(me.T1 - me.T0)) ||
+            std::abs(l - me.T1) > 1e-9 * std::max(1.0, std::abs(me.T1 - me.T0)))
+            diagnostics.Warnings.push_back(label + ": edge " + std::to_string(use.Edge) +
+              ": (u,v) curve range [" + Number(f) + ", " + Number(l) +
+              "] differs from the edge range; restricted to the edge range");
+          double error = 0.0;
+          bool approximated = false;
+          const Handle(Geom2d_BSplineCurve) b =
+            PCurveToBSpline(pc, me.T0, me.T1, error, approximated);
+          if (b.IsNull())
+            throw Standard_Failure(
+              ("edge " + std::to_string(use.Edge) + ": no B-spline (u,v) curve").c_str());
+          if (approximated)
+            diagnostics.Warnings.push_back(label + ": edge " + std::to_string(use.Edge) +
+              ": (u,v) curve (" + std::string(pc->DynamicType()->Name()) +
+              ") approximated in its own parameter, error " + Number(error));
+          // A (u,v) curve leaving the surface's knot range: OCCT extrapolates the surface
+          // there, evaluators that clamp to the range (the core's NurbsSurface) do not.
+          {
+            double su0, su1, sv0, sv1;
+            nurbs->Bounds(su0, su1, sv0, sv1);
+            su0 += shiftU;
+            su1 += shiftU;
+            sv0 += shiftV;
+            sv1 += shiftV;
+            const double ptol = 1e-9 * std::max({ 1.0, su1 - su0, sv1 - sv0 });
+            double outside = 0.0, apart = 0.0;
+            for (int sample = 0; sample <= 32; ++sample)
+            {
+              const gp_Pnt2d uv = b->Value(me.T0 + (me.T1 - me.T0) * sample / 32.0);
+              const double cu = std::min(std::max(uv.X(), su0), su1);
+              const double cv = std::min(std::max(uv.Y(), sv0), sv1);
+              const double o = std::max(std::abs(cu - uv.X()), std::abs(cv - uv.Y()));
+              if (o > ptol)
+              {
+                outside = std::max(outside, o);
+                apart = std::max(apart,
+                  surface->Value(uv.X(), uv.Y()).Distance(nurbs->Value(cu - shiftU, cv - shiftV)));
+              }
+            }
+            if (outside > 0.0 && apart > 1e-9 * size)
+              diagnostics.Warnings.push_back(label + ": edge " + std::to_string(use.Edge) +
+                ": its (u,v) curve leaves the surface's parameter range by " + Number(outside) +
+                " (OCCT extrapolates the surface there; clamped to the range the points move by " +
+                Number(apart) + ")");
+          }
+          CurveData(b, use.Curve);
+          loop.Uses.push_back(std::move(use));
+        }
+        if (static_cast<int>(loop.Uses.size()) != inWire)
+          diagnostics.Warnings.push_back(label + ": a wire of " + std::to_string(inWire) +
+            " edges gave a loop of " + std::to_string(loop.Uses.size()) +
+            " (not a closed chain in order)");
+        if (!loop.Uses.empty())
+          mf.Loops.push_back(std::move(loop));
+      }
+      model.Faces.push_back(std::move(mf));
+    }
+    catch (const Standard_Failure& failure)
+    {
+      const char* text = failure.GetMessageString();
+      diagnostics.Warnings.push_back(
+        label + ": left out: " + (text && *text ? std::string(text) : FailureText(failure)));
+    }
+  }
+  if (progress)
+    progress(1.0);
+  return true;
+}
+
+} // namespace cad
+} // namespace lattice

@@ -1,0 +1,88 @@
+// Reading CAD files (STEP, IGES, BREP) with Open CASCADE and converting the B-rep into a
+// lattice::Model (docs/model-format.md). Plain C++ and OCCT, no VTK: vtkCADReader and other
+// tools link the static library LatticeTriangulationCADShape.
+//
+// Numbering: face k, edge k and vertex k of the model are the k-th (1-based) entries of
+// TopExp::MapShapes(LoadedShape::Shape, TopAbs_FACE / TopAbs_EDGE / TopAbs_VERTEX) of the
+// shape LoadShape returns (healed when LoadOptions::Heal). ShapeToModel never renumbers.
+#ifndef LatticeTriangulation_CADShape_h
+#define LatticeTriangulation_CADShape_h
+
+#include "Diagnostics.h"
+#include "Model.h"
+
+#include <TopoDS_Shape.hxx>
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace lattice
+{
+namespace cad
+{
+
+struct LoadOptions
+{
+  /// Run ShapeFix_Shape on the shape read (LoadedShape::HealingFixes counts what it did).
+  bool Heal = true;
+  /// Read names, colours and assemblies through an XCAF document (STEP, IGES); when off, or
+  /// when the XCAF reader fails, the plain STEPControl_Reader / IGESControl_Reader is used.
+  bool UseXCAF = true;
+};
+
+/// What the file says about one face (index k - 1 for face k), from the XCAF document.
+struct FaceAttributes
+{
+  int PartId = 0;        // 1-based XCAF part (simple shape) index; 1 for every face without XCAF
+  std::string Name;      // the face's own name, else its part's name (may be empty)
+  bool HasColor = false; // a surface colour, the face's own or inherited from its solid/part
+  std::array<double, 3> Color{ { 0.0, 0.0, 0.0 } }; // sRGB in [0,1]
+};
+
+struct LoadedShape
+{
+  TopoDS_Shape Shape; // the healed shape: the numbering of faces, edges and vertices
+  std::string SourceFile;
+  std::string Format; // "STEP", "IGES" or "BREP"
+  bool FromXCAF = false;
+  /// The number of fixes ShapeFix_Shape made: the messages it recorded (one per change to a
+  /// sub-shape: an edge added, removed or reordered in a wire, a missing pcurve or 3D curve
+  /// built, a tolerance or orientation fixed, a wire or shell rebuilt, ...), at least 1 when
+  /// it reports any DONE status. 0: healing changed nothing (or was off).
+  int HealingFixes = 0;
+  std::vector<std::string> Warnings;
+  std::vector<FaceAttributes> Faces; // per face of Shape (FaceId - 1); empty without XCAF data
+  int NumberOfParts = 0;
+  double Seconds = 0.0; // time to read and heal
+};
+
+/// Reads `path` (.step/.stp/.iges/.igs/.brep/.brp, extension case-insensitive), heals it when
+/// asked. False with `error` naming the file when the file is missing or unreadable, the
+/// extension unknown, or the shape empty (no faces).
+bool LoadShape(
+  const std::string& path, const LoadOptions& options, LoadedShape& out, std::string& error);
+
+/// Whether the extension of `path` is one LoadShape reads.
+bool IsCADFileName(const std::string& path);
+
+/// Converts the shape to NURBS (BRepBuilderAPI_NurbsConvert of the whole shape, so shared
+/// edges stay shared) and fills `model`: vertices, edges (ranges, end vertices, 3D curves) and
+/// faces (NURBS surface, loops of edge uses with their (u,v) curves, ids, type, name, colour).
+/// A face that cannot be converted is left out with a warning "face K (name): ..."; edges whose
+/// faces disagree at the same parameter by more than the edge tolerance are warned about
+/// ("edge K: ..."). False (with an error in `diagnostics`) only when the shape cannot be
+/// converted at all. `progress`, when set, is called with the fraction done in [0,1].
+bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnostics,
+  const std::function<void(double)>& progress = {});
+
+/// The name of the type of a face's surface, as in ModelFace::SurfaceType ("Plane",
+/// "Cylinder", "Cone", "Sphere", "Torus", "SurfaceOfRevolution", "SurfaceOfExtrusion",
+/// "BSpline", "Bezier", "Offset", ...); a trimmed surface gives its basis surface's type.
+std::string SurfaceTypeName(const TopoDS_Shape& face);
+
+} // namespace cad
+} // namespace lattice
+
+#endif

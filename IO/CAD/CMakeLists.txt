@@ -1,0 +1,26 @@
+# The CAD reader: LatticeTriangulation::IOCAD (vtk.module here), built only when OpenCASCADE
+# is found and LT_WITH_CAD is on (top-level CMakeLists.txt). OCCT stays in this folder: the
+# Filters module never sees it.
+#
+# LatticeTriangulationCADShape: plain C++ + OCCT (CADShape.h, no VTK), a static PIC library
+# that the module and other tools link. OCCT headers are SYSTEM includes (they raise warnings
+# under -Wall -Wextra -Wshadow).
+set(LT_CAD_OCCT_LIBRARIES TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo
+  TKShHealing TKXSBase TKSTEP TKIGES TKLCAF TKCAF TKXCAF TKXDESTEP TKXDEIGES)
+add_library(LatticeTriangulationCADShape STATIC "${CMAKE_CURRENT_SOURCE_DIR}/CADShape.cxx")
+add_library(LatticeTriangulation::CADShape ALIAS LatticeTriangulationCADShape)
+set_target_properties(LatticeTriangulationCADShape PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(LatticeTriangulationCADShape
+  PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_include_directories(LatticeTriangulationCADShape SYSTEM
+  PUBLIC "${OpenCASCADE_INCLUDE_DIR}")
+target_link_libraries(LatticeTriangulationCADShape
+  PUBLIC LatticeTriangulation::Core ${LT_CAD_OCCT_LIBRARIES})
+target_compile_options(LatticeTriangulationCADShape PRIVATE ${LT_WARNING_FLAGS})
+
+vtk_module_add_module(LatticeTriangulation::IOCAD
+  CLASSES vtkCADReader)
+vtk_module_link(LatticeTriangulation::IOCAD
+  PRIVATE LatticeTriangulationCADShape)
+vtk_module_compile_options(LatticeTriangulation::IOCAD
+  PRIVATE ${LT_WARNING_FLAGS})

@@ -1,0 +1,75 @@
+/**
+ * @class vtkCADReader
+ * @brief Reads a CAD model (STEP, IGES, BREP) through Open CASCADE into the B-rep model
+ * multiblock of docs/model-format.md: blocks Vertices, Edges and Faces (each face a trimmed
+ * NURBS surface whose trim curves refer to shared edges).
+ *
+ * The file is read (STEP and IGES with names, colours and assemblies), healed when Heal is on
+ * (GetHealingFixes() says how many fixes that made), converted to NURBS and written out with
+ * lattice::input::ModelToBlocks. Faces that cannot be converted are left out with a warning;
+ * a missing, unreadable or empty file is an error (RequestData fails, the output is empty).
+ */
+#ifndef vtkCADReader_h
+#define vtkCADReader_h
+
+#include "LatticeTriangulationIOCADModule.h" // export macro
+#include "vtkMultiBlockDataSetAlgorithm.h"
+
+#include <string>
+
+class LATTICETRIANGULATIONIOCAD_EXPORT vtkCADReader : public vtkMultiBlockDataSetAlgorithm
+{
+public:
+  static vtkCADReader* New();
+  vtkTypeMacro(vtkCADReader, vtkMultiBlockDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The file: .step, .stp, .iges, .igs or .brep (extension case-insensitive).
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /// Heal the shape with ShapeFix_Shape before converting it (default on).
+  vtkSetMacro(Heal, bool);
+  vtkGetMacro(Heal, bool);
+  vtkBooleanMacro(Heal, bool);
+  ///@}
+
+  /// Fixes the last healing made (0 when it changed nothing or was off).
+  int GetHealingFixes() const { return this->HealingFixes; }
+  ///@{
+  /// What the last read gave: faces in the output, faces left out, edges, vertices, warnings.
+  int GetNumberOfFaces() const { return this->NumberOfFaces; }
+  int GetNumberOfFacesLeftOut() const { return this->NumberOfFacesLeftOut; }
+  int GetNumberOfEdges() const { return this->NumberOfEdges; }
+  int GetNumberOfVertices() const { return this->NumberOfVertices; }
+  int GetNumberOfWarnings() const { return this->NumberOfWarnings; }
+  ///@}
+
+  /// 1 when the extension is one the reader reads and the file exists, else 0 (does not
+  /// parse the file).
+  static int CanReadFile(const char* fileName);
+
+protected:
+  vtkCADReader();
+  ~vtkCADReader() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+  bool Heal = true;
+  int HealingFixes = 0;
+  int NumberOfFaces = 0;
+  int NumberOfFacesLeftOut = 0;
+  int NumberOfEdges = 0;
+  int NumberOfVertices = 0;
+  int NumberOfWarnings = 0;
+
+private:
+  vtkCADReader(const vtkCADReader&) = delete;
+  void operator=(const vtkCADReader&) = delete;
+};
+
+#endif

@@ -1,0 +1,57 @@
+// make-cad-models DIR: small B-rep models made with OCCT for the CAD tests, written as .brep
+// into DIR (the build tree; Data/ holds no generated CAD files):
+//   box.brep           2 x 3 x 4 box (6 planes, 12 edges, 8 vertices), volume 24
+//   cylinder.brep      radius 1, height 2 (2 planes, 1 cylinder with a seam), volume 2 pi
+//   sphere.brep        radius 1.5 (1 sphere face: a seam and two pole edges), volume 4.5 pi
+//   box-with-hole.brep 4 x 4 x 2 box minus a radius 0.8 cylinder through it (BRepAlgoAPI_Cut)
+//   torus.brep         ring radius 2, tube 0.5, moved off the origin (a located shape)
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
+#include <BRepTools.hxx>
+#include <gp_Ax2.hxx>
+#include <gp_Trsf.hxx>
+
+#include <cstdio>
+#include <string>
+
+namespace
+{
+bool Write(const TopoDS_Shape& shape, const std::string& dir, const char* name)
+{
+  const std::string path = dir + "/" + name;
+  if (shape.IsNull() || !BRepTools::Write(shape, path.c_str()))
+  {
+    std::fprintf(stderr, "make-cad-models: cannot write %s\n", path.c_str());
+    return false;
+  }
+  return true;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc != 2)
+  {
+    std::fprintf(stderr, "usage: make-cad-models DIR\n");
+    return 2;
+  }
+  const std::string dir = argv[1];
+  bool ok = Write(BRepPrimAPI_MakeBox(2.0, 3.0, 4.0).Shape(), dir, "box.brep");
+  ok = Write(BRepPrimAPI_MakeCylinder(1.0, 2.0).Shape(), dir, "cylinder.brep") && ok;
+  ok = Write(BRepPrimAPI_MakeSphere(1.5).Shape(), dir, "sphere.brep") && ok;
+  const TopoDS_Shape block = BRepPrimAPI_MakeBox(gp_Pnt(-2.0, -2.0, 0.0), 4.0, 4.0, 2.0).Shape();
+  const TopoDS_Shape drill =
+    BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0.0, 0.0, -1.0), gp_Dir(0.0, 0.0, 1.0)), 0.8, 4.0)
+      .Shape();
+  BRepAlgoAPI_Cut cut(block, drill);
+  ok = (cut.IsDone() && Write(cut.Shape(), dir, "box-with-hole.brep")) && ok;
+  gp_Trsf move;
+  move.SetTranslation(gp_Vec(5.0, -1.0, 2.0));
+  const TopoDS_Shape torus = BRepPrimAPI_MakeTorus(2.0, 0.5).Shape().Moved(TopLoc_Location(move));
+  ok = Write(torus, dir, "torus.brep") && ok;
+  return ok ? 0 : 1;
+}
