@@ -5,3 +5,7 @@ target_link_libraries(LatticeBenchmarks PRIVATE
   LatticeTriangulation::Filters LatticeTriangulation::Core
   VTK::CommonCore VTK::CommonComputationalGeometry VTK::FiltersSources benchmark::benchmark)
 target_compile_options(LatticeBenchmarks PRIVATE ${LT_WARNING_FLAGS})
+find_package(OpenCASCADE QUIET)
+if (TARGET LatticeTriangulationCADShape OR OpenCASCADE_FOUND)
+  add_subdirectory(CAD)
+endif ()
