@@ -503,6 +503,25 @@
         <Documentation>When above 0: the lattice is chosen so that no triangle edge is longer than
         this in 3D (with ChordalTolerance, the stricter wins).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="RelativeTolerance" command="SetRelativeTolerance"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>CAD models: the chordal tolerance as a fraction of the model's bounding-box
+        diagonal (0 = off; a model with no accuracy limit at all is meshed at 1e-3). Changing it
+        re-meshes without re-reading the file.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SharedPoints" command="SetSharedPoints"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>CAD models: one point per location (a closed solid has no boundary edge),
+        for export. Off: each face keeps its own copies of its edge points, at bitwise-equal
+        positions, with its own normals (crisp shading).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateFeatureEdges" command="SetGenerateFeatureEdges"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>CAD models: also output the B-rep edges as lines (cell data EdgeId).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumResolution" command="SetMaximumResolution"
                          number_of_elements="1" default_values="16384" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="1048576"/>

@@ -34,7 +34,7 @@ for m in re.finditer(r'constexpr (Int|Real)Parameter (\w+)\{ "(\w+)", ([^,]+), (
         text = text.strip()
         values.append(float(eval(text, {})) if "<<" in text else float(text))
     table[m.group(3)] = values
-check(len(table) == 7, "parameter table parsed: %s" % sorted(table))
+check(len(table) == 8, "parameter table parsed: %s" % sorted(table))
 unbounded = lambda x: x >= 1e300 or x >= 2147483647
 
 # Plugin XML: default_values and the range domain of each property named like a parameter.
