@@ -269,7 +269,10 @@ void DescribeModel(const TopoDS_Shape& shape, ModelInfo& model)
     model.Solids.push_back(std::move(s));
   }
   Bnd_Box box;
-  BRepBndLib::Add(shape, box, /*useTriangulation=*/false);
+  // The exact box of the geometry (not BRepBndLib::Add's, which bounds B-spline control
+  // points and adds tolerances: twice the diagonal on screw.step), without any triangulation:
+  // the box the mesher's --relative-tolerance refers to.
+  BRepBndLib::AddOptimal(shape, box, /*useTriangulation=*/false, /*useShapeTolerance=*/false);
   if (!box.IsVoid())
   {
     box.Get(model.Box[0], model.Box[2], model.Box[4], model.Box[1], model.Box[3], model.Box[5]);
