@@ -21,6 +21,9 @@ packages=(
   libcli11-dev nlohmann-json3-dev default-libmysqlclient-dev libavcodec-dev libavformat-dev
   libavutil-dev libswscale-dev libgdal-dev libproj-dev libpq-dev libtbb-dev
   libnetcdf-cxx-legacy-dev libxss-dev libxft-dev libglu1-mesa-dev libgl1-mesa-dev
+  # Open CASCADE 7.6 for the CAD reader (IO/CAD): STEP, IGES, BREP, shape healing, XCAF.
+  libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
+  libocct-data-exchange-dev libocct-ocaf-dev
 )
 
 missing=()

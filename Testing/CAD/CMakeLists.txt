@@ -38,3 +38,14 @@ target_compile_options(CADReaderTests PRIVATE ${LT_WARNING_FLAGS})
 add_dependencies(CADReaderTests cad-models)
 gtest_discover_tests(CADReaderTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cad TIMEOUT 300
   SKIP_REGULAR_EXPRESSION "  SKIPPED ")
+
+# ParaView: the plugin's reader opens CAD files through OpenDataFile (pvpython).
+if (LT_WITH_PARAVIEW)
+  find_program(PVPYTHON pvpython REQUIRED)
+  find_program(XVFB_RUN xvfb-run REQUIRED)
+  add_test(NAME Plugin.OpenCADFiles
+    COMMAND "${XVFB_RUN}" -a "${PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_cad_plugin.py" "${LT_PLUGIN_FILE}" "${_lt_cad_generated}"
+      "${LT_CAD_CORPUS_DIR}")
+  set_tests_properties(Plugin.OpenCADFiles PROPERTIES LABELS "plugin;cad" TIMEOUT 600)
+endif ()

@@ -1,0 +1,33 @@
+<ServerManagerConfiguration>
+  <!-- The CAD reader (LatticeTriangulation::IOCAD): added to the plugin only when the module is
+       built (OpenCASCADE found, LT_WITH_CAD on). -->
+  <ProxyGroup name="sources">
+    <SourceProxy name="CADReader" label="CAD model reader (OCCT)" class="vtkCADReader">
+      <Documentation short_help="Reads STEP, IGES and BREP files as a B-rep model."
+                     long_help="Reads a CAD model through Open CASCADE into the B-rep model multiblock (faces as trimmed NURBS surfaces sharing edges).">
+        STEP and IGES files are read with names, colours and assemblies; the shape is healed
+        (ShapeFix) when Heal is on, converted to NURBS, and written as blocks Vertices, Edges
+        and Faces (docs/model-format.md). Faces that cannot be converted are left out with a
+        warning.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" animateable="0"
+                            number_of_elements="1" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The CAD file (.step, .stp, .iges, .igs, .brep).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Heal" command="SetHeal" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Heal the shape with ShapeFix_Shape before converting it.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="HealingFixes" command="GetHealingFixes" information_only="1"
+                         number_of_elements="1" default_values="0">
+        <SimpleIntInformationHelper/>
+        <Documentation>How many fixes the healing made.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="step stp iges igs brep STEP STP IGES IGS BREP"
+                       file_description="CAD model (OCCT)"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
