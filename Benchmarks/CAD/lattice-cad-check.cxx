@@ -716,12 +716,13 @@ private:
   bool HasPrevious = false;
 };
 
-// Sample points of a triangle, barycentric: vertices, edge midpoints, centroid, 5 interior.
-const double SampleWeights[12][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0.5, 0.5, 0 },
-  { 0, 0.5, 0.5 }, { 0.5, 0, 0.5 }, { 1.0 / 3, 1.0 / 3, 1.0 / 3 }, { 4.0 / 6, 1.0 / 6, 1.0 / 6 },
+// Sample points of a triangle, barycentric: centroid, vertices, edge midpoints, 5 interior
+// points; --samples N takes the first N (1: centroid, 4: and vertices, 7: and midpoints).
+const double SampleWeights[12][3] = { { 1.0 / 3, 1.0 / 3, 1.0 / 3 }, { 1, 0, 0 }, { 0, 1, 0 },
+  { 0, 0, 1 }, { 0.5, 0.5, 0 }, { 0, 0.5, 0.5 }, { 0.5, 0, 0.5 }, { 4.0 / 6, 1.0 / 6, 1.0 / 6 },
   { 1.0 / 6, 4.0 / 6, 1.0 / 6 }, { 1.0 / 6, 1.0 / 6, 4.0 / 6 }, { 5.0 / 12, 5.0 / 12, 1.0 / 6 },
   { 1.0 / 6, 5.0 / 12, 5.0 / 12 } };
-constexpr int CentroidSample = 6;
+constexpr int CentroidSample = 0;
 
 // ---------------------------------------------------------------------------------------
 // Topology after merging points with identical coordinates.
@@ -1326,7 +1327,8 @@ const char* Usage =
   "  --deflection ABS       BRepMesh absolute linear deflection\n"
   "  --relative-deflection R  BRepMesh deflection relative to each edge/face size\n"
   "  --angular-deflection A BRepMesh angular deflection in radians (default 0.5)\n"
-  "  --samples N            sample points per triangle, 1..12 (default 12)\n"
+  "  --samples N            sample points per triangle, 1..12 (default 12): centroid, 3 vertices,\n"
+  "                         3 edge midpoints, 5 interior points, the first N of them\n"
   "  --generic-projection   no closed-form distances to planes, cylinders, cones, spheres,\n"
   "                         tori: Newton and OCCT projections everywhere (slower; a cross-check)\n"
   "  --per-face             per-face deviation and area\n"
