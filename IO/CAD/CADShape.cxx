@@ -1241,7 +1241,9 @@ bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
                   surface->Value(uv.X(), uv.Y()).Distance(nurbs->Value(cu - shiftU, cv - shiftV)));
               }
             }
-            if (outside > 0.0 && apart > 1e-9 * size)
+            // Harmless within the edge tolerance.
+            if (outside > 0.0 &&
+              apart > std::max(BRep_Tool::Tolerance(TopoDS::Edge(edges(use.Edge))), 1e-9 * size))
               diagnostics.Warnings.push_back(label + ": edge " + std::to_string(use.Edge) +
                 ": its (u,v) curve leaves the surface's parameter range by " + Number(outside) +
                 " (OCCT extrapolates the surface there; clamped to the range the points move by " +

@@ -6,9 +6,9 @@ set(LT_CAD_CORPUS_DIR "${LT_SOURCE_DIR}/../shared/corpus/cad" CACHE PATH "CAD te
 set(_lt_cad_generated "${CMAKE_CURRENT_BINARY_DIR}/models")
 add_executable(make-cad-models MakeCADModels.cxx)
 target_include_directories(make-cad-models SYSTEM PRIVATE "${OpenCASCADE_INCLUDE_DIR}")
-target_link_libraries(make-cad-models PRIVATE TKernel TKMath TKBRep TKTopAlgo TKPrim TKBO)
+target_link_libraries(make-cad-models PRIVATE TKernel TKMath TKG3d TKBRep TKTopAlgo TKPrim TKBO)
 target_compile_options(make-cad-models PRIVATE ${LT_WARNING_FLAGS})
-set(_lt_cad_models box cylinder sphere box-with-hole torus)
+set(_lt_cad_models box cylinder sphere box-with-hole torus offset-patch)
 list(TRANSFORM _lt_cad_models PREPEND "${_lt_cad_generated}/")
 list(TRANSFORM _lt_cad_models APPEND ".brep")
 add_custom_command(OUTPUT ${_lt_cad_models}

@@ -5,16 +5,24 @@
 //   sphere.brep        radius 1.5 (1 sphere face: a seam and two pole edges), volume 4.5 pi
 //   box-with-hole.brep 4 x 4 x 2 box minus a radius 0.8 cylinder through it (BRepAlgoAPI_Cut)
 //   torus.brep         ring radius 2, tube 0.5, moved off the origin (a located shape)
+//   offset-patch.brep  one face on a Geom_OffsetSurface (0.2 off a wavy bicubic patch): its
+//                      NURBS is an approximation (ApproximationError > 0)
 #include <BRepAlgoAPI_Cut.hxx>
-#include <BRepBuilderAPI_Transform.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepPrimAPI_MakeTorus.hxx>
 #include <BRepTools.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Geom_OffsetSurface.hxx>
+#include <TColStd_Array1OfInteger.hxx>
+#include <TColStd_Array1OfReal.hxx>
+#include <TColgp_Array2OfPnt.hxx>
 #include <gp_Ax2.hxx>
 #include <gp_Trsf.hxx>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -53,5 +61,22 @@ int main(int argc, char** argv)
   move.SetTranslation(gp_Vec(5.0, -1.0, 2.0));
   const TopoDS_Shape torus = BRepPrimAPI_MakeTorus(2.0, 0.5).Shape().Moved(TopLoc_Location(move));
   ok = Write(torus, dir, "torus.brep") && ok;
+
+  TColgp_Array2OfPnt poles(1, 5, 1, 5);
+  for (int i = 1; i <= 5; ++i)
+    for (int j = 1; j <= 5; ++j)
+      poles(i, j) = gp_Pnt(i - 1.0, j - 1.0, 0.4 * std::sin(1.3 * i) * std::cos(0.9 * j));
+  TColStd_Array1OfReal knots(1, 3);
+  knots(1) = 0.0;
+  knots(2) = 0.5;
+  knots(3) = 1.0;
+  TColStd_Array1OfInteger mults(1, 3);
+  mults(1) = mults(3) = 4;
+  mults(2) = 1;
+  const Handle(Geom_BSplineSurface) wavy =
+    new Geom_BSplineSurface(poles, knots, knots, mults, mults, 3, 3);
+  const Handle(Geom_OffsetSurface) offset = new Geom_OffsetSurface(wavy, 0.2);
+  BRepBuilderAPI_MakeFace face(offset, 0.0, 1.0, 0.0, 1.0, 1e-7);
+  ok = (face.IsDone() && Write(face.Face(), dir, "offset-patch.brep")) && ok;
   return ok ? 0 : 1;
 }

@@ -57,8 +57,8 @@ std::vector<std::string> ModelNames()
 {
   std::vector<std::string> names;
   std::error_code ec;
-  for (const char* generated :
-    { "box.brep", "cylinder.brep", "sphere.brep", "box-with-hole.brep", "torus.brep" })
+  for (const char* generated : { "box.brep", "cylinder.brep", "sphere.brep", "box-with-hole.brep",
+         "torus.brep", "offset-patch.brep" })
     names.push_back(std::string("generated/") + generated);
   std::vector<std::string> corpus;
   if (fs::is_directory(CorpusDir(), ec))
