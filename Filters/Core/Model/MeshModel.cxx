@@ -44,6 +44,7 @@ struct FaceState
   bool Ok = true;
   Domain Dom;
   double UvTolerance = 0.0;
+  double MatchTolerance = 0.0; // (u,v) distance at which its loop stages make points one
   int NU = 1;
   int NV = 1;
   Diagnostics Messages; // this face's, prefixed when merged into the report
@@ -321,42 +322,52 @@ void CrossEdge(EdgeState& es, const std::vector<FaceState>& faces)
   }
   std::stable_sort(
     all.begin(), all.end(), [](const EdgeSample& x, const EdgeSample& y) { return x.T < y.T; });
-  const double step = 1e-10 * (es.T1 - es.T0);
+  // Samples that some face along the edge would take as one point (closer in its (u,v) than
+  // it merges loop points) are one sample: the vertex where one is an end, else the crossing
+  // (crossings of different faces at one place combine, each exact on its own lattice line).
+  auto uvOf = [&](const EdgeSample& x, std::size_t r)
+  {
+    for (const auto& o : x.OnLine)
+      if (o.first == es.Uses[r])
+        return o.second;
+    return InterpolateUV(es, r, x.T);
+  };
+  auto oneForSomeFace = [&](const EdgeSample& x, const EdgeSample& y)
+  {
+    for (std::size_t r = 0; r < es.Uses.size(); ++r)
+    {
+      const FaceState& fs = faces[es.Uses[r].Face];
+      const Vec2 a = uvOf(x, r), b = uvOf(y, r);
+      if (fs.Ok && std::max(std::abs(a.u - b.u), std::abs(a.v - b.v)) <= fs.MatchTolerance)
+        return true;
+    }
+    return false;
+  };
   es.Samples.clear();
   for (std::size_t k = 0; k < all.size(); ++k)
   {
     EdgeSample& x = all[k];
-    const bool endpoint = k == 0 || k + 1 == all.size();
-    if (!es.Samples.empty())
+    const bool lastEnd = k + 1 == all.size();
+    if (es.Samples.empty() || !oneForSomeFace(es.Samples.back(), x))
     {
-      EdgeSample& last = es.Samples.back();
-      const bool lastIsEnd = es.Samples.size() == 1;
-      if (x.T == last.T && !x.Base)
-      {
-        last.OnLine.insert(last.OnLine.end(), x.OnLine.begin(), x.OnLine.end());
-        continue;
-      }
-      if (x.T - last.T <= step && !endpoint && !lastIsEnd)
-      {
-        if (last.Base && !x.Base)
-        {
-          last = x; // the crossing is where the faces must agree
-          continue;
-        }
-        if (x.Base && !last.Base)
-          continue;
-        // Crossings of different faces at one place up to rounding (faces whose lattice lines
-        // meet the edge at the same points): one point, exactly on each face's line.
-        const bool otherUses = std::none_of(last.OnLine.begin(), last.OnLine.end(),
-          [&](const std::pair<UseRef, Vec2>& o) { return o.first == x.OnLine.front().first; });
-        if (!x.Base && !last.Base && otherUses)
-        {
-          last.OnLine.insert(last.OnLine.end(), x.OnLine.begin(), x.OnLine.end());
-          continue;
-        }
-      }
+      es.Samples.push_back(std::move(x));
+      continue;
     }
-    es.Samples.push_back(std::move(x));
+    EdgeSample& last = es.Samples.back();
+    const bool firstEnd = es.Samples.size() == 1;
+    if (firstEnd && lastEnd)
+      es.Samples.push_back(std::move(x)); // a closed or tiny edge keeps both ends
+    else if (lastEnd)
+      last = std::move(x);
+    else if (firstEnd || x.Base)
+      continue;
+    else if (last.Base)
+      last = std::move(x);
+    else
+      for (const auto& o : x.OnLine)
+        if (std::none_of(last.OnLine.begin(), last.OnLine.end(),
+              [&](const std::pair<UseRef, Vec2>& p) { return p.first == o.first; }))
+          last.OnLine.push_back(o);
   }
 }
 
@@ -445,7 +456,7 @@ bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vecto
   // may move a point onto a lattice line) to a loop point.
   std::sort(keyed.begin(), keyed.end(),
     [](const KeyedPoint& a, const KeyedPoint& b) { return a.UV.u < b.UV.u; });
-  const double eps = 2.0 * tolerance::DomainRounding(fs.Dom.u0, fs.Dom.u1, fs.Dom.v0, fs.Dom.v1);
+  const double eps = fs.MatchTolerance;
   const std::size_t np = planar.Points.size();
   std::vector<std::int64_t> planarKey(np, -1);
   for (std::size_t p = 0; p < np; ++p)
@@ -690,6 +701,9 @@ bool MeshModel(
           fs.Messages.Errors.push_back("its boundary encloses no area in (u,v)");
           continue;
         }
+        fs.MatchTolerance = 2.0 *
+          (tolerance::DomainRounding(fs.Dom.u0, fs.Dom.u1, fs.Dom.v0, fs.Dom.v1) +
+            base.LoopTolerance * std::hypot(fs.Dom.u1 - fs.Dom.u0, fs.Dom.v1 - fs.Dom.v0));
         DensityRequest request;
         request.ChordalTolerance = tol;
         request.MaximumEdgeLength = base.MaximumEdgeLength;
