@@ -11,9 +11,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 
 namespace lattice
@@ -385,6 +388,7 @@ struct FaceResult
   PlanarMesh Planar;             // kept for measuring the deviation, then released
   std::vector<std::size_t> Kept; // the planar triangle of each output triangle
   std::size_t UnsharedBoundaryPoints = 0;
+  std::size_t LostEdgePoints = 0;
 };
 
 struct KeyedPoint
@@ -393,12 +397,29 @@ struct KeyedPoint
   std::int64_t Key;
 };
 
+// x, or the lattice line within `tol` of it (vertical lines when `alongU`).
+double SnapToLine(const Lattice& grid, bool alongU, double x, double tol)
+{
+  const int n = alongU ? grid.NU() : grid.NV();
+  const int k = alongU ? grid.Column(x) : grid.Row(x);
+  for (int line : { k, k + 1 })
+  {
+    if (line < 0 || line > n)
+      continue;
+    const double at = alongU ? grid.U(line) : grid.V(line);
+    if (std::abs(x - at) <= tol)
+      return at;
+  }
+  return x;
+}
+
 // Stage "mesh faces", one face: its loops from the shared edge samples, the planar stages,
 // the edge points recognised in the result, lifted through the surface.
 bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vector<EdgeState>& edges,
   const std::vector<std::array<double, 3>>& keyPositions, const MeshOptions& base, FaceResult& out)
 {
   const ModelFace& face = *fs.Face;
+  const Lattice grid(fs.Dom, fs.NU, fs.NV);
   std::vector<Loop> loops;
   std::vector<KeyedPoint> keyed;
   for (std::size_t l = 0; l < face.Loops.size(); ++l)
@@ -432,6 +453,11 @@ bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vecto
           key = me.EndVertex - 1;
         else
           key = es.FirstKey + static_cast<std::int64_t>(k) - 1;
+        // Points within rounding of a lattice line lie on it: CAD edges along a parameter line
+        // come with noise, and a loop zigzagging a few ulps about a line makes slivers that
+        // the cell stages resolve differently in the two faces along the edge.
+        uv = { SnapToLine(grid, true, uv.u, fs.MatchTolerance),
+          SnapToLine(grid, false, uv.v, fs.MatchTolerance) };
         loop.Points.push_back(uv);
         keyed.push_back({ uv, key });
       }
@@ -476,7 +502,25 @@ bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vecto
     }
   }
 
-  // Cracks: points on the face's boundary that are no edge point.
+  // Cracks: edge points the face's mesh lost, and points on its boundary that are no edge point.
+  {
+    std::vector<std::int64_t> expected, found;
+    for (const KeyedPoint& k : keyed)
+      expected.push_back(k.Key);
+    for (std::int64_t k : planarKey)
+      if (k >= 0)
+        found.push_back(k);
+    std::sort(expected.begin(), expected.end());
+    expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+    std::sort(found.begin(), found.end());
+    found.erase(std::unique(found.begin(), found.end()), found.end());
+    out.LostEdgePoints = expected.size() - found.size();
+    if (std::getenv("LT_DEBUG_MODEL") && out.LostEdgePoints > 0)
+      for (const KeyedPoint& k : keyed)
+        if (!std::binary_search(found.begin(), found.end(), k.Key))
+          std::fprintf(stderr, "face %d lost key %lld at (%.17g, %.17g)\n", face.Id,
+            static_cast<long long>(k.Key), k.UV.u, k.UV.v);
+  }
   {
     std::vector<std::pair<std::int64_t, std::int64_t>> sides;
     const std::size_t nt = planar.NumberOfTriangles();
