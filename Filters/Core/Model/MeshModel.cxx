@@ -473,54 +473,71 @@ bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vecto
   options.MaximumEdgeLength = 0.0;
   options.ParallelFor = ParallelFor();
   options.Progress = {};
-  PlanarMesh planar;
-  TriangulateDomain(options, loops, planar, fs.Messages);
-  if (!fs.Messages.Ok())
-    return false;
-
   // Which planar points are edge points: equal (up to the rounding by which the loop stages
   // may move a point onto a lattice line) to a loop point.
   std::sort(keyed.begin(), keyed.end(),
     [](const KeyedPoint& a, const KeyedPoint& b) { return a.UV.u < b.UV.u; });
+  std::vector<std::int64_t> expected;
+  for (const KeyedPoint& k : keyed)
+    expected.push_back(k.Key);
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
   const double eps = fs.MatchTolerance;
-  const std::size_t np = planar.Points.size();
-  std::vector<std::int64_t> planarKey(np, -1);
-  for (std::size_t p = 0; p < np; ++p)
+  PlanarMesh planar;
+  std::vector<std::int64_t> planarKey;
+  // Node snapping can still lose a loop point where loops run within rounding of lattice
+  // lines; the face is then meshed again without it, so that its edges stay shared.
+  for (const double snap : { options.NodeSnapFraction, 0.0 })
   {
-    const Vec2 x = planar.Points[p];
-    auto it = std::lower_bound(keyed.begin(), keyed.end(), x.u - eps,
-      [](const KeyedPoint& a, double u) { return a.UV.u < u; });
-    double best = eps;
-    for (; it != keyed.end() && it->UV.u <= x.u + eps; ++it)
+    options.NodeSnapFraction = snap;
+    Diagnostics messages;
+    TriangulateDomain(options, loops, planar, messages);
+    if (!messages.Ok())
     {
-      const double d = std::max(std::abs(it->UV.u - x.u), std::abs(it->UV.v - x.v));
-      if (d <= best)
+      fs.Messages.Errors.insert(
+        fs.Messages.Errors.end(), messages.Errors.begin(), messages.Errors.end());
+      return false;
+    }
+    const std::size_t np = planar.Points.size();
+    planarKey.assign(np, -1);
+    for (std::size_t p = 0; p < np; ++p)
+    {
+      const Vec2 x = planar.Points[p];
+      auto it = std::lower_bound(keyed.begin(), keyed.end(), x.u - eps,
+        [](const KeyedPoint& a, double u) { return a.UV.u < u; });
+      double best = eps;
+      for (; it != keyed.end() && it->UV.u <= x.u + eps; ++it)
       {
-        best = d;
-        planarKey[p] = it->Key;
+        const double d = std::max(std::abs(it->UV.u - x.u), std::abs(it->UV.v - x.v));
+        if (d <= best)
+        {
+          best = d;
+          planarKey[p] = it->Key;
+        }
       }
     }
-  }
-
-  // Cracks: edge points the face's mesh lost, and points on its boundary that are no edge point.
-  {
-    std::vector<std::int64_t> expected, found;
-    for (const KeyedPoint& k : keyed)
-      expected.push_back(k.Key);
+    std::vector<std::int64_t> found;
     for (std::int64_t k : planarKey)
       if (k >= 0)
         found.push_back(k);
-    std::sort(expected.begin(), expected.end());
-    expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
     std::sort(found.begin(), found.end());
     found.erase(std::unique(found.begin(), found.end()), found.end());
     out.LostEdgePoints = expected.size() - found.size();
     if (std::getenv("LT_DEBUG_MODEL") && out.LostEdgePoints > 0)
       for (const KeyedPoint& k : keyed)
         if (!std::binary_search(found.begin(), found.end(), k.Key))
-          std::fprintf(stderr, "face %d lost key %lld at (%.17g, %.17g)\n", face.Id,
-            static_cast<long long>(k.Key), k.UV.u, k.UV.v);
+          std::fprintf(stderr, "face %d (node snap %g) lost key %lld at (%.17g, %.17g)\n", face.Id,
+            snap, static_cast<long long>(k.Key), k.UV.u, k.UV.v);
+    if (out.LostEdgePoints == 0 || snap == 0.0)
+    {
+      fs.Messages.Warnings.insert(
+        fs.Messages.Warnings.end(), messages.Warnings.begin(), messages.Warnings.end());
+      break;
+    }
   }
+  const std::size_t np = planar.Points.size();
+
+  // Cracks: points on the face's boundary that are no edge point.
   {
     std::vector<std::pair<std::int64_t, std::int64_t>> sides;
     const std::size_t nt = planar.NumberOfTriangles();
@@ -856,6 +873,10 @@ bool MeshModel(
     fr.Triangles = results[f].Triangles.size() / 3;
     fr.MaxDeviation = results[f].MaxDeviation;
     fr.UnsharedBoundaryPoints = results[f].UnsharedBoundaryPoints;
+    fr.LostEdgePoints = results[f].LostEdgePoints;
+    if (fr.LostEdgePoints > 0)
+      report.Messages.Warnings.push_back(FaceLabel(model.Faces[f]) + ": its mesh lacks " +
+        std::to_string(fr.LostEdgePoints) + " points of its edges (the mesh may crack there)");
     report.FacesMeshed += fr.Meshed ? 1 : 0;
     if (fr.UnsharedBoundaryPoints > 0)
       report.Messages.Warnings.push_back(FaceLabel(model.Faces[f]) + ": " +

@@ -67,6 +67,8 @@ struct FaceMeshReport
   double MaxDeviation = 0.0; // when measured
   /// Points on the face's mesh boundary that are not one of its edges' points (cracks).
   std::size_t UnsharedBoundaryPoints = 0;
+  /// Points of its edges that its mesh does not have (cracks).
+  std::size_t LostEdgePoints = 0;
 };
 
 struct ModelReport
