@@ -642,6 +642,69 @@ void MeasureFaceDeviation(const FaceState& fs, FaceResult& out)
   out.Planar.Clear();
 }
 
+// Where two faces meet tangentially, both may close the sliver between three consecutive
+// points of their shared edge with the same triangle: a fold, which makes the edge
+// non-manifold. Each such pair (same three edge points, twice) is left out; the rest stays
+// closed.
+void DropFoldedPairs(
+  ModelMesh& mesh, const std::vector<std::int64_t>& sharedId, std::int64_t nkeys, bool deviation)
+{
+  struct Triple
+  {
+    std::array<std::int64_t, 3> Ids;
+    std::size_t Triangle;
+    bool operator<(const Triple& o) const { return this->Ids < o.Ids; }
+  };
+  std::vector<Triple> onEdges;
+  const std::size_t nt = mesh.NumberOfTriangles();
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    Triple x{ {}, t };
+    bool all = true;
+    for (int c = 0; c < 3 && all; ++c)
+    {
+      x.Ids[static_cast<std::size_t>(c)] =
+        sharedId[static_cast<std::size_t>(mesh.Triangles[3 * t + static_cast<std::size_t>(c)])];
+      all = x.Ids[static_cast<std::size_t>(c)] < nkeys;
+    }
+    if (all)
+    {
+      std::sort(x.Ids.begin(), x.Ids.end());
+      onEdges.push_back(x);
+    }
+  }
+  std::sort(onEdges.begin(), onEdges.end());
+  std::vector<char> drop(nt, 0);
+  bool any = false;
+  for (std::size_t k = 0; k + 1 < onEdges.size(); ++k)
+    if (onEdges[k].Ids == onEdges[k + 1].Ids &&
+      (k + 2 == onEdges.size() || onEdges[k + 2].Ids != onEdges[k].Ids))
+    {
+      drop[onEdges[k].Triangle] = drop[onEdges[k + 1].Triangle] = 1;
+      any = true;
+      ++k;
+    }
+  if (!any)
+    return;
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    if (drop[t])
+      continue;
+    for (int c = 0; c < 3; ++c)
+      mesh.Triangles[3 * kept + static_cast<std::size_t>(c)] =
+        mesh.Triangles[3 * t + static_cast<std::size_t>(c)];
+    mesh.TriangleFaces[kept] = mesh.TriangleFaces[t];
+    if (deviation)
+      mesh.ChordalDeviation[kept] = mesh.ChordalDeviation[t];
+    ++kept;
+  }
+  mesh.Triangles.resize(3 * kept);
+  mesh.TriangleFaces.resize(kept);
+  if (deviation)
+    mesh.ChordalDeviation.resize(kept);
+}
+
 void CountOpenEdges(
   const ModelMesh& mesh, const std::vector<std::int64_t>& sharedId, ModelReport& report)
 {
@@ -980,6 +1043,7 @@ bool MeshModel(
         mesh.ChordalDeviation[tri] = r.Deviation[t];
     }
   }
+  DropFoldedPairs(mesh, sharedId, static_cast<std::int64_t>(nkeys), base.ChordalDeviation);
   CountOpenEdges(mesh, sharedId, report);
 
   if (base.ChordalDeviation)
