@@ -1,6 +1,6 @@
 # Tests of lattice-cad-check (Benchmarks/CAD), label "cad": small OCCT models made here, BRepMesh
 # meshes of the CAD corpus (../shared/corpus/cad; skipped without it), and the corpus check of
-# our own CAD meshes (CADCorpusOurMesh, disabled until the CAD mesher meets it).
+# our own CAD meshes (CADCorpusOurMesh).
 if (NOT TARGET LatticeTriangulationCADShape OR NOT LT_WITH_PARAVIEW OR NOT LT_BUILD_BENCHMARKS)
   return () # the checker is built in Benchmarks/CAD, with the CAD reader
 endif ()
@@ -38,12 +38,14 @@ add_test(NAME CADCheck.ClosedFormsAgree
 set_tests_properties(CADCheck.ClosedFormsAgree PROPERTIES LABELS cad TIMEOUT 60
   SKIP_RETURN_CODE 77)
 
-# Our CAD meshes of the whole corpus, by the independent check. DISABLED until the CAD mesher
-# (lattice-triangulate --input MODEL --relative-tolerance --shared-points) meets it: run it with
-# ctest -R CADCorpusOurMesh after removing DISABLED.
-add_test(NAME CADCorpusOurMesh
-  COMMAND "${Python3_EXECUTABLE}" "${_lt_cad_check_test}" ours $<TARGET_FILE:lattice-triangulate>
-    $<TARGET_FILE:lattice-cad-check> "${LT_CAD_CHECK_CORPUS_DIR}" 1e-3
-    "${CMAKE_CURRENT_BINARY_DIR}/ours")
-set_tests_properties(CADCorpusOurMesh PROPERTIES LABELS cad TIMEOUT 600 SKIP_RETURN_CODE 77
-  DISABLED TRUE)
+# Our CAD meshes of the whole corpus, by the independent check, at relative tolerances 1e-3
+# and 1e-4 of the diagonal: no face missing, closed shells closed, deviation within the
+# tolerance, area, volume.
+foreach (tolerance IN ITEMS 1e-3 1e-4)
+  add_test(NAME CADCorpusOurMesh.${tolerance}
+    COMMAND "${Python3_EXECUTABLE}" "${_lt_cad_check_test}" ours $<TARGET_FILE:lattice-triangulate>
+      $<TARGET_FILE:lattice-cad-check> "${LT_CAD_CHECK_CORPUS_DIR}" ${tolerance}
+      "${CMAKE_CURRENT_BINARY_DIR}/ours-${tolerance}")
+  set_tests_properties(CADCorpusOurMesh.${tolerance} PROPERTIES LABELS cad TIMEOUT 600
+    SKIP_RETURN_CODE 77)
+endforeach ()
