@@ -194,6 +194,9 @@ def closed_forms(checker, model, tolerance):
            "mean deviation agrees (%.8g, %.8g)" % (a["deviation"]["mean"], b["deviation"]["mean"]))
 
 
+FOLDING_SURFACES = {"surf114.igs"}
+
+
 def ours(cli, checker, corpus, tolerance, work):
     if not os.path.isdir(corpus):
         print("skipped: no", corpus)
@@ -223,6 +226,12 @@ def ours(cli, checker, corpus, tolerance, work):
         expect(dev <= 1.05 * tolerance, "%s: deviation %.3g <= 1.05 x %g" % (name, dev, tolerance))
         expect(r["area"]["relative_error"] < 1e-2,
                "%s: area error %.3g < 1e-2" % (name, r["area"]["relative_error"]))
+        # surf114.igs's spline surfaces fold over themselves (BRepMesh's own (u,v) nodes show
+        # it too): there "inward" compares against a normal that flips inside the face.
+        flipped_ok = r["flipped_triangles"] == 0 or name in FOLDING_SURFACES
+        expect(flipped_ok and r["degenerate_triangles"] == 0,
+               "%s: no triangle facing inward (%d) or without area (%d)"
+               % (name, r["flipped_triangles"], r["degenerate_triangles"]))
         expect(r["solids_with_nonpositive_volume"] == 0,
                "%s: positive volume for the %d closed solids" % (name, r["closed_solids"]))
 
