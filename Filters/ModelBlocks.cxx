@@ -351,8 +351,11 @@ void ModelToBlocks(const Model& model, vtkMultiBlockDataSet* out)
     vtkNew<vtkMultiBlockDataSet> block;
     block->SetNumberOfBlocks(2);
     SetBlock(block, 0, SurfaceGrid(face.Surface), "Surface");
-    SetBlock(block, 1, TrimCurvePolyData(face), "TrimCurves");
-    vtkFieldData* ffd = block->GetFieldData();
+    vtkSmartPointer<vtkPolyData> curves = TrimCurvePolyData(face);
+    SetBlock(block, 1, curves, "TrimCurves");
+    // The face's attributes on its TrimCurves leaf: VTK's XML multiblock files keep the field
+    // data of leaves only.
+    vtkFieldData* ffd = curves->GetFieldData();
     AddInt(ffd, "FaceId", face.Id);
     AddInt(ffd, "SolidId", face.SolidId);
     AddInt(ffd, "ShellId", face.ShellId);
@@ -459,7 +462,7 @@ bool ModelFromBlocks(vtkMultiBlockDataSet* blocks, Model& model, std::string& er
         " needs blocks Surface (vtkStructuredGrid) and TrimCurves (vtkPolyData)";
       return false;
     }
-    vtkFieldData* ffd = block->GetFieldData();
+    vtkFieldData* ffd = curves->GetFieldData();
     face.Id = IntValue(ffd->GetArray("FaceId"), 0, face.Id);
     face.SolidId = IntValue(ffd->GetArray("SolidId"), 0);
     face.ShellId = IntValue(ffd->GetArray("ShellId"), 0);

@@ -1,6 +1,6 @@
 find_package(nlohmann_json REQUIRED)
 add_executable(FilterTests TestTrimmedSurfaceTriangulator.cxx TestNURBSInput.cxx
-  TestMeshFingerprints.cxx)
+  TestMeshFingerprints.cxx TestModelInput.cxx)
 target_link_libraries(FilterTests PRIVATE
   LatticeTriangulation::Filters VTK::CommonCore VTK::CommonDataModel
   VTK::CommonComputationalGeometry VTK::IOXML GTest::gtest_main nlohmann_json::nlohmann_json

@@ -174,14 +174,47 @@ double ModelDiagonal(const Model& model, const std::vector<FaceState>& faces)
   {
     if (!fs.Ok)
       continue;
+    // The boundary, and the face inside it (a sphere bulges past its seam): a 9 x 9 grid over
+    // the boundary's (u,v) box, the points inside the loops by the even-odd rule.
+    std::vector<std::vector<Vec2>> loops;
+    Domain box{ std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+      std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
     for (const auto& loop : fs.Curves)
+    {
+      loops.emplace_back();
       for (const NurbsCurve& c : loop)
-        for (int k = 0; k <= 8; ++k)
+        for (int k = 0; k < 16; ++k)
+        {
+          const Vec2 uv = CurvePoint(c, c.First() + (c.Last() - c.First()) * k / 16.0);
+          double p[3];
+          SurfacePoint(*fs.Surface, uv, p);
+          add(p);
+          loops.back().push_back(uv);
+          box = { std::min(box.u0, uv.u), std::max(box.u1, uv.u), std::min(box.v0, uv.v),
+            std::max(box.v1, uv.v) };
+        }
+    }
+    for (int j = 0; j < 9 && !loops.empty(); ++j)
+      for (int i = 0; i < 9; ++i)
+      {
+        const Vec2 x{ box.u0 + (box.u1 - box.u0) * (i + 0.5) / 9.0,
+          box.v0 + (box.v1 - box.v0) * (j + 0.5) / 9.0 };
+        bool inside = false;
+        for (const auto& ring : loops)
+          for (std::size_t k = 0, n = ring.size(); k < n; ++k)
+          {
+            const Vec2& a = ring[k];
+            const Vec2& b = ring[(k + 1) % n];
+            if ((a.v > x.v) != (b.v > x.v) && x.u < a.u + (x.v - a.v) / (b.v - a.v) * (b.u - a.u))
+              inside = !inside;
+          }
+        if (inside)
         {
           double p[3];
-          SurfacePoint(*fs.Surface, CurvePoint(c, c.First() + (c.Last() - c.First()) * k / 8.0), p);
+          SurfacePoint(*fs.Surface, x, p);
           add(p);
         }
+      }
   }
   const double d = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
     (hi[2] - lo[2]) * (hi[2] - lo[2]));
