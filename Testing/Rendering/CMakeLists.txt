@@ -14,3 +14,19 @@ add_test(NAME Rendering.TrimmedTorusImage
     -V "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/TestTrimmedTorus.png"
     -T "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(Rendering.TrimmedTorusImage PROPERTIES LABELS rendering TIMEOUT 120)
+
+# A CAD model without OCCT: Data/box-with-hole.vtm (model format, Data/make_cad_sample.sh)
+# meshed at RelativeTolerance 1e-3, coloured by FaceId, compared with
+# Baseline/TestCADModel.png (made the same way as the torus baseline).
+add_executable(TestCADModelImage TestCADModelImage.cxx)
+target_link_libraries(TestCADModelImage PRIVATE
+  LatticeTriangulation::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
+target_compile_options(TestCADModelImage PRIVATE ${LT_WARNING_FLAGS})
+vtk_module_autoinit(TARGETS TestCADModelImage MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+add_test(NAME Rendering.CADModelImage
+  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1024x768x24" $<TARGET_FILE:TestCADModelImage>
+    "${LT_DATA_DIR}/box-with-hole.vtm"
+    -V "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/TestCADModel.png"
+    -T "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(Rendering.CADModelImage PROPERTIES LABELS rendering TIMEOUT 120)
