@@ -142,5 +142,36 @@ with open(nan_vtp, "w") as f:
 r = run("--surface", "plane", "--trims", nan_vtp)
 check(r.returncode != 0 and "trim loop 0 has a NaN" in r.stderr, "NaN trims: " + r.stderr)
 
+# CAD models: a corpus STEP file (where ../shared/corpus is present and the CAD reader built).
+r = run("--surface", "plane", "--save-geometry", os.path.join(work, "g.vtm"))
+check(r.returncode == 2 and "--save-geometry needs a CAD model" in r.stderr, "--save-geometry alone: " + r.stderr)
+r = run("--relative-tolerance", "2")
+check(r.returncode == 2 and "--relative-tolerance" in r.stderr, "--relative-tolerance 2: " + r.stderr)
+garbage = os.path.join(work, "garbage.step")
+with open(garbage, "w") as f:
+    f.write("this is not STEP\n")
+r = run("--input", garbage)
+check(r.returncode != 0 and "garbage.step" in r.stderr, "unreadable STEP file: " + r.stderr)
+screw = os.path.join(data, "..", "..", "shared", "corpus", "cad", "screw.step")
+r = run("--input", screw, "--stats", "-o", os.path.join(work, "screw.stl"),
+        "--save-geometry", os.path.join(work, "screw.vtm"))
+if "no CAD reader" in r.stderr:
+    check(r.returncode == 2, "CAD input without the reader is a clear error: " + r.stderr)
+elif os.path.exists(screw):
+    check(r.returncode == 0, "mesh screw.step: " + r.stderr)
+    check(re.search(r"faces\s+10 \(10 meshed\)", r.stdout) is not None, "--stats faces: " + r.stdout)
+    check(re.search(r"boundary edges\s+0\b", r.stdout) is not None, "screw.stl is closed: " + r.stdout)
+    check(re.search(r"read time \(s\)", r.stdout) is not None, "--stats read time")
+    m = re.search(r"triangles\s+(\d+)", r.stdout)
+    with open(os.path.join(work, "screw.stl"), "rb") as f:
+        f.seek(80)
+        (n,) = struct.unpack("<I", f.read(4))
+    check(m is not None and n == int(m.group(1)), "STL holds the model's triangles")
+    # The saved exact geometry meshes to the same mesh, without OCCT.
+    r2 = run("--input", os.path.join(work, "screw.vtm"), "--stats")
+    m2 = re.search(r"triangles\s+(\d+)", r2.stdout)
+    check(r2.returncode == 0 and m and m2 and m.group(1) == m2.group(1),
+          "saved geometry meshes the same: %s / %s %s" % (m and m.group(1), m2 and m2.group(1), r2.stderr))
+
 print("%d failure(s)" % len(failures))
 sys.exit(1 if failures else 0)
