@@ -48,4 +48,16 @@ if (LT_WITH_PARAVIEW)
       "${CMAKE_CURRENT_SOURCE_DIR}/test_cad_plugin.py" "${LT_PLUGIN_FILE}" "${_lt_cad_generated}"
       "${LT_CAD_CORPUS_DIR}")
   set_tests_properties(Plugin.OpenCADFiles PROPERTIES LABELS "plugin;cad" TIMEOUT 600)
+
+  # The GUI: a corpus model opened, meshed and coloured by FaceId in the view, screenshot into
+  # the build tree (skipped, exit code 77, without the corpus).
+  find_program(PARAVIEW_GUI paraview)
+  if (PARAVIEW_GUI)
+    add_test(NAME Plugin.CADModelInParaViewGUI
+      COMMAND "${XVFB_RUN}" -a "${PARAVIEW_GUI}"
+        "--script=${CMAKE_CURRENT_SOURCE_DIR}/test_cad_gui.py")
+    set_tests_properties(Plugin.CADModelInParaViewGUI PROPERTIES LABELS "plugin;cad"
+      TIMEOUT 300 SKIP_RETURN_CODE 77
+      ENVIRONMENT "LT_PLUGIN=${LT_PLUGIN_FILE};LT_CAD_MODEL=${LT_CAD_CORPUS_DIR}/as1-oc-214.stp;LT_OUT=${CMAKE_CURRENT_BINARY_DIR}")
+  endif ()
 endif ()
