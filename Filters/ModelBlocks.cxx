@@ -140,6 +140,7 @@ vtkSmartPointer<vtkPolyData> EdgePolyData(const Model& model)
   auto degenerated = NamedArray<vtkIntArray>("Degenerated");
   auto degree = NamedArray<vtkIntArray>("Degree");
   auto offset = NamedArray<vtkIntArray>("KnotOffset");
+  auto prototype = NamedArray<vtkIntArray>("Prototype");
   auto knots = NamedArray<vtkDoubleArray>("Knots");
   for (const ModelEdge& e : model.Edges)
   {
@@ -167,6 +168,7 @@ vtkSmartPointer<vtkPolyData> EdgePolyData(const Model& model)
     end->InsertNextValue(e.EndVertex);
     range->InsertNextTuple2(e.T0, e.T1);
     degenerated->InsertNextValue(e.Degenerated ? 1 : 0);
+    prototype->InsertNextValue(e.Prototype);
     degree->InsertNextValue(n == 0 ? 0 : e.Curve.Basis.Degree);
     offset->InsertNextValue(static_cast<int>(knots->GetNumberOfTuples()));
     if (n != 0)
@@ -177,7 +179,8 @@ vtkSmartPointer<vtkPolyData> EdgePolyData(const Model& model)
   pd->SetLines(lines);
   pd->GetPointData()->AddArray(weights);
   for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{
-         start.Get(), end.Get(), range.Get(), degenerated.Get(), degree.Get(), offset.Get() })
+         start.Get(), end.Get(), range.Get(), degenerated.Get(), degree.Get(), offset.Get(),
+         prototype.Get() })
     pd->GetCellData()->AddArray(a);
   pd->GetFieldData()->AddArray(knots);
   return pd;
@@ -367,6 +370,13 @@ void ModelToBlocks(const Model& model, vtkMultiBlockDataSet* out)
     ffd->AddArray(error);
     if (!face.Name.empty())
       AddString(ffd, "Name", face.Name);
+    if (face.Prototype > 0)
+    {
+      AddInt(ffd, "Prototype", face.Prototype);
+      auto placement = NamedArray<vtkDoubleArray>("Placement", 12);
+      placement->InsertNextTuple(face.Placement.data());
+      ffd->AddArray(placement);
+    }
     if (face.HasColor)
     {
       auto color = NamedArray<vtkDoubleArray>("Color", 3);
@@ -429,6 +439,7 @@ bool ModelFromBlocks(vtkMultiBlockDataSet* blocks, Model& model, std::string& er
       e.T0 = range->GetComponent(c, 0);
       e.T1 = range->GetComponent(c, 1);
       e.Degenerated = IntValue(cd->GetArray("Degenerated"), c) != 0;
+      e.Prototype = IntValue(cd->GetArray("Prototype"), c);
       const int degree = IntValue(cd->GetArray("Degree"), c);
       const int offset = IntValue(cd->GetArray("KnotOffset"), c, -1);
       if (degree >= 1 && knots && offset >= 0 &&
@@ -472,6 +483,18 @@ bool ModelFromBlocks(vtkMultiBlockDataSet* blocks, Model& model, std::string& er
     face.Name = StringValue(ffd, "Name");
     if (vtkDataArray* a = ffd->GetArray("ApproximationError"))
       face.ApproximationError = a->GetComponent(0, 0);
+    face.Prototype = IntValue(ffd->GetArray("Prototype"), 0);
+    if (vtkDataArray* a = ffd->GetArray("Placement"))
+    {
+      if (a->GetNumberOfComponents() == 12 && a->GetNumberOfTuples() > 0)
+        a->GetTuple(0, face.Placement.data());
+      else
+        face.Prototype = 0;
+    }
+    else
+    {
+      face.Prototype = 0;
+    }
     if (vtkDataArray* a = ffd->GetArray("Color"))
     {
       if (a->GetNumberOfComponents() == 3 && a->GetNumberOfTuples() > 0)

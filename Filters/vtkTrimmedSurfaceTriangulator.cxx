@@ -367,7 +367,7 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
-  this->NumberOfFaces = this->NumberOfFacesMeshed = 0;
+  this->NumberOfFaces = this->NumberOfFacesMeshed = this->NumberOfPlacedCopies = 0;
   this->NumberOfBoundaryEdges = this->NumberOfNonManifoldEdges = 0;
   this->ToleranceUsed = 0.0;
   vtkDataObject* input = inputVector[0]->GetNumberOfInformationObjects() > 0
@@ -465,6 +465,7 @@ int vtkTrimmedSurfaceTriangulator::RequestModel(vtkMultiBlockDataSet* blocks, vt
     vtkErrorMacro(<< e);
   }
   this->NumberOfFacesMeshed = static_cast<int>(report.FacesMeshed);
+  this->NumberOfPlacedCopies = static_cast<int>(report.PlacedCopies);
   this->ToleranceUsed = report.Tolerance;
   this->NumberOfBoundaryEdges = static_cast<vtkIdType>(report.BoundaryEdges);
   this->NumberOfNonManifoldEdges = static_cast<vtkIdType>(report.NonManifoldEdges);

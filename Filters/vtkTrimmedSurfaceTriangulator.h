@@ -163,6 +163,9 @@ public:
   /// and of more than two (non-manifold). A closed solid gives 0 and 0.
   vtkGetMacro(NumberOfFaces, int);
   vtkGetMacro(NumberOfFacesMeshed, int);
+  /// Faces that are placed copies of another face (an assembly placing one part several
+  /// times): meshed once, the copies placed, each with its own edge points.
+  vtkGetMacro(NumberOfPlacedCopies, int);
   vtkGetMacro(ToleranceUsed, double);
   vtkGetMacro(NumberOfBoundaryEdges, vtkIdType);
   vtkGetMacro(NumberOfNonManifoldEdges, vtkIdType);
@@ -274,6 +277,7 @@ protected:
   vtkTypeBool GenerateFeatureEdges = 0;
   int NumberOfFaces = 0;
   int NumberOfFacesMeshed = 0;
+  int NumberOfPlacedCopies = 0;
   double ToleranceUsed = 0.0;
   vtkIdType NumberOfBoundaryEdges = 0;
   vtkIdType NumberOfNonManifoldEdges = 0;

@@ -636,7 +636,7 @@ void PrintModelStats(vtkTrimmedSurfaceTriangulator* t, double readSeconds)
 {
   vtkPolyData* mesh = t->GetOutput();
   std::cout << "faces              " << t->GetNumberOfFaces() << " (" << t->GetNumberOfFacesMeshed()
-            << " meshed)\n";
+            << " meshed, " << t->GetNumberOfPlacedCopies() << " of them placed copies)\n";
   if (vtkDataArray* lattices = mesh->GetFieldData()->GetArray("FaceLatticeResolution"))
   {
     std::vector<double> cells;

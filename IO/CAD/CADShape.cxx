@@ -59,6 +59,7 @@
 #include <TDataStd_Name.hxx>
 #include <TDocStd_Document.hxx>
 #include <TopExp.hxx>
+#include <gp_Trsf.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_DataMapOfShapeInteger.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
@@ -76,6 +77,8 @@
 #include <XCAFDoc_ColorType.hxx>
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
+
+#include <map>
 
 #include <algorithm>
 #include <chrono>
@@ -1030,11 +1033,17 @@ bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     }
   }
 
+  // Placed copies (an assembly placing one part several times): faces and edges sharing
+  // their TShape with an earlier one, differing by location only.
+  std::map<const TopoDS_TShape*, int> firstFace, firstEdge;
   // Edges.
   for (int i = 1; i <= edges.Extent(); ++i)
   {
     ModelEdge me;
     const TopoDS_Edge original = TopoDS::Edge(edges(i).Oriented(TopAbs_FORWARD));
+    const auto first = firstEdge.emplace(original.TShape().get(), i);
+    if (!first.second)
+      me.Prototype = first.first->second;
     const TopoDS_Vertex v0 = TopExp::FirstVertex(original);
     const TopoDS_Vertex v1 = TopExp::LastVertex(original);
     me.StartVertex = v0.IsNull() ? 0 : vertices.FindIndex(v0);
@@ -1077,6 +1086,17 @@ bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     ModelFace mf;
     mf.Id = k;
     mf.Reversed = original.Orientation() == TopAbs_REVERSED;
+    const auto first = firstFace.emplace(original.TShape().get(), k);
+    if (!first.second)
+    {
+      mf.Prototype = first.first->second;
+      // Copy = L_copy o L_prototype^-1 applied to the prototype.
+      const gp_Trsf t = original.Location().Transformation().Multiplied(
+        faces(mf.Prototype).Location().Transformation().Inverted());
+      for (int r = 1; r <= 3; ++r)
+        for (int c = 1; c <= 4; ++c)
+          mf.Placement[static_cast<std::size_t>((r - 1) * 4 + c - 1)] = t.Value(r, c);
+    }
     mf.SolidId = faceSolid[static_cast<std::size_t>(k)];
     mf.ShellId = faceShell[static_cast<std::size_t>(k)];
     mf.PartId = 1;

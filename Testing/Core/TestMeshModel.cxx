@@ -242,3 +242,64 @@ TEST(MeshModel, FeatureEdgesFollowTheEdges)
     EXPECT_GE(line.size(), 5u);
   }
 }
+
+TEST(MeshModel, PlacedCopiesAreMeshedOnceAndPlaced)
+{
+  // Two boxes: the second is the first turned a quarter about z and moved by (5, 0, 0),
+  // marked as its placed copy (as the CAD reader marks a part placed twice in an assembly).
+  const Model one = Box(1.0, 2.0, 3.0);
+  const lattice::Placement turn{ { 0, -1, 0, 5, 1, 0, 0, 0, 0, 0, 1, 0 } };
+  Model two = one;
+  const int nv = static_cast<int>(one.Vertices.size());
+  const int ne = static_cast<int>(one.Edges.size());
+  for (const auto& v : one.Vertices)
+    two.Vertices.push_back({ -v[1] + 5.0, v[0], v[2] });
+  for (int e = 0; e < ne; ++e)
+  {
+    lattice::ModelEdge copy = one.Edges[static_cast<std::size_t>(e)];
+    copy.StartVertex += nv;
+    copy.EndVertex += nv;
+    copy.Prototype = e + 1;
+    two.Edges.push_back(copy);
+  }
+  for (const auto& f : one.Faces)
+  {
+    lattice::ModelFace copy = f;
+    copy.Id = f.Id + static_cast<int>(one.Faces.size());
+    copy.Prototype = f.Id;
+    copy.Placement = turn;
+    for (std::size_t k = 0; k + 2 < copy.Surface.Points.size(); k += 3)
+    {
+      const double x = copy.Surface.Points[k], y = copy.Surface.Points[k + 1];
+      copy.Surface.Points[k] = -y + 5.0;
+      copy.Surface.Points[k + 1] = x;
+    }
+    for (auto& loop : copy.Loops)
+      for (auto& use : loop.Uses)
+        use.Edge += ne;
+    two.Faces.push_back(copy);
+  }
+  ModelMeshOptions o = Options(true);
+  o.Face.MaximumEdgeLength = 0.45;
+  ModelMesh mesh, single;
+  ModelReport report, singleReport;
+  ASSERT_TRUE(lattice::MeshModel(two, o, mesh, report));
+  ASSERT_TRUE(lattice::MeshModel(one, o, single, singleReport));
+  EXPECT_EQ(report.PlacedCopies, 6u);
+  EXPECT_EQ(report.FacesMeshed, 12u);
+  EXPECT_EQ(report.BoundaryEdges, 0u);
+  EXPECT_EQ(report.NonManifoldEdges, 0u);
+  EXPECT_EQ(mesh.NumberOfTriangles(), 2 * single.NumberOfTriangles());
+  const Measures m = Measure(mesh);
+  EXPECT_NEAR(m.Volume, 2 * 6.0, 1e-9);
+  EXPECT_NEAR(m.Area, 2 * 22.0, 1e-9);
+  // Without the marks the copy is meshed on its own, to the same mesh.
+  for (auto& f : two.Faces)
+    f.Prototype = 0;
+  ModelMesh plain;
+  ModelReport plainReport;
+  ASSERT_TRUE(lattice::MeshModel(two, o, plain, plainReport));
+  EXPECT_EQ(plainReport.PlacedCopies, 0u);
+  EXPECT_EQ(plain.NumberOfTriangles(), mesh.NumberOfTriangles());
+  EXPECT_EQ(plainReport.BoundaryEdges, 0u);
+}

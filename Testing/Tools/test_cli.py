@@ -159,7 +159,7 @@ if "no CAD reader" in r.stderr:
     check(r.returncode == 2, "CAD input without the reader is a clear error: " + r.stderr)
 elif os.path.exists(screw):
     check(r.returncode == 0, "mesh screw.step: " + r.stderr)
-    check(re.search(r"faces\s+10 \(10 meshed\)", r.stdout) is not None, "--stats faces: " + r.stdout)
+    check(re.search(r"faces\s+10 \(10 meshed, 0 of them placed copies\)", r.stdout) is not None, "--stats faces: " + r.stdout)
     check(re.search(r"boundary edges\s+0\b", r.stdout) is not None, "screw.stl is closed: " + r.stdout)
     check(re.search(r"read time \(s\)", r.stdout) is not None, "--stats read time")
     m = re.search(r"triangles\s+(\d+)", r.stdout)

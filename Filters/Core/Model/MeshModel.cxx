@@ -763,6 +763,146 @@ void CountOpenEdges(
   }
 }
 
+// Assemblies placing one part several times: faces that are placed copies of an earlier
+// face (same loops, over edges that are copies of its edges, whose every use is in such a
+// copy with the same placement) are not meshed but take their prototype's mesh, placed.
+// protoOf[f] / edgeProto[e]: the index of the prototype, or -1.
+void FindPlacedCopies(const Model& model, const std::vector<FaceState>& faces,
+  const std::vector<EdgeState>& edges, std::vector<std::ptrdiff_t>& protoOf,
+  std::vector<std::ptrdiff_t>& edgeProto)
+{
+  protoOf.assign(faces.size(), -1);
+  edgeProto.assign(edges.size(), -1);
+  std::unordered_map<int, std::size_t> byId;
+  for (std::size_t f = 0; f < model.Faces.size(); ++f)
+    byId.emplace(model.Faces[f].Id, f);
+  for (std::size_t f = 0; f < model.Faces.size(); ++f)
+  {
+    const ModelFace& copy = model.Faces[f];
+    const auto found = copy.Prototype > 0 ? byId.find(copy.Prototype) : byId.end();
+    if (found == byId.end() || found->second >= f || !faces[f].Ok || !faces[found->second].Ok ||
+      model.Faces[found->second].Prototype != 0)
+      continue;
+    const ModelFace& proto = model.Faces[found->second];
+    bool same = copy.Loops.size() == proto.Loops.size();
+    for (std::size_t l = 0; same && l < copy.Loops.size(); ++l)
+    {
+      same = copy.Loops[l].Uses.size() == proto.Loops[l].Uses.size();
+      for (std::size_t u = 0; same && u < copy.Loops[l].Uses.size(); ++u)
+      {
+        const EdgeUse& a = copy.Loops[l].Uses[u];
+        const EdgeUse& b = proto.Loops[l].Uses[u];
+        same = a.Reversed == b.Reversed &&
+          model.Edges[static_cast<std::size_t>(a.Edge - 1)].Prototype == b.Edge;
+      }
+    }
+    if (same)
+      protoOf[f] = static_cast<std::ptrdiff_t>(found->second);
+  }
+  // Edges of copies, until every copy's edges are copies with all their uses in like copies.
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    std::fill(edgeProto.begin(), edgeProto.end(), -1);
+    for (std::size_t e = 0; e < edges.size(); ++e)
+    {
+      const int p = model.Edges[e].Prototype;
+      const EdgeState& es = edges[e];
+      if (p < 1 || p > static_cast<int>(edges.size()) || es.Uses.empty())
+        continue;
+      const EdgeState& ps = edges[static_cast<std::size_t>(p - 1)];
+      bool ok = ps.Uses.size() == es.Uses.size();
+      for (std::size_t r = 0; ok && r < es.Uses.size(); ++r)
+      {
+        const UseRef& c = es.Uses[r];
+        ok = protoOf[c.Face] >= 0 &&
+          model.Faces[c.Face].Placement == model.Faces[es.Uses[0].Face].Placement &&
+          std::find(ps.Uses.begin(), ps.Uses.end(),
+            UseRef{ static_cast<std::size_t>(protoOf[c.Face]), c.Loop, c.Use }) != ps.Uses.end();
+      }
+      if (ok)
+        edgeProto[e] = p - 1;
+    }
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      if (protoOf[f] < 0)
+        continue;
+      for (const ModelLoop& loop : model.Faces[f].Loops)
+        for (const EdgeUse& use : loop.Uses)
+          if (edgeProto[static_cast<std::size_t>(use.Edge - 1)] < 0 && protoOf[f] >= 0)
+          {
+            protoOf[f] = -1;
+            changed = true;
+          }
+    }
+  }
+}
+
+void Place(const Placement& t, const double x[3], double out[3], bool rotateOnly)
+{
+  for (int r = 0; r < 3; ++r)
+    out[r] = t[static_cast<std::size_t>(4 * r)] * x[0] +
+      t[static_cast<std::size_t>(4 * r + 1)] * x[1] +
+      t[static_cast<std::size_t>(4 * r + 2)] * x[2] +
+      (rotateOnly ? 0.0 : t[static_cast<std::size_t>(4 * r + 3)]);
+}
+
+// The mesh of placed copy f from its prototype p's: points placed, edge points those of f's own
+// edges, triangles and normals turned as the placement and the orientations ask.
+void PlaceCopy(const Model& model, std::size_t f, std::size_t p,
+  const std::vector<EdgeState>& edges, const std::vector<std::array<double, 3>>& keyPositions,
+  const FaceResult& proto, FaceResult& out)
+{
+  const ModelFace& fc = model.Faces[f];
+  const ModelFace& fp = model.Faces[p];
+  std::unordered_map<std::int64_t, std::int64_t> keyMap;
+  for (std::size_t l = 0; l < fc.Loops.size(); ++l)
+    for (std::size_t u = 0; u < fc.Loops[l].Uses.size(); ++u)
+    {
+      const std::size_t ec = static_cast<std::size_t>(fc.Loops[l].Uses[u].Edge - 1);
+      const std::size_t ep = static_cast<std::size_t>(fp.Loops[l].Uses[u].Edge - 1);
+      keyMap[model.Edges[ep].StartVertex - 1] = model.Edges[ec].StartVertex - 1;
+      keyMap[model.Edges[ep].EndVertex - 1] = model.Edges[ec].EndVertex - 1;
+      for (std::size_t k = 1; k + 1 < edges[ep].Samples.size(); ++k)
+        keyMap[edges[ep].FirstKey + static_cast<std::int64_t>(k) - 1] =
+          edges[ec].FirstKey + static_cast<std::int64_t>(k) - 1;
+    }
+  const Placement& t = fc.Placement;
+  const double det = t[0] * (t[5] * t[10] - t[6] * t[9]) - t[1] * (t[4] * t[10] - t[6] * t[8]) +
+    t[2] * (t[4] * t[9] - t[5] * t[8]);
+  const bool turned = fc.Reversed != fp.Reversed;
+  const bool flip = (det < 0.0) != turned;
+  out = FaceResult();
+  out.Keys.resize(proto.Keys.size());
+  out.Points.resize(proto.Points.size());
+  out.Normals.resize(proto.Normals.size());
+  out.TCoords = proto.TCoords;
+  for (std::size_t q = 0; q < proto.Keys.size(); ++q)
+  {
+    const auto mapped = proto.Keys[q] >= 0 ? keyMap.find(proto.Keys[q]) : keyMap.end();
+    out.Keys[q] = mapped != keyMap.end() ? mapped->second : -1;
+    if (mapped != keyMap.end())
+      std::copy_n(
+        keyPositions[static_cast<std::size_t>(mapped->second)].begin(), 3, &out.Points[3 * q]);
+    else
+      Place(t, &proto.Points[3 * q], &out.Points[3 * q], false);
+    const double n[3] = { proto.Normals[3 * q], proto.Normals[3 * q + 1],
+      proto.Normals[3 * q + 2] };
+    double m[3];
+    Place(t, n, m, true);
+    const double len = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    for (int c = 0; c < 3; ++c)
+      out.Normals[3 * q + static_cast<std::size_t>(c)] =
+        static_cast<float>(len > 0.0 ? (turned ? -m[c] : m[c]) / len : 0.0);
+  }
+  out.Triangles = proto.Triangles;
+  if (flip)
+    for (std::size_t k = 0; k + 2 < out.Triangles.size(); k += 3)
+      std::swap(out.Triangles[k + 1], out.Triangles[k + 2]);
+  out.Deviation = proto.Deviation;
+  out.MaxDeviation = proto.MaxDeviation;
+}
+
 } // namespace
 
 bool MeshModel(
@@ -814,6 +954,10 @@ bool MeshModel(
     const Domain d = fs.Surface->ParameterDomain();
     fs.UvTolerance = tolerance::TrimCurveParametric * std::hypot(d.u1 - d.u0, d.v1 - d.v0);
   }
+  std::vector<std::ptrdiff_t> protoOf, edgeProto;
+  FindPlacedCopies(model, faces, edges, protoOf, edgeProto);
+  for (std::ptrdiff_t p : protoOf)
+    report.PlacedCopies += p >= 0 ? 1 : 0;
   stage("check model");
 
   const ParallelFor& parallel = base.ParallelFor;
@@ -821,7 +965,8 @@ bool MeshModel(
     [&](std::size_t b, std::size_t e)
     {
       for (std::size_t k = b; k < e; ++k)
-        SampleEdge(edges[k], faces, curveTol, base.MaximumEdgeLength);
+        if (edgeProto[k] < 0)
+          SampleEdge(edges[k], faces, curveTol, base.MaximumEdgeLength);
     });
   stage("sample edges");
 
@@ -832,7 +977,7 @@ bool MeshModel(
       for (std::size_t f = b; f < e; ++f)
       {
         FaceState& fs = faces[f];
-        if (!fs.Ok)
+        if (!fs.Ok || protoOf[f] >= 0)
           continue;
         if (fs.Face->Loops.empty())
           fs.Dom = fs.Surface->ParameterDomain();
@@ -883,14 +1028,35 @@ bool MeshModel(
         }
       }
     });
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    if (protoOf[f] >= 0)
+    {
+      const FaceState& p = faces[static_cast<std::size_t>(protoOf[f])];
+      FaceState& fs = faces[f];
+      fs.Ok = p.Ok;
+      fs.Dom = p.Dom;
+      fs.NU = p.NU;
+      fs.NV = p.NV;
+      fs.MatchTolerance = p.MatchTolerance;
+      if (!p.Ok)
+        fs.Messages.Errors.push_back("its prototype could not be meshed");
+    }
   stage("choose face lattices");
 
   RunParallel(parallel, edges.size(), 16,
     [&](std::size_t b, std::size_t e)
     {
       for (std::size_t k = b; k < e; ++k)
-        CrossEdge(edges[k], faces);
+        if (edgeProto[k] < 0)
+          CrossEdge(edges[k], faces);
     });
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    if (edgeProto[e] >= 0)
+    {
+      edges[e].Samples = edges[static_cast<std::size_t>(edgeProto[e])].Samples;
+      for (EdgeSample& x : edges[e].Samples)
+        x.OnLine.clear();
+    }
   // Keys: vertices first, then each edge's inner samples, in edge order. Edge points lie
   // where the lowest-numbered face along the edge puts them.
   std::vector<std::array<double, 3>> keyPositions(model.Vertices.begin(), model.Vertices.end());
@@ -900,6 +1066,19 @@ bool MeshModel(
     es.FirstKey = static_cast<std::int64_t>(keyPositions.size());
     if (model.Edges[e].Degenerated || es.Samples.size() < 2)
       continue;
+    if (edgeProto[e] >= 0)
+    {
+      const EdgeState& ps = edges[static_cast<std::size_t>(edgeProto[e])];
+      const Placement& t = model.Faces[es.Uses[0].Face].Placement;
+      for (std::size_t k = 1; k + 1 < es.Samples.size(); ++k)
+      {
+        std::array<double, 3> q;
+        Place(
+          t, keyPositions[static_cast<std::size_t>(ps.FirstKey) + k - 1].data(), q.data(), false);
+        keyPositions.push_back(q);
+      }
+      continue;
+    }
     const std::size_t r = 0;
     const FaceState& fs = faces[es.Uses[r].Face];
     for (std::size_t k = 1; k + 1 < es.Samples.size(); ++k)
@@ -935,7 +1114,7 @@ bool MeshModel(
       [&](std::size_t b, std::size_t e)
       {
         for (std::size_t f = b0 + b; f < b0 + e; ++f)
-          if (faces[f].Ok)
+          if (faces[f].Ok && protoOf[f] < 0)
             faces[f].Ok = MeshFace(model, f, faces[f], edges, keyPositions, base, results[f]);
       });
     if (base.Progress && !base.Progress(0.05 + 0.85 * static_cast<double>(b1) / faces.size()))
@@ -951,11 +1130,19 @@ bool MeshModel(
       [&](std::size_t b, std::size_t e)
       {
         for (std::size_t f = b; f < e; ++f)
-          if (faces[f].Ok)
+          if (faces[f].Ok && protoOf[f] < 0)
             MeasureFaceDeviation(faces[f], results[f]);
       });
     stage("measure chordal deviation");
   }
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    if (protoOf[f] >= 0)
+    {
+      const std::size_t p = static_cast<std::size_t>(protoOf[f]);
+      faces[f].Ok = faces[p].Ok;
+      if (faces[p].Ok)
+        PlaceCopy(model, f, p, edges, keyPositions, results[p], results[f]);
+    }
 
   // Assembly, in face order.
   report.Faces.resize(faces.size());

@@ -78,6 +78,9 @@ struct ModelReport
   double Tolerance = 0.0; // the absolute chordal tolerance used (0 = none)
   std::vector<FaceMeshReport> Faces;
   std::size_t FacesMeshed = 0;
+  /// Faces that are placed copies of another (an assembly placing a part several times): their
+  /// prototype's mesh, placed, with their own edge points.
+  std::size_t PlacedCopies = 0;
   std::size_t EdgePoints = 0; // points on edges, vertices included, shared by their faces
   /// Over one point per location: edges of one triangle and of more than two.
   std::size_t BoundaryEdges = 0;

@@ -23,7 +23,14 @@ struct ModelEdge
   double T1 = 1.0;
   bool Degenerated = false; // a pole: no 3D extent, StartVertex == EndVertex
   NurbsCurve3Data Curve;    // the 3D curve (empty for degenerated edges); for display only
+  /// An assembly that places one part several times: the edge (1-based) this one is a placed
+  /// copy of (0 = none). The copy is complete in itself; meshers may reuse the prototype's work.
+  int Prototype = 0;
 };
+
+/// A rigid placement x' = R x + t, row-major 3 x 4: [R | t].
+using Placement = std::array<double, 12>;
+constexpr Placement IdentityPlacement{ { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0 } };
 
 /// One use of an edge in a face's loop: the edge's (u,v) curve on that face over [T0, T1],
 /// run from T1 to T0 when Reversed.
@@ -53,6 +60,10 @@ struct ModelFace
   std::string Name;
   bool HasColor = false;
   std::array<double, 3> Color{ { 0.0, 0.0, 0.0 } };
+  /// The face (FaceId) this one is a copy of, placed by `Placement` (0 = none): the same part
+  /// placed again in an assembly. Its own data stays complete.
+  int Prototype = 0;
+  lattice::Placement Placement = IdentityPlacement;
 };
 
 struct Model
