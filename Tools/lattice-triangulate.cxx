@@ -632,9 +632,11 @@ void PrintAngles(vtkDataArray* angles)
 }
 
 // Faces, lattices, tolerance, open edges and the reading time of a B-rep model.
-void PrintModelStats(vtkTrimmedSurfaceTriangulator* t, double readSeconds)
+void PrintModelStats(vtkTrimmedSurfaceTriangulator* t, vtkDataObject* input, double readSeconds)
 {
   vtkPolyData* mesh = t->GetOutput();
+  if (vtkDataArray* fixes = input ? input->GetFieldData()->GetArray("HealingFixes") : nullptr)
+    std::cout << "healing fixes      " << fixes->GetTuple1(0) << "\n";
   std::cout << "faces              " << t->GetNumberOfFaces() << " (" << t->GetNumberOfFacesMeshed()
             << " meshed, " << t->GetNumberOfPlacedCopies() << " of them placed copies)\n";
   if (vtkDataArray* lattices = mesh->GetFieldData()->GetArray("FaceLatticeResolution"))
@@ -659,7 +661,8 @@ void PrintStats(vtkTrimmedSurfaceTriangulator* t, const Settings& s, double seco
   const double triangles = static_cast<double>(mesh->GetNumberOfPolys());
   std::cout << "surface            " << (s.InputPath.empty() ? s.SurfaceName : s.InputPath) << "\n"
             << "resolution         " << t->GetResolutionUsed()[0] << " x "
-            << t->GetResolutionUsed()[1] << (s.AccuracyDriven() ? " (chosen)" : "")
+            << t->GetResolutionUsed()[1]
+            << (s.AccuracyDriven() || t->GetNumberOfFaces() > 0 ? " (chosen)" : "")
             << (t->GetNumberOfFaces() > 0 ? " (largest per direction over the faces)" : "") << "\n"
             << "triangles          " << mesh->GetNumberOfPolys() << "\n"
             << "points             " << mesh->GetNumberOfPoints() << "\n"
@@ -763,6 +766,10 @@ int main(int argc, char* argv[])
     std::chrono::duration<double>(std::chrono::steady_clock::now() - readStart).count();
   if (input)
     triangulator->SetInputData(input);
+  // A model always has an accuracy limit (1e-3 of its diagonal by default): --stats measures.
+  const bool model = input && input->GetFieldData()->GetArray("LatticeModel");
+  if (model && settings.Stats)
+    triangulator->GenerateChordalDeviationOn();
   if (!settings.SaveGeometryPath.empty())
     if (int rc = SaveGeometry(input, settings.SaveGeometryPath, errors))
       return rc;
@@ -778,7 +785,7 @@ int main(int argc, char* argv[])
   {
     PrintStats(triangulator, settings, seconds);
     if (triangulator->GetNumberOfFaces() > 0)
-      PrintModelStats(triangulator, readSeconds);
+      PrintModelStats(triangulator, input, readSeconds);
   }
   if (settings.CompareVtk)
     CompareWithVtk(surface, triangulator, settings, seconds);
