@@ -217,6 +217,16 @@ TEST(MeshModel, BadFaceIsLeftOutAndNamed)
   EXPECT_EQ(mesh.NumberOfTriangles(), 0u);
   EXPECT_FALSE(report.Messages.Errors.empty());
   EXPECT_FALSE(lattice::MeshModel(Model(), o, mesh, report));
+
+  // An edge with a vertex that does not exist: the faces along it are left out, named.
+  Model wrongVertex = Box(1.0, 1.0, 1.0);
+  wrongVertex.Edges[0].EndVertex = 99;
+  ASSERT_TRUE(lattice::MeshModel(wrongVertex, o, mesh, report));
+  EXPECT_EQ(report.FacesMeshed, 4u);
+  ASSERT_FALSE(report.Messages.Warnings.empty());
+  EXPECT_NE(report.Messages.Warnings.front().find("refers to a vertex that does not exist"),
+    std::string::npos)
+    << report.Messages.Warnings.front();
 }
 
 TEST(MeshModel, FeatureEdgesFollowTheEdges)

@@ -116,9 +116,13 @@ void CheckModel(const Model& model, std::vector<FaceState>& faces, std::vector<E
       for (std::size_t u = 0; u < fs.Face->Loops[l].Uses.size() && why.empty(); ++u)
       {
         const EdgeUse& use = fs.Face->Loops[l].Uses[u];
+        const int nv = static_cast<int>(model.Vertices.size());
         if (use.Edge < 1 || use.Edge > static_cast<int>(model.Edges.size()))
           why = "trim curve " + std::to_string(u) + " of loop " + std::to_string(l) +
             " refers to edge " + std::to_string(use.Edge) + ", which does not exist";
+        else if (const ModelEdge& e = model.Edges[static_cast<std::size_t>(use.Edge - 1)];
+                 e.StartVertex < 1 || e.StartVertex > nv || e.EndVertex < 1 || e.EndVertex > nv)
+          why = "edge " + std::to_string(use.Edge) + " refers to a vertex that does not exist";
         fs.Curves.back().emplace_back(use.Curve);
         if (why.empty() && !fs.Curves.back().back().Error().empty())
           why = "trim curve " + std::to_string(u) + " of loop " + std::to_string(l) + ": " +
@@ -1090,15 +1094,6 @@ bool MeshModel(
       std::array<double, 3> p;
       SurfacePoint(*fs.Surface, uv, p.data());
       keyPositions.push_back(p);
-    }
-  }
-  for (const ModelEdge& me : model.Edges)
-  {
-    if (me.StartVertex < 1 || me.StartVertex > static_cast<int>(model.Vertices.size()) ||
-      me.EndVertex < 1 || me.EndVertex > static_cast<int>(model.Vertices.size()))
-    {
-      report.Messages.Errors.push_back("an edge refers to a vertex that does not exist");
-      return false;
     }
   }
   report.EdgePoints = keyPositions.size();
