@@ -147,13 +147,17 @@ vtkSmartPointer<vtkPolyData> EdgePolyData(const Model& model)
     const std::size_t n = e.Curve.Points.size() / 3;
     if (n == 0)
     {
-      // A degenerated edge: one point, its vertex, so that the cell is drawable.
-      const auto& v = e.StartVertex >= 1 && e.StartVertex <= static_cast<int>(model.Vertices.size())
-        ? model.Vertices[static_cast<std::size_t>(e.StartVertex - 1)]
-        : std::array<double, 3>{ { 0.0, 0.0, 0.0 } };
-      lines->InsertNextCell(1);
-      lines->InsertCellPoint(points->InsertNextPoint(v.data()));
-      weights->InsertNextValue(1.0);
+      // No 3D curve (a degenerated edge, or none given): a segment between its vertices, so
+      // that the cell is a valid polyline (VTK 9.1 rejects polylines of one point).
+      lines->InsertNextCell(2);
+      for (int v : { e.StartVertex, e.EndVertex })
+      {
+        const auto& x = v >= 1 && v <= static_cast<int>(model.Vertices.size())
+          ? model.Vertices[static_cast<std::size_t>(v - 1)]
+          : std::array<double, 3>{ { 0.0, 0.0, 0.0 } };
+        lines->InsertCellPoint(points->InsertNextPoint(x.data()));
+        weights->InsertNextValue(1.0);
+      }
     }
     else
     {
@@ -178,9 +182,8 @@ vtkSmartPointer<vtkPolyData> EdgePolyData(const Model& model)
   pd->SetPoints(points);
   pd->SetLines(lines);
   pd->GetPointData()->AddArray(weights);
-  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{
-         start.Get(), end.Get(), range.Get(), degenerated.Get(), degree.Get(), offset.Get(),
-         prototype.Get() })
+  for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{ start.Get(), end.Get(), range.Get(),
+         degenerated.Get(), degree.Get(), offset.Get(), prototype.Get() })
     pd->GetCellData()->AddArray(a);
   pd->GetFieldData()->AddArray(knots);
   return pd;
