@@ -251,8 +251,6 @@ TEST(LatticeTriangulator, BadInputIsRefusedWithAMessage)
   const std::vector<Case> cases = {
     { { good, Loop{ { { 0.1, 0.1 }, { nan, 0.2 }, { 0.3, 0.1 } } } }, 8, 8, d,
       "trim loop 1 has a NaN" },
-    { { Loop{ { { 0.1, 0.1 }, { 0.1, 0.1 }, { 0.3, 0.3 }, { 0.1, 0.1 } } } }, 8, 8, d,
-      "trim loop 0 has fewer than 3 distinct points" },
     { { good }, 0, 8, d, "resolution must be at least 1 x 1" },
     { { good }, 8, -3, d, "resolution must be at least 1 x 1" },
     { { good }, 8, 8, Domain{ 1, 0, 0, 1 }, "domain must be finite" },
@@ -269,6 +267,56 @@ TEST(LatticeTriangulator, BadInputIsRefusedWithAMessage)
     EXPECT_EQ(run.Mesh.NumberOfTriangles(), 0u);
     EXPECT_TRUE(run.Mesh.Points.empty());
   }
+}
+
+TEST(LatticeTriangulator, DegenerateLoopsAreDroppedAndTheRestMeshed)
+{
+  const Domain d{ 0, 1, 0, 1 };
+  auto square = [](double a, double b) {
+    return Loop{ { { a, a }, { b, a }, { b, b }, { a, b } } };
+  };
+  const Loop outer = square(0.1, 0.9);
+  const Loop hole = square(0.4, 0.6);
+  // The mesh of the valid loops: checked against them alone (boundary, containment, area).
+  auto validArea = [&](const TriangulationRun& r, const std::vector<Loop>& valid, double area)
+  {
+    const meshchecks::Report report = meshchecks::CheckMesh(r.Mesh, d, 8, 8, valid, area);
+    EXPECT_TRUE(report.Failures.empty()) << report.Text();
+    return report.Area;
+  };
+  const Loop twoPoints{ { { 0.2, 0.2 }, { 0.3, 0.3 }, { 0.2, 0.2 } } };
+  const Loop repeated{ { { 0.7, 0.7 }, { 0.7, 0.7 }, { 0.7, 0.7 }, { 0.7, 0.7 } } };
+  const Loop zeroWidth{ { { 0.2, 0.8 }, { 0.3, 0.8 }, { 0.35, 0.8 } } }; // collinear: no area
+  // Every kind among valid loops: the valid part is meshed, one warning names them.
+  const TriangulationRun run =
+    Triangulate(d, 8, 8, { twoPoints, outer, repeated, hole, zeroWidth });
+  ASSERT_TRUE(run.Diagnostics.Ok()) << run.Diagnostics.Errors.front();
+  EXPECT_NEAR(validArea(run, { outer, hole }, 0.6), 0.6, 1e-12);
+  std::size_t dropped = 0;
+  for (const std::string& w : run.Diagnostics.Warnings)
+    if (w.find("trim loops dropped") != std::string::npos)
+    {
+      ++dropped;
+      EXPECT_NE(w.find("3 of 5 trim loops dropped"), std::string::npos) << w;
+      EXPECT_NE(w.find("loops 0, 2, 4"), std::string::npos) << w;
+    }
+  EXPECT_EQ(dropped, 1u);
+  // Many: the first five are named.
+  std::vector<Loop> many{ outer };
+  for (int k = 0; k < 7; ++k)
+    many.push_back(twoPoints);
+  const TriangulationRun manyRun = Triangulate(d, 8, 8, many);
+  ASSERT_TRUE(manyRun.Diagnostics.Ok());
+  EXPECT_NEAR(validArea(manyRun, { outer }, 0.64), 0.64, 1e-12);
+  ASSERT_FALSE(manyRun.Diagnostics.Warnings.empty());
+  EXPECT_NE(
+    manyRun.Diagnostics.Warnings.front().find("loops 1, 2, 3, 4, 5 and 2 more"), std::string::npos)
+    << manyRun.Diagnostics.Warnings.front();
+  // All dropped: an empty mesh (not the whole domain), with a warning.
+  const TriangulationRun none = Triangulate(d, 8, 8, { twoPoints, repeated });
+  EXPECT_TRUE(none.Diagnostics.Ok());
+  EXPECT_EQ(none.Mesh.NumberOfTriangles(), 0u);
+  EXPECT_GE(none.Diagnostics.Warnings.size(), 2u);
 }
 
 TEST(LatticeTriangulator, ZeroAreaLoopGivesEmptyMeshAndWarning)

@@ -4,9 +4,9 @@
 // that is not exact, the count and the minimum-angle distribution.
 //   usage: earcut-report FIXTURE_DIR [MIN_EXACT]
 // With MIN_EXACT the exit status is 1 when fewer cases are exact and 77 (skipped) when the
-// corpus is missing. Rings with fewer than 3 distinct points (steiner's
-// single-point holes, issue107) are refused with an error naming the ring, as documented; that
-// counts as the expected result.
+// corpus is missing. Rings with fewer than 3 distinct points (steiner's single-point holes,
+// issue107's two-point ring) are dropped with a warning and the other rings meshed: the case is
+// then checked against the even-odd area of all rings (the dropped ones have none).
 #include "EarcutFixtures.h"
 #include "MeshChecks.h"
 #include "TriangulateDomain.h"
@@ -54,12 +54,7 @@ int main(int argc, char* argv[])
       ++cases;
       bool ok = d.Ok();
       std::string why = ok ? "" : d.Errors.front();
-      if (!ok && why.find("fewer than 3 distinct points") != std::string::npos &&
-        mesh.NumberOfTriangles() == 0)
-      {
-        ok = true; // documented refusal
-      }
-      else if (!ok)
+      if (!ok)
       {
         ++cases;
         std::cout << f.Name << " at " << n << "x" << n << ": unexpected error: " << why << "\n";

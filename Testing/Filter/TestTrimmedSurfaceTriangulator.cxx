@@ -352,13 +352,6 @@ TEST(TrimmedSurfaceTriangulator, BadInputFailsCleanly)
         f->SetInputData(Loops({ Circle(0.5, 0.5, 0.2, 8), bad }));
       },
       "trim loop 1 has a NaN" },
-    { "two-point loop",
-      [](vtkTrimmedSurfaceTriangulator* f)
-      {
-        const std::vector<std::array<double, 2>> two = { { 0.1, 0.1 }, { 0.5, 0.5 } };
-        f->SetInputData(Loops({ two }));
-      },
-      "fewer than 3 distinct points" },
     { "huge resolution",
       [](vtkTrimmedSurfaceTriangulator* f) { f->SetResolution(1000000, 1000000); }, "MiB" },
     { "empty domain",
@@ -383,6 +376,28 @@ TEST(TrimmedSurfaceTriangulator, BadInputFailsCleanly)
     EXPECT_NE(errors.All.find(c.Message), std::string::npos) << c.Name << ": " << errors.All;
     EXPECT_EQ(f->GetOutput()->GetNumberOfPoints(), 0) << c.Name;
     EXPECT_EQ(f->GetOutput()->GetNumberOfCells(), 0) << c.Name;
+  }
+}
+
+TEST(TrimmedSurfaceTriangulator, DegenerateLoopsAreDroppedWithOneWarning)
+{
+  vtkNew<vtkParametricPlane> plane;
+  const std::vector<std::array<double, 2>> two = { { 0.1, 0.1 }, { 0.5, 0.5 } };
+  for (bool alone : { false, true })
+  {
+    vtkNew<vtkTrimmedSurfaceTriangulator> f;
+    f->SetParametricFunction(plane);
+    f->SetResolution(8, 8);
+    f->SetInputData(alone ? Loops({ two }) : Loops({ two, Circle(0.5, 0.5, 0.2, 8), two }));
+    ErrorCounter messages;
+    messages.Watch(f);
+    f->Update();
+    // A warning, not an error: the update succeeds with the valid loops' mesh, or empty.
+    EXPECT_NE(messages.All.find(alone ? "1 of 1 trim loops dropped" : "2 of 3 trim loops dropped"),
+      std::string::npos)
+      << messages.All;
+    EXPECT_EQ(messages.All.find("ERROR"), std::string::npos) << messages.All;
+    EXPECT_EQ(f->GetOutput()->GetNumberOfCells() > 0, !alone);
   }
 }
 

@@ -115,7 +115,7 @@ namespace
 // its start, clipped to the domain. Returns false when it is not kept (an error or a warning
 // says why).
 bool CleanLoop(const std::vector<Vec2>& pts, std::size_t index, const Domain& domain, double merge,
-  Loop& cleaned, Diagnostics& diagnostics)
+  Loop& cleaned, Diagnostics& diagnostics, std::vector<std::size_t>& degenerate)
 {
   auto close = [merge](const Vec2& a, const Vec2& b)
   { return a == b || std::hypot(a.u - b.u, a.v - b.v) <= merge; };
@@ -144,9 +144,7 @@ bool CleanLoop(const std::vector<Vec2>& pts, std::size_t index, const Domain& do
   }
   if (cleaned.Points.size() < 3)
   {
-    std::ostringstream msg;
-    msg << LoopName(index) << " has fewer than 3 distinct points (" << cleaned.Points.size() << ")";
-    diagnostics.Errors.push_back(msg.str());
+    degenerate.push_back(index); // dropped, reported with the others by PrepareLoops
     return false;
   }
   if (!inDomain)
@@ -209,11 +207,12 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
 {
   prepared.clear();
   std::vector<std::size_t> sourceIndex;
+  std::vector<std::size_t> degenerate; // loops without area: fewer than 3 points, or area 0
   const double merge = mergeTolerance * std::hypot(domain.u1 - domain.u0, domain.v1 - domain.v0);
   for (std::size_t l = 0; l < input.size(); ++l)
   {
     Loop cleaned;
-    if (CleanLoop(input[l].Points, l, domain, merge, cleaned, diagnostics))
+    if (CleanLoop(input[l].Points, l, domain, merge, cleaned, diagnostics, degenerate))
     {
       prepared.push_back(std::move(cleaned));
       sourceIndex.push_back(l);
@@ -230,24 +229,62 @@ void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop
   // rounding level at which the lattice stages make computed points one.
   const double onSegment =
     std::max(merge, tolerance::DomainRounding(domain.u0, domain.u1, domain.v0, domain.v1));
+  // One warning for every loop dropped for bounding nothing.
+  auto reportDropped = [&]()
+  {
+    if (degenerate.empty())
+      return;
+    std::sort(degenerate.begin(), degenerate.end());
+    std::ostringstream msg;
+    msg << degenerate.size() << " of " << input.size()
+        << " trim loops dropped (fewer than 3 distinct points, or no area): loop"
+        << (degenerate.size() > 1 ? "s " : " ");
+    for (std::size_t k = 0; k < degenerate.size() && k < 5; ++k)
+      msg << (k ? ", " : "") << degenerate[k];
+    if (degenerate.size() > 5)
+      msg << " and " << degenerate.size() - 5 << " more";
+    diagnostics.Warnings.push_back(msg.str());
+  };
+  // A loop with no signed area that bounds nothing even alone (a zero-width ring folding back
+  // on itself) is dropped here too; one with lobes that cancel (a bowtie) is not.
+  {
+    std::vector<Loop> kept;
+    std::vector<std::size_t> keptIndex;
+    for (std::size_t l = 0; l < prepared.size(); ++l)
+    {
+      if (SignedArea(prepared[l].Points) == 0.0 &&
+        EvenOddBoundary(Span<const Loop>(&prepared[l], 1), onSegment).empty())
+      {
+        degenerate.push_back(sourceIndex[l]);
+        continue;
+      }
+      kept.push_back(std::move(prepared[l]));
+      keptIndex.push_back(sourceIndex[l]);
+    }
+    prepared.swap(kept);
+    sourceIndex.swap(keptIndex);
+  }
   if (LoopsIntersect(prepared, onSegment))
   {
+    reportDropped();
     diagnostics.Warnings.push_back(
       "trim loops cross, overlap or touch: meshing the region they bound under the even-odd rule");
     prepared = EvenOddBoundary(prepared, onSegment);
     return;
   }
+  // Simple loops enclosing no area (zero-width rings, collapsed holes) bound nothing either.
   std::vector<Loop> nonDegenerate;
   for (std::size_t l = 0; l < prepared.size(); ++l)
   {
     if (SignedArea(prepared[l].Points) == 0.0)
     {
-      diagnostics.Warnings.push_back(LoopName(sourceIndex[l]) + " has zero area and was ignored");
+      degenerate.push_back(sourceIndex[l]);
       continue;
     }
     nonDegenerate.push_back(std::move(prepared[l]));
   }
   prepared.swap(nonDegenerate);
+  reportDropped();
   OrientLoops(prepared);
 }
 

@@ -27,8 +27,9 @@ struct Loop
 /// Consecutive points closer than `mergeTolerance` times the domain diagonal are merged, and
 /// a loop ending that close to its start is closed there. Loops leaving the domain are clipped
 /// to it (warning). Loops that cross, overlap or touch are replaced by the even-odd boundary
-/// (warning). Errors: a non-finite coordinate, a loop with fewer than 3 distinct points.
-/// Warnings also for loops with zero area (dropped). Loops are numbered from 0 in messages.
+/// (warning). Loops with fewer than 3 distinct points, or simple ones with zero area, are
+/// dropped (one warning naming the first few); when every loop is dropped `prepared` is empty.
+/// Error: a non-finite coordinate. Loops are numbered from 0 in messages.
 void PrepareLoops(Span<const Loop> input, const Domain& domain, std::vector<Loop>& prepared,
   Diagnostics& diagnostics, double mergeTolerance = 0.0);
 
