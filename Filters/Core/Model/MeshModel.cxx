@@ -974,7 +974,19 @@ bool MeshModel(
     });
   stage("sample edges");
 
-  // Each face's domain is its boundary's (u,v) box; its lattice follows from its surface.
+  // Each face's domain is its boundary's (u,v) box (one pass over the edges); its lattice
+  // follows from its surface.
+  std::vector<Domain> boxes(faces.size(),
+    Domain{ std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+      std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() });
+  for (const EdgeState& es : edges)
+    for (std::size_t r = 0; r < es.BaseUV.size(); ++r) // none for placed copies' edges
+      for (const Vec2& p : es.BaseUV[r])
+      {
+        Domain& box = boxes[es.Uses[r].Face];
+        box = { std::min(box.u0, p.u), std::max(box.u1, p.u), std::min(box.v0, p.v),
+          std::max(box.v1, p.v) };
+      }
   RunParallel(parallel, faces.size(), 1,
     [&](std::size_t b, std::size_t e)
     {
@@ -983,23 +995,7 @@ bool MeshModel(
         FaceState& fs = faces[f];
         if (!fs.Ok || protoOf[f] >= 0)
           continue;
-        if (fs.Face->Loops.empty())
-          fs.Dom = fs.Surface->ParameterDomain();
-        else
-        {
-          fs.Dom = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
-            std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
-          for (const EdgeState& es : edges)
-            for (std::size_t r = 0; r < es.Uses.size(); ++r)
-              if (es.Uses[r].Face == f)
-                for (const Vec2& p : es.BaseUV[r])
-                {
-                  fs.Dom.u0 = std::min(fs.Dom.u0, p.u);
-                  fs.Dom.u1 = std::max(fs.Dom.u1, p.u);
-                  fs.Dom.v0 = std::min(fs.Dom.v0, p.v);
-                  fs.Dom.v1 = std::max(fs.Dom.v1, p.v);
-                }
-        }
+        fs.Dom = fs.Face->Loops.empty() ? fs.Surface->ParameterDomain() : boxes[f];
         if (!(fs.Dom.u1 > fs.Dom.u0 && fs.Dom.v1 > fs.Dom.v0 &&
               std::isfinite(fs.Dom.u1 - fs.Dom.u0) && std::isfinite(fs.Dom.v1 - fs.Dom.v0)))
         {
