@@ -54,7 +54,11 @@ bool MeshOptions::Validate(Diagnostics& diagnostics) const
     InRange(
       this->MaximumEdgeLength, parameters::MaximumEdgeLength, "maximum edge length", diagnostics) &&
     InRange(
-      this->MaximumResolution, parameters::MaximumResolution, "maximum resolution", diagnostics);
+      this->MaximumResolution, parameters::MaximumResolution, "maximum resolution", diagnostics) &&
+    InRange(this->CutCellMinimumAngle, parameters::CutCellMinimumAngle,
+      "cut cell minimum angle (degrees)", diagnostics) &&
+    InRange(this->CutCellPointsPerVertex, parameters::CutCellPointsPerVertex,
+      "cut cell points per vertex", diagnostics);
 }
 
 } // namespace lattice

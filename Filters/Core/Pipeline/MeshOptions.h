@@ -33,6 +33,14 @@ struct MeshOptions
   /// moved onto it where that keeps the cell polygons simple, so that no sliver is made
   /// between them (0 turns it off).
   double NodeSnapFraction = parameters::NodeSnapFraction.Default;
+  /// Quality refinement of the cut cells: target smallest angle in degrees (0 = off) and the cap
+  /// on Steiner points per polygon vertex. Refinement never adds points on lattice lines (full
+  /// cells keep their two triangles and neighbours stay conforming); it splits trim segments
+  /// only where SplitTrimSegments allows (a B-rep model turns it off: its face boundaries are
+  /// shared with the neighbouring faces).
+  double CutCellMinimumAngle = parameters::CutCellMinimumAngle.Default;
+  double CutCellPointsPerVertex = parameters::CutCellPointsPerVertex.Default;
+  bool SplitTrimSegments = true;
   /// Refuse (with the estimate in the error) when the mesh would need more memory than this;
   /// 0 means "physical memory of this machine".
   std::uint64_t MemoryLimitBytes = 0;

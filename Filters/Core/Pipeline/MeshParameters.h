@@ -34,6 +34,13 @@ constexpr IntParameter Resolution{ "Resolution", 64, 1, 2147483647 };
 constexpr RealParameter LoopTolerance{ "LoopTolerance", 1e-10, 0.0, 1e-3 };
 /// Lattice nodes closer than this fraction of a cell edge to a trim point on it move onto it.
 constexpr RealParameter NodeSnapFraction{ "NodeSnapFraction", 0.1, 0.0, 0.45 };
+/// Cut cells are refined (Steiner points, constrained Delaunay) until every triangle's smallest
+/// angle reaches this, in degrees, where the cell allows it; 0 turns refinement off (cut cells
+/// are then ear-clipped and improved by flips only, as before version 0.4).
+constexpr RealParameter CutCellMinimumAngle{ "CutCellMinimumAngle", 20.0, 0.0, 30.0 };
+/// Most Steiner points refinement adds to one cut cell, per vertex of the cell's polygons
+/// (plus 8), so that the work stays bounded whatever the trims.
+constexpr RealParameter CutCellPointsPerVertex{ "CutCellPointsPerVertex", 4.0, 0.0, 100.0 };
 /// Distance the mesh may stray from the surface (0 = off).
 constexpr RealParameter ChordalTolerance{ "ChordalTolerance", 0.0, 0.0, 1e300 };
 /// Chordal tolerance of a B-rep model as a fraction of its bounding-box diagonal (0 = off).
