@@ -178,4 +178,74 @@ BENCHMARK(TorusLattice)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK(TorusParametricFunctionSource)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(PlanarTrimmedCore)->Arg(64)->Arg(1000)->Unit(benchmark::kMillisecond);
+// Constrained Delaunay triangulation of one cell with n vertices: n/10 rings of 10 vertices
+// (clockwise circles) inside a square whose bottom, left and right sides lie on the cell,
+// plain and refined to 20 degrees; the growth is fitted to n log n.
+//   ./bin/LatticeBenchmarks --benchmark_filter=CellCDT
+#include "ConstrainedDelaunay.h"
+
+namespace
+{
+void CellCDT(benchmark::State& state, bool refine)
+{
+  const int n = static_cast<int>(state.range(0));
+  const int circles = n / 10;
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(circles))));
+  std::vector<lattice::Ring> rings(1);
+  std::int64_t id = 0;
+  auto add = [&id](lattice::Ring& r, double u, double v) { r.push_back({ id++, { u, v } }); };
+  for (int k = 0; k < side; ++k)
+    add(rings[0], static_cast<double>(k) / side, 0.0);
+  for (int k = 0; k < side; ++k)
+    add(rings[0], 1.0, 0.95 * k / side);
+  add(rings[0], 1.0, 0.95);
+  add(rings[0], 0.0, 0.95);
+  for (int k = side - 1; k > 0; --k)
+    add(rings[0], 0.0, 0.95 * k / side);
+  const double step = 0.9 / side;
+  for (int c = 0; c < circles; ++c)
+  {
+    lattice::Ring r;
+    const int i = c / side, j = c % side;
+    for (int k = 0; k < 10; ++k)
+    {
+      const double a = -2 * 3.14159265358979 * k / 10;
+      add(r, 0.05 + (i + 0.5) * step + 0.3 * step * std::cos(a),
+        0.03 + (j + 0.5) * step + 0.3 * step * std::sin(a));
+    }
+    rings.push_back(r);
+  }
+  std::vector<const lattice::Ring*> pointers;
+  for (const auto& r : rings)
+    pointers.push_back(&r);
+  lattice::RefinementOptions options;
+  options.MinimumAngle = refine ? 20.0 : 0.0;
+  lattice::ConstrainedDelaunay cdt;
+  lattice::Buffer<std::int64_t> triangles;
+  std::vector<lattice::Vec2> points;
+  bool ok = true;
+  for (auto _ : state)
+  {
+    triangles.clear();
+    points.clear();
+    ok = cdt.Triangulate(pointers, { 0.0, 0.0, 1.0, 1.0 }, options, id, triangles, points) && ok;
+    benchmark::DoNotOptimize(triangles.data());
+  }
+  if (!ok)
+    state.SkipWithError("triangulation failed");
+  state.SetComplexityN(n);
+  state.counters["triangles"] = static_cast<double>(triangles.size() / 3);
+  state.counters["steiner"] = static_cast<double>(points.size());
+}
+}
+BENCHMARK_CAPTURE(CellCDT, plain, false)
+  ->RangeMultiplier(10)
+  ->Range(1000, 100000)
+  ->Unit(benchmark::kMillisecond)
+  ->Complexity(benchmark::oNLogN);
+BENCHMARK_CAPTURE(CellCDT, refined, true)
+  ->RangeMultiplier(10)
+  ->Range(1000, 100000)
+  ->Unit(benchmark::kMillisecond)
+  ->Complexity(benchmark::oNLogN);
 BENCHMARK_MAIN();

@@ -208,6 +208,21 @@ void MoveToPolyData(lattice::SurfaceMesh& mesh, const lattice::MeshReport& repor
     bound->SetValue(0, report.Density.DeviationBound);
     output->GetFieldData()->AddArray(bound);
   }
+  if (report.QualityMeasured)
+  {
+    // Triangles under 10 degrees not forced by the input (TriangleQuality.h).
+    const lattice::QualityReport& q = report.Quality;
+    vtkNew<vtkDoubleArray> quality;
+    quality->SetName("SmallAngleReport");
+    quality->SetNumberOfComponents(4);
+    quality->SetComponentName(0, "Triangles");
+    quality->SetComponentName(1, "Small");
+    quality->SetComponentName(2, "SmallNotForced");
+    quality->SetComponentName(3, "PercentNotForced");
+    quality->InsertNextTuple4(static_cast<double>(q.Triangles), static_cast<double>(q.Small),
+      static_cast<double>(q.SmallNotForced()), q.ShareSmallNotForced());
+    output->GetFieldData()->AddArray(quality);
+  }
 }
 
 // A cell array over the feature-edge lines (first, as vtkPolyData orders lines before polys)
@@ -478,6 +493,7 @@ int vtkTrimmedSurfaceTriangulator::RequestModel(vtkMultiBlockDataSet* blocks, vt
   this->MeasuredDeviation[0] = report.DeviationMeasured ? report.Deviation.Max : 0.0;
   this->MeasuredDeviation[1] = report.DeviationMeasured ? report.Deviation.Mean : 0.0;
   this->MeasuredLongestEdge = report.DeviationMeasured ? report.Deviation.MaxEdgeLength : 0.0;
+  std::fill(this->SmallAngleReport, this->SmallAngleReport + 4, 0.0); // not measured for models
   this->Stages = report.StageSeconds;
   if (!ok)
   {
@@ -511,6 +527,8 @@ lattice::MeshOptions vtkTrimmedSurfaceTriangulator::MakeOptions(vtkParametricFun
   options.MaximumResolution = this->MaximumResolution;
   options.LoopTolerance = this->LoopTolerance;
   options.NodeSnapFraction = this->NodeSnapFraction;
+  options.CutCellMinimumAngle = this->CutCellMinimumAngle;
+  options.CutCellPointsPerVertex = this->CutCellPointsPerVertex;
   options.SinglePrecisionPoints = this->OutputPointsPrecision == SINGLE_PRECISION;
   options.Normals = this->GenerateNormals != 0;
   options.TextureCoordinates = this->GenerateTextureCoordinates != 0;
@@ -544,6 +562,12 @@ void vtkTrimmedSurfaceTriangulator::KeepReport(const lattice::MeshReport& report
   this->MeasuredDeviation[0] = report.DeviationMeasured ? report.Deviation.Max : 0.0;
   this->MeasuredDeviation[1] = report.DeviationMeasured ? report.Deviation.Mean : 0.0;
   this->MeasuredLongestEdge = report.DeviationMeasured ? report.Deviation.MaxEdgeLength : 0.0;
+  const lattice::QualityReport quality =
+    report.QualityMeasured ? report.Quality : lattice::QualityReport();
+  this->SmallAngleReport[0] = static_cast<double>(quality.Triangles);
+  this->SmallAngleReport[1] = static_cast<double>(quality.Small);
+  this->SmallAngleReport[2] = static_cast<double>(quality.SmallNotForced());
+  this->SmallAngleReport[3] = quality.ShareSmallNotForced();
   this->Stages = report.StageSeconds;
 }
 
@@ -587,6 +611,8 @@ void vtkTrimmedSurfaceTriangulator::PrintSelf(ostream& os, vtkIndent indent)
      << (this->TrimCoordinates == NORMALIZED_TRIMS ? "Normalized" : "Parametric") << "\n";
   os << indent << "LoopTolerance: " << this->LoopTolerance << "\n";
   os << indent << "NodeSnapFraction: " << this->NodeSnapFraction << "\n";
+  os << indent << "CutCellMinimumAngle: " << this->CutCellMinimumAngle << "\n";
+  os << indent << "CutCellPointsPerVertex: " << this->CutCellPointsPerVertex << "\n";
   os << indent << "GenerateNormals: " << (this->GenerateNormals ? "On" : "Off") << "\n";
   os << indent
      << "GenerateTextureCoordinates: " << (this->GenerateTextureCoordinates ? "On" : "Off") << "\n";

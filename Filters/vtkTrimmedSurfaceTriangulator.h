@@ -114,6 +114,24 @@ public:
   ///@}
 
   ///@{
+  /// Quality refinement of the cut cells: each is triangulated as a constrained Delaunay
+  /// triangulation with Steiner points added inside the cell until every triangle's smallest
+  /// angle reaches CutCellMinimumAngle degrees where the cell allows it (default 20, clamped
+  /// to [0, 30]; 0 turns refinement off: cut cells are then ear-clipped and improved by flips).
+  /// At most CutCellPointsPerVertex Steiner points per polygon vertex (plus 8) are added to a
+  /// cell (default 4, clamped to [0, 100]). Points are never added on lattice lines, so full
+  /// cells keep their two triangles; trim segments may be split (not for B-rep models, whose
+  /// face boundaries are shared).
+  vtkSetClampMacro(CutCellMinimumAngle, double, lattice::parameters::CutCellMinimumAngle.Minimum,
+    lattice::parameters::CutCellMinimumAngle.Maximum);
+  vtkGetMacro(CutCellMinimumAngle, double);
+  vtkSetClampMacro(CutCellPointsPerVertex, double,
+    lattice::parameters::CutCellPointsPerVertex.Minimum,
+    lattice::parameters::CutCellPointsPerVertex.Maximum);
+  vtkGetMacro(CutCellPointsPerVertex, double);
+  ///@}
+
+  ///@{
   /// Lattice density from accuracy. With ChordalTolerance > 0 the mesh stays within that
   /// distance of the surface; with MaximumEdgeLength > 0 no triangle edge is longer than that
   /// in 3D; with both, the stricter wins. The resolution is then chosen per surface from
@@ -238,6 +256,12 @@ public:
   vtkGetMacro(MeasuredLongestEdge, double);
   ///@}
 
+  /// Measured on the last update of a trimmed surface when GenerateMinimumAngle is on (else 0;
+  /// not yet for models): triangles, those with a smallest angle under 10 degrees, those of them
+  /// not forced by the input, and these as a percent of all triangles (TriangleQuality.h; also
+  /// the field data array `SmallAngleReport`).
+  vtkGetVector4Macro(SmallAngleReport, double);
+
   ///@{
   /// The stages the last update ran, in order, with their wall-clock seconds.
   int GetNumberOfStages();
@@ -269,6 +293,8 @@ protected:
   int TrimCoordinates = PARAMETRIC_TRIMS;
   double LoopTolerance = lattice::parameters::LoopTolerance.Default;
   double NodeSnapFraction = lattice::parameters::NodeSnapFraction.Default;
+  double CutCellMinimumAngle = lattice::parameters::CutCellMinimumAngle.Default;
+  double CutCellPointsPerVertex = lattice::parameters::CutCellPointsPerVertex.Default;
   double ChordalTolerance = lattice::parameters::ChordalTolerance.Default;
   double MaximumEdgeLength = lattice::parameters::MaximumEdgeLength.Default;
   int MaximumResolution = lattice::parameters::MaximumResolution.Default;
@@ -284,6 +310,7 @@ protected:
   int ResolutionUsed[2] = { 0, 0 };
   double MeasuredDeviation[2] = { 0.0, 0.0 };
   double MeasuredLongestEdge = 0.0;
+  double SmallAngleReport[4] = { 0.0, 0.0, 0.0, 0.0 };
   std::vector<std::pair<std::string, double>> Stages; // name, seconds
 
   vtkTypeBool GenerateChordalDeviation = false;

@@ -558,6 +558,19 @@
         <Documentation>Lattice nodes closer than this fraction of a cell edge to a trim point on
         that edge are moved onto it, against slivers (0 turns it off).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="CutCellMinimumAngle" command="SetCutCellMinimumAngle"
+                            number_of_elements="1" default_values="20">
+        <DoubleRangeDomain name="range" min="0" max="30"/>
+        <Documentation>Cut cells are refined with Steiner points (constrained Delaunay) until
+        every triangle's smallest angle reaches this many degrees where the cell allows it;
+        0 turns refinement off (ear clipping and flips).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CutCellPointsPerVertex" command="SetCutCellPointsPerVertex"
+                            number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>At most this many Steiner points per vertex of a cut cell's polygons
+        (plus 8) are added by refinement.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="UseFunctionDomain" command="SetUseFunctionDomain"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

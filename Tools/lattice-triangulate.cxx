@@ -221,6 +221,8 @@ struct Settings
   int Threads = parameters::NumberOfThreads.Default;
   double LoopTolerance = parameters::LoopTolerance.Default;
   double NodeSnap = parameters::NodeSnapFraction.Default;
+  double CutCellAngle = parameters::CutCellMinimumAngle.Default;
+  double CutCellPoints = parameters::CutCellPointsPerVertex.Default;
   double Tolerance = 0.0;
   double MaxEdge = 0.0;
   double RelativeTolerance = 0.0;
@@ -407,6 +409,23 @@ const std::vector<Option>& Options()
         Number(parameters::NodeSnapFraction.Maximum) + ")",
       [](Settings& s, const Values& v)
       { return ReadReal("--node-snap", v[0], parameters::NodeSnapFraction, s.NodeSnap); } },
+    { { "--cut-cell-angle" }, "DEG",
+      "refine cut cells with Steiner points until their triangles' smallest angle reaches DEG "
+      "where the cell allows it (default " +
+        Number(parameters::CutCellMinimumAngle.Default) + ", 0 = off: ear clipping, at most " +
+        Number(parameters::CutCellMinimumAngle.Maximum) + ")",
+      [](Settings& s, const Values& v) {
+        return ReadReal("--cut-cell-angle", v[0], parameters::CutCellMinimumAngle, s.CutCellAngle);
+      } },
+    { { "--cut-cell-points" }, "R",
+      "at most R Steiner points per cut-cell polygon vertex, plus 8 (default " +
+        Number(parameters::CutCellPointsPerVertex.Default) + ", at most " +
+        Number(parameters::CutCellPointsPerVertex.Maximum) + ")",
+      [](Settings& s, const Values& v)
+      {
+        return ReadReal(
+          "--cut-cell-points", v[0], parameters::CutCellPointsPerVertex, s.CutCellPoints);
+      } },
     { { "--threads" }, "N",
       "threads of the parallel stages (default " + Number(parameters::NumberOfThreads.Default) +
         " = all cores, 1 = serial); the mesh does not depend on it",
@@ -529,6 +548,8 @@ void Configure(vtkTrimmedSurfaceTriangulator* t, vtkParametricFunction* surface,
   t->SetNumberOfThreads(s.Threads);
   t->SetLoopTolerance(s.LoopTolerance);
   t->SetNodeSnapFraction(s.NodeSnap);
+  t->SetCutCellMinimumAngle(s.CutCellAngle);
+  t->SetCutCellPointsPerVertex(s.CutCellPoints);
   t->SetOutputPointsPrecision(
     s.SinglePrecision ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
   if (s.HaveDomain)
@@ -616,7 +637,9 @@ int ReadInput(const Settings& s, ErrorCollector& errors, vtkSmartPointer<vtkData
   return 0;
 }
 
-void PrintAngles(vtkDataArray* angles)
+// The minimum-angle distribution; with the filter's SmallAngleReport (field data), the share of
+// triangles under 10 degrees that the input does not force (TriangleQuality.h).
+void PrintAngles(vtkDataArray* angles, vtkDataArray* quality)
 {
   std::vector<float> a(static_cast<std::size_t>(angles->GetNumberOfTuples()));
   for (vtkIdType t = 0; t < angles->GetNumberOfTuples(); ++t)
@@ -628,7 +651,10 @@ void PrintAngles(vtkDataArray* angles)
     static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), 10.0f) - a.begin());
   std::cout << "min angle (deg)    min " << a.front() << ", 1st percentile " << a[a.size() / 100]
             << ", median " << a[a.size() / 2] << ", under 10: "
-            << 100.0 * static_cast<double>(under10) / static_cast<double>(a.size()) << " %\n";
+            << 100.0 * static_cast<double>(under10) / static_cast<double>(a.size()) << " %";
+  if (quality && quality->GetNumberOfComponents() == 4 && quality->GetNumberOfTuples() == 1)
+    std::cout << ", under 10 not forced: " << quality->GetComponent(0, 3) << " %";
+  std::cout << "\n";
 }
 
 // Faces, lattices, tolerance, open edges and the reading time of a B-rep model.
@@ -682,7 +708,7 @@ void PrintStats(vtkTrimmedSurfaceTriangulator* t, const Settings& s, double seco
               << t->GetMeasuredDeviation()[1] << " (measured, 12 samples per triangle)\n"
               << "longest edge       " << t->GetMeasuredLongestEdge() << "\n";
   if (vtkDataArray* angles = mesh->GetCellData()->GetArray("MinimumAngle"))
-    PrintAngles(angles);
+    PrintAngles(angles, mesh->GetFieldData()->GetArray("SmallAngleReport"));
 }
 
 void CompareWithVtk(vtkParametricFunction* surface, vtkTrimmedSurfaceTriangulator* t,

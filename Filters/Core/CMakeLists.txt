@@ -17,6 +17,7 @@ add_library(LatticeTriangulationCore STATIC
   Lattice/Lattice.cxx
   Lattice/LatticeDensity.cxx
   Cells/CellClipper.cxx
+  Cells/ConstrainedDelaunay.cxx
   Cells/LoopTracer.cxx
   Cells/NodeSnapper.cxx
   Cells/PolygonTriangulator.cxx
@@ -24,6 +25,7 @@ add_library(LatticeTriangulationCore STATIC
   Surface/Nurbs.cxx
   Surface/NurbsShapes.cxx
   Surface/Surface.cxx
+  Surface/TriangleQuality.cxx
   Pipeline/MeshOptions.cxx
   Pipeline/MeshTrimmedSurface.cxx
   Pipeline/TriangulateDomain.cxx

@@ -1,11 +1,13 @@
 // Core tests: the lattice triangulation of trimmed domains, checked by invariants over many
 // generated loop sets (see MeshChecks.h).
 #include "MeshChecks.h"
+#include "TriangleQuality.h"
 #include "TriangulateDomain.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -141,10 +143,43 @@ TEST(LatticeTriangulator, HoleInsideOneCell)
   const std::vector<Loop> loops = { Circle(0.5, 0.5, 0.45, 64), Circle(0.53, 0.47, 0.01, 12) };
   const double area = NestedArea(loops);
   ExpectValid(d, 10, 10, loops, area, "hole in one cell");
-  const TriangulationRun run = Triangulate(d, 10, 10, loops);
-  // The cell (5,4) holding the hole: 4 corners + 12 hole vertices -> 16 triangles.
+  // The cell (5,4) holding the hole: 4 corners + 12 hole vertices -> 16 triangles without
+  // refinement; each Steiner point inside the cell adds 2 (Euler), and they raise the cell's
+  // smallest angle.
   const std::int64_t cell = 4 * 10 + 5;
-  EXPECT_EQ(std::count(run.Mesh.TriangleCells.begin(), run.Mesh.TriangleCells.end(), cell), 16);
+  double smallest[2] = { 0.0, 0.0 };
+  for (const double angle : { 0.0, 20.0 })
+  {
+    lattice::MeshOptions options;
+    options.Domain = d;
+    options.NU = options.NV = 10;
+    options.CutCellMinimumAngle = angle;
+    lattice::PlanarMesh mesh;
+    lattice::Diagnostics diagnostics;
+    lattice::TriangulateDomain(options, loops, mesh, diagnostics);
+    ASSERT_TRUE(diagnostics.Ok());
+    const auto count = std::count(mesh.TriangleCells.begin(), mesh.TriangleCells.end(), cell);
+    if (angle == 0.0)
+      EXPECT_EQ(count, 16);
+    else
+      EXPECT_TRUE(count > 16 && count % 2 == 0) << count;
+    double& s = smallest[angle > 0.0 ? 1 : 0];
+    s = 180.0;
+    for (std::size_t t = 0; t < mesh.NumberOfTriangles(); ++t)
+      if (mesh.TriangleCells[t] == cell)
+      {
+        const lattice::Vec2* p[3];
+        for (int k = 0; k < 3; ++k)
+          p[k] = &mesh.Points[static_cast<std::size_t>(mesh.Triangles[3 * t + k])];
+        for (int k = 0; k < 3; ++k)
+        {
+          const lattice::Vec2 &a = *p[k], &b = *p[(k + 1) % 3], &c = *p[(k + 2) % 3];
+          const double ux = b.u - a.u, uy = b.v - a.v, vx = c.u - a.u, vy = c.v - a.v;
+          s = std::min(s, std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / Pi);
+        }
+      }
+  }
+  EXPECT_GT(smallest[1], smallest[0]);
 }
 
 TEST(LatticeTriangulator, IslandInsideHoleInsideOneCell)
@@ -380,4 +415,90 @@ TEST(LatticeTriangulator, ThirtyTwoBitIdsGiveTheSameMesh)
       ASSERT_EQ(wide.TriangleCells[k], narrow.TriangleCells[k]);
   }
   EXPECT_FALSE(lattice::FitsInt32(60000, 60000, {}));
+}
+
+// Issue 10: one cell holding 10^4 loop vertices in 10^3 rings (a plate with a thousand holes:
+// a planar CAD face gets a 1 x 1 lattice) is triangulated in n log n, exactly. The limit is
+// generous (the benchmark CellCDT measures the time); sanitizer builds are only checked for
+// exactness.
+TEST(LatticeTriangulator, ThousandHolesInOneCellAreFastAndExact)
+{
+  std::vector<Loop> loops;
+  Loop outer;
+  outer.Points = { { 0.01, 0.01 }, { 0.99, 0.01 }, { 0.99, 0.99 }, { 0.01, 0.99 } };
+  loops.push_back(outer);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.004, 0.004);
+  for (int a = 0; a < 32; ++a)
+    for (int b = 0; b < 32 && loops.size() < 1001; ++b)
+      loops.push_back(Circle(0.03 + 0.03 * a + jitter(rng), 0.03 + 0.03 * b + jitter(rng), 0.01, 10,
+        jitter(rng) * 100.0));
+  ASSERT_EQ(loops.size(), 1001u);
+  const Domain d{ 0.0, 1.0, 0.0, 1.0 };
+  const auto start = std::chrono::steady_clock::now();
+  const TriangulationRun run = Triangulate(d, 1, 1, loops);
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(run.Diagnostics.Ok());
+  const double area = 0.98 * 0.98 - 1000.0 * std::abs(meshchecks::Shoelace(loops[1].Points));
+  const meshchecks::Report report =
+    meshchecks::CheckMesh(run.Mesh, d, 1, 1, loops, meshchecks::EvenOddArea(loops));
+  EXPECT_TRUE(report.Failures.empty()) << report.Text();
+  EXPECT_NEAR(report.Area, area, 1e-3 * area);
+  std::cout << "1000 holes in one cell: " << run.Mesh.NumberOfTriangles() << " triangles in "
+            << seconds << " s\n";
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__OPTIMIZE__)
+  GTEST_SKIP() << "timing is only checked in optimised builds";
+#elif !defined(__SANITIZE_ADDRESS__)
+  EXPECT_LT(seconds, 1.0);
+#endif
+}
+
+// Issue 10: refinement of the cut cells leaves fewer than half as many triangles under 10
+// degrees that the input does not force (TriangleQuality.h) as ear clipping, over many random
+// polygons with holes and dense trims at coarse and fine lattices, and the meshes stay exact.
+// (The issue's goal, at most 0.5 % on every input, is not reached: what is left lies on cell
+// sides, which refinement may not split; the figures are printed.)
+TEST(LatticeTriangulator, RefinementRemovesSliversThatTheInputDoesNotForce)
+{
+  std::mt19937_64 rng(10);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double worst = 0.0, worstOff = 0.0;
+  std::size_t smallOn = 0, smallOff = 0;
+  for (int c = 0; c < 60; ++c)
+  {
+    const Domain d{ 0.0, 1.0, 0.0, 1.0 };
+    std::vector<Loop> loops = { RandomStar(rng, 0.5, 0.5, 0.3, 0.49, 50 + c * 20) };
+    for (int h = 0; h < 4; ++h)
+    {
+      const double a = 2.0 * Pi * h / 4.0;
+      loops.push_back(RandomStar(rng, 0.5 + 0.12 * std::cos(a), 0.5 + 0.12 * std::sin(a), 0.005,
+        0.05, 5 + static_cast<int>(unit(rng) * 30)));
+    }
+    const int n = c % 3 == 0 ? 16 : c % 3 == 1 ? 64 : 97;
+    const int nv = c % 3 == 2 ? 61 : n;
+    for (const double angle : { 0.0, 20.0 })
+    {
+      lattice::MeshOptions options;
+      options.Domain = d;
+      options.NU = n;
+      options.NV = nv;
+      options.CutCellMinimumAngle = angle;
+      lattice::PlanarMesh mesh;
+      lattice::Diagnostics diagnostics;
+      lattice::TriangulateDomain(options, loops, mesh, diagnostics);
+      ASSERT_TRUE(diagnostics.Ok());
+      const meshchecks::Report check =
+        meshchecks::CheckMesh(mesh, d, n, nv, loops, NestedArea(loops));
+      EXPECT_TRUE(check.Failures.empty()) << "case " << c << " angle " << angle << check.Text();
+      const lattice::QualityReport q =
+        lattice::MeasureQuality(mesh, lattice::Lattice(d, n, nv), lattice::QualityOptions());
+      (angle > 0.0 ? smallOn : smallOff) += q.SmallNotForced();
+      double& w = angle > 0.0 ? worst : worstOff;
+      w = std::max(w, q.ShareSmallNotForced());
+    }
+  }
+  std::cout << "small triangles not forced: " << smallOff << " by ear clipping (worst input "
+            << worstOff << " %), " << smallOn << " refined (worst " << worst << " %)\n";
+  EXPECT_LT(2 * smallOn, smallOff);
 }

@@ -177,7 +177,8 @@ TEST(Pipeline, MeshTrimmedSurfaceRunsEveryStageAndReports)
   std::vector<std::string> stages;
   for (const auto& s : report.StageSeconds)
     stages.push_back(s.first);
-  const std::vector<std::string> expected = { "sample trim curves", "choose lattice",
+  // The lattice is chosen first, so that trim curve samples keep clear of its lines.
+  const std::vector<std::string> expected = { "choose lattice", "sample trim curves",
     "triangulate domain", "measure chordal deviation", "evaluate surface", "measure angles" };
   EXPECT_EQ(stages, expected);
   const std::size_t n = mesh.NumberOfTriangles();

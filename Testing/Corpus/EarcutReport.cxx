@@ -1,108 +1,205 @@
 // earcut-report: the earcut fixtures (../shared/corpus/earcut, mapbox/earcut's test suite) as
-// trim loops on the plane, every fixture at several lattice resolutions, checked with the same
-// invariants as the generated tests (even-odd area computed independently); prints each case
-// that is not exact, the count and the minimum-angle distribution.
-//   usage: earcut-report FIXTURE_DIR [MIN_EXACT]
-// With MIN_EXACT the exit status is 1 when fewer cases are exact and 77 (skipped) when the
-// corpus is missing. Rings with fewer than 3 distinct points (steiner's single-point holes,
-// issue107's two-point ring) are dropped with a warning and the other rings meshed: the case is
-// then checked against the even-odd area of all rings (the dropped ones have none).
+// trim loops on the plane, every fixture at several lattice resolutions (1, 7, 16, 64 and 300
+// cells a side, and 97 x 61), checked with the same invariants as the generated tests (even-odd
+// area computed independently); prints each case that is not exact, the count, and a quality
+// table at 16 x 16, 64 x 64 and 97 x 61 (TriangleQuality.h): triangles, % under 10 degrees,
+// % under 10 degrees not forced by the input, 1st percentile and median of the smallest angle,
+// the worst input by % not forced, and the wall time of meshing every fixture at that lattice;
+// then the share of triangles each forcing clause applies to.
+//   usage: earcut-report FIXTURE_DIR [MIN_EXACT] [--cut-cell-angle A] [--max-not-forced P]
+// With MIN_EXACT the exit status is 1 when fewer cases are exact, and 77 (skipped) when the
+// corpus is missing. --cut-cell-angle sets MeshOptions::CutCellMinimumAngle (0 = refinement
+// off), to compare before and after in one session. With --max-not-forced the exit status is
+// also 1 when any input at the three quality lattices has more than P % of its triangles under
+// 10 degrees and not forced. Rings with fewer than 3 distinct points (steiner's single-point
+// holes, issue107's two-point ring) are dropped with a warning and the other rings meshed: the
+// case is then checked against the even-odd area of all rings (the dropped ones have none).
 #include "EarcutFixtures.h"
 #include "MeshChecks.h"
+#include "TriangleQuality.h"
 #include "TriangulateDomain.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <string>
 
 namespace fs = std::filesystem;
-using lattice::Loop;
-using lattice::Vec2;
+
+namespace
+{
+
+struct Resolution
+{
+  int NU, NV;
+  bool Quality; // in the quality table
+};
+
+struct QualityRow
+{
+  lattice::QualityReport All; // with the angles, for the percentiles
+  double Seconds = 0.0;       // meshing only
+  double WorstShare = -1.0;
+  std::string WorstName;
+};
+
+int Usage()
+{
+  std::cerr << "usage: earcut-report FIXTURE_DIR [MIN_EXACT] [--cut-cell-angle A] "
+               "[--max-not-forced P]\n";
+  return 2;
+}
+
+bool ReadNumber(const char* text, double& value)
+{
+  char* end = nullptr;
+  value = std::strtod(text, &end);
+  return end != text && *end == '\0' && std::isfinite(value);
+}
+
+} // namespace
 
 int main(int argc, char* argv[])
 {
-  if (argc < 2 || argc > 3)
+  std::string dir;
+  int minExact = 0;
+  double cutCellAngle = -1.0; // < 0: the options' default
+  double maxNotForced = -1.0; // < 0: no limit
+  bool haveMin = false;
+  for (int a = 1; a < argc; ++a)
   {
-    std::cerr << "usage: earcut-report EARCUT_FIXTURE_DIR [MIN_EXACT]\n";
-    return 2;
+    const bool angle = std::strcmp(argv[a], "--cut-cell-angle") == 0;
+    const bool limit = std::strcmp(argv[a], "--max-not-forced") == 0;
+    if (angle || limit)
+    {
+      if (a + 1 >= argc || !ReadNumber(argv[a + 1], angle ? cutCellAngle : maxNotForced) ||
+        (angle ? cutCellAngle : maxNotForced) < 0.0)
+        return Usage();
+      ++a;
+    }
+    else if (dir.empty())
+      dir = argv[a];
+    else if (!haveMin)
+    {
+      double m = 0.0;
+      if (!ReadNumber(argv[a], m))
+        return Usage();
+      minExact = static_cast<int>(m);
+      haveMin = true;
+    }
+    else
+      return Usage();
   }
-  if (!fs::is_directory(argv[1]))
+  if (dir.empty())
+    return Usage();
+  if (!fs::is_directory(dir))
   {
-    std::cerr << "earcut-report: no fixtures at " << argv[1] << "\n";
+    std::cerr << "earcut-report: no fixtures at " << dir << "\n";
     return 77;
   }
-  const int minExact = argc == 3 ? std::atoi(argv[2]) : 0;
-  const std::vector<earcut::Fixture> fixtures = earcut::LoadFixtures(argv[1]);
+  const std::vector<earcut::Fixture> fixtures = earcut::LoadFixtures(dir);
+  const Resolution resolutions[] = { { 1, 1, false }, { 7, 7, false }, { 16, 16, true },
+    { 64, 64, true }, { 97, 61, true }, { 300, 300, false } };
+  std::vector<QualityRow> rows(std::size(resolutions));
+  lattice::QualityOptions quality;
+  quality.KeepAngles = true;
   int cases = 0, exact = 0;
-  std::vector<double> angles; // minimum angle of every triangle at 64 x 64, exact cases only
-  double worst = 180.0;
-  std::string worstName;
   for (const earcut::Fixture& f : fixtures)
   {
     const double area = meshchecks::EvenOddArea(f.Loops);
-    for (int n : { 1, 7, 64, 300 })
+    for (std::size_t r = 0; r < std::size(resolutions); ++r)
     {
+      const Resolution& res = resolutions[r];
       lattice::MeshOptions options;
       options.Domain = f.Box();
-      options.NU = options.NV = n;
+      options.NU = res.NU;
+      options.NV = res.NV;
+      if (cutCellAngle >= 0.0)
+        options.CutCellMinimumAngle = cutCellAngle;
       lattice::PlanarMesh mesh;
       lattice::Diagnostics d;
+      const auto start = std::chrono::steady_clock::now();
       lattice::TriangulateDomain(options, f.Loops, mesh, d);
+      rows[r].Seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       ++cases;
-      bool ok = d.Ok();
-      std::string why = ok ? "" : d.Errors.front();
-      if (!ok)
+      const std::string at =
+        f.Name + " at " + std::to_string(res.NU) + "x" + std::to_string(res.NV);
+      if (!d.Ok())
       {
-        ++cases;
-        std::cout << f.Name << " at " << n << "x" << n << ": unexpected error: " << why << "\n";
+        std::cout << at << ": unexpected error: " << d.Errors.front() << "\n";
         continue;
       }
-      if (ok && d.Ok())
-      {
-        const auto r = meshchecks::CheckMesh(mesh, options.Domain, n, n, f.Loops, area, true);
-        ok = r.Failures.empty() || (area == 0.0 && mesh.NumberOfTriangles() == 0);
-        why = r.Failures.empty() ? "" : r.Failures.front();
-      }
+      const auto check =
+        meshchecks::CheckMesh(mesh, options.Domain, res.NU, res.NV, f.Loops, area, true);
+      const bool ok = check.Failures.empty() || (area == 0.0 && mesh.NumberOfTriangles() == 0);
       exact += ok ? 1 : 0;
-      if (ok && d.Ok() && n == 64)
-      {
-        for (std::size_t t = 0; t < mesh.NumberOfTriangles(); ++t)
-        {
-          double smallest = 180.0;
-          for (int k = 0; k < 3; ++k)
-          {
-            const Vec2 a = mesh.Points[mesh.Triangles[3 * t + k]];
-            const Vec2 b = mesh.Points[mesh.Triangles[3 * t + (k + 1) % 3]];
-            const Vec2 c = mesh.Points[mesh.Triangles[3 * t + (k + 2) % 3]];
-            const double cross = (b.u - a.u) * (c.v - a.v) - (b.v - a.v) * (c.u - a.u);
-            const double dot = (b.u - a.u) * (c.u - a.u) + (b.v - a.v) * (c.v - a.v);
-            smallest = std::min(smallest, std::atan2(std::abs(cross), dot) * 57.29577951308232);
-          }
-          angles.push_back(smallest);
-          if (smallest < worst)
-          {
-            worst = smallest;
-            worstName = f.Name;
-          }
-        }
-      }
       if (!ok)
-        std::cout << f.Name << " at " << n << "x" << n << ": " << why << "\n";
+        std::cout << at << ": " << check.Failures.front() << "\n";
+      if (res.Quality)
+      {
+        const lattice::Lattice grid(options.Domain, res.NU, res.NV);
+        const lattice::QualityReport q = lattice::MeasureQuality(mesh, grid, quality);
+        if (q.ShareSmallNotForced() > rows[r].WorstShare)
+        {
+          rows[r].WorstShare = q.ShareSmallNotForced();
+          rows[r].WorstName = f.Name;
+        }
+        lattice::Merge(rows[r].All, q);
+      }
     }
   }
   std::cout << "earcut fixtures: " << exact << " of " << cases << " cases exact\n";
-  if (!angles.empty())
+  lattice::MeshOptions defaults;
+  std::cout << "quality (CutCellMinimumAngle "
+            << (cutCellAngle >= 0.0 ? cutCellAngle : defaults.CutCellMinimumAngle)
+            << "; every fixture meshed without error; smallest angles in degrees; time: meshing "
+               "all fixtures, s)\n";
+  std::cout << std::left << std::setw(8) << "lattice" << std::right << std::setw(10) << "triangles"
+            << std::setw(10) << "% <10" << std::setw(18) << "% <10 not forced" << std::setw(9)
+            << "1st pct" << std::setw(9) << "median" << std::setw(9) << "time"
+            << "  worst input (% not forced)\n";
+  bool withinLimit = true;
+  for (std::size_t r = 0; r < std::size(resolutions); ++r)
   {
-    std::sort(angles.begin(), angles.end());
-    const auto under10 = std::lower_bound(angles.begin(), angles.end(), 10.0) - angles.begin();
-    std::cout << "minimum angle at 64 x 64 over " << angles.size() << " triangles: min "
-              << angles.front() << ", 1st percentile " << angles[angles.size() / 100] << ", median "
-              << angles[angles.size() / 2] << ", under 10 degrees "
-              << 100.0 * static_cast<double>(under10) / static_cast<double>(angles.size())
-              << " % (smallest in " << worstName << ")\n";
+    if (!resolutions[r].Quality)
+      continue;
+    const QualityRow& row = rows[r];
+    const lattice::QualityReport& q = row.All;
+    std::ostringstream name;
+    name << resolutions[r].NU << "x" << resolutions[r].NV;
+    std::cout << std::left << std::setw(8) << name.str() << std::right << std::setw(10)
+              << q.Triangles << std::fixed << std::setprecision(3) << std::setw(10)
+              << q.ShareSmall() << std::setw(18) << q.ShareSmallNotForced() << std::setprecision(2)
+              << std::setw(9) << q.Percentile1 << std::setw(9) << q.Median << std::setw(9)
+              << row.Seconds << "  " << row.WorstName << " (" << std::setprecision(3)
+              << row.WorstShare << ")\n"
+              << std::defaultfloat;
+    if (maxNotForced >= 0.0 && row.WorstShare > maxNotForced)
+      withinLimit = false;
   }
-  return exact >= minExact ? 0 : 1;
+  std::cout << "forced small triangles by clause, % of all triangles:";
+  for (std::size_t r = 0; r < std::size(resolutions); ++r)
+  {
+    const lattice::QualityReport& q = rows[r].All;
+    if (!resolutions[r].Quality || q.Triangles == 0)
+      continue;
+    const double all = static_cast<double>(q.Triangles) / 100.0;
+    std::cout << "  " << resolutions[r].NU << "x" << resolutions[r].NV << ": (a) sharp "
+              << static_cast<double>(q.ForcedBySharpCorner) / all << ", (b) near "
+              << static_cast<double>(q.ForcedByNearVertex) / all << ", (c) aspect "
+              << static_cast<double>(q.ForcedByCellAspect) / all << ";";
+  }
+  std::cout << "\n";
+  if (!withinLimit)
+    std::cout << "some input has more than " << maxNotForced
+              << " % of its triangles under 10 degrees and not forced\n";
+  return exact >= minExact && withinLimit ? 0 : 1;
 }

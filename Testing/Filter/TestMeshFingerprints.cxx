@@ -2,7 +2,9 @@
 // the earcut fixtures at 4 resolutions, the NURBS presets at 3 tolerances, each at 1 and 2
 // threads. The expected hashes were recorded from the code before the staged-pipeline refactor
 // (issue 8), so a refactor that changes any mesh, attribute or field value fails here. A change
-// of a mesh on purpose updates its hash here, in the same commit, with the reason.
+// of a mesh on purpose updates its hash here, in the same commit, with the reason. Issue 10:
+// the 14 cases with GenerateMinimumAngle changed for the new field array SmallAngleReport only
+// (their meshes did not), and the refined variants were added.
 //
 // The table is MeshFingerprints.txt beside this file (name, hash per line);
 // LT_PRINT_FINGERPRINTS=1 prints the table of the current code instead of checking it.
@@ -143,24 +145,32 @@ std::vector<Case>& Results()
 }
 
 // Runs `setup`d filter at 1 and 2 threads; the two meshes must agree, and the fingerprint is
-// recorded under `name`.
+// recorded under `name`. Each case runs twice: with cut-cell refinement off
+// (CutCellMinimumAngle 0, under `name`: these hashes are those of the code before refinement
+// existed, so the ear-clipping path stays bitwise as it was) and with the defaults (under
+// `name`/refined, recorded when refinement landed, issue 10).
 template<typename Setup>
 void Run(const std::string& name, Setup setup)
 {
-  std::string first;
-  for (int threads : { 1, 2 })
+  for (const bool refined : { false, true })
   {
-    vtkNew<vtkTrimmedSurfaceTriangulator> f;
-    setup(f.Get());
-    f->SetNumberOfThreads(threads);
-    f->Update();
-    const std::string fp = Fingerprint(f->GetOutput());
-    if (threads == 1)
-      first = fp;
-    else
-      EXPECT_EQ(fp, first) << name << ": 2 threads differ from 1";
+    std::string first;
+    for (int threads : { 1, 2 })
+    {
+      vtkNew<vtkTrimmedSurfaceTriangulator> f;
+      setup(f.Get());
+      if (!refined)
+        f->SetCutCellMinimumAngle(0.0);
+      f->SetNumberOfThreads(threads);
+      f->Update();
+      const std::string fp = Fingerprint(f->GetOutput());
+      if (threads == 1)
+        first = fp;
+      else
+        EXPECT_EQ(fp, first) << name << ": 2 threads differ from 1";
+    }
+    Results().push_back({ refined ? name + "/refined" : name, first });
   }
-  Results().push_back({ name, first });
 }
 
 void DataSamples()
@@ -322,8 +332,8 @@ TEST(MeshFingerprints, UnchangedByRefactoring)
     ++compared;
     EXPECT_EQ(c.Hash, it->second) << c.Name << " changed";
   }
-  // Every case has its fingerprint: the 38 of Data/ and the NURBS presets always, the 164
-  // earcut cases where the corpus is (../shared/corpus).
+  // Every case has its fingerprint, unrefined and refined: the 38 of Data/ and the NURBS
+  // presets always, the 164 earcut cases where the corpus is (../shared/corpus).
   EXPECT_EQ(compared, Results().size());
-  EXPECT_GE(compared, 38u);
+  EXPECT_GE(compared, 2 * 38u);
 }

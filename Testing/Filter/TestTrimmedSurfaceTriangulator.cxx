@@ -442,7 +442,7 @@ TEST(TrimmedSurfaceTriangulator, ReportsTheRunItMade)
     stages.emplace_back(f->GetStageName(k));
     EXPECT_GE(f->GetStageSeconds(k), 0.0);
   }
-  const std::vector<std::string> expected = { "sample trim curves", "choose lattice",
+  const std::vector<std::string> expected = { "choose lattice", "sample trim curves",
     "triangulate domain", "measure chordal deviation", "evaluate surface" };
   EXPECT_EQ(stages, expected);
   EXPECT_EQ(f->GetStageName(99), nullptr);

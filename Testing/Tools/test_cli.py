@@ -55,6 +55,18 @@ r = run("--surface", "plane", "--resolution", "10", "20", "--stats")
 check(r.returncode == 0 and re.search(r"triangles\s+400\b", r.stdout), "untrimmed plane: 400 triangles")
 # 10 x 20 cells of the unit square: 0.1 x 0.05, min angle atan(0.5) = 26.565 degrees.
 check(re.search(r"min angle \(deg\)\s+min 26\.56", r.stdout) is not None, "--stats min angle: " + r.stdout)
+# The share of triangles under 10 degrees not forced by the input (TriangleQuality.h): none on
+# the full lattice, a percentage on a trimmed surface.
+m = re.search(r"under 10 not forced: (\S+) %", r.stdout)
+check(m is not None and float(m.group(1)) == 0.0, "--stats not forced, untrimmed plane: " + r.stdout)
+r = run("--surface", "torus", "--trims", trims, "--normalized-trims", "--resolution", "40", "30",
+        "--stats")
+m = re.search(r"under 10 not forced: (\S+) %", r.stdout)
+try:
+    share = float(m.group(1)) if m else -1.0
+except ValueError:
+    share = -1.0
+check(r.returncode == 0 and 0.0 <= share <= 100.0, "--stats not forced, trimmed torus: " + r.stdout)
 
 # Screenshot under Xvfb (skipped where xvfb-run is missing), and a clear error without X.
 if shutil.which("xvfb-run"):

@@ -34,7 +34,7 @@ for m in re.finditer(r'constexpr (Int|Real)Parameter (\w+)\{ "(\w+)", ([^,]+), (
         text = text.strip()
         values.append(float(eval(text, {})) if "<<" in text else float(text))
     table[m.group(3)] = values
-check(len(table) == 8, "parameter table parsed: %s" % sorted(table))
+check(len(table) == 10, "parameter table parsed: %s" % sorted(table))
 unbounded = lambda x: x >= 1e300 or x >= 2147483647
 
 # Plugin XML: default_values and the range domain of each property named like a parameter.
@@ -71,19 +71,23 @@ for block in re.split(r"\n(?=  -)", usage):
         help_of[m.group(1).split(", ")[-1]] = " ".join(block.split())
 cli = {"LoopTolerance": "--loop-tolerance", "NodeSnapFraction": "--node-snap",
        "NumberOfThreads": "--threads", "MaximumResolution": "--max-resolution",
-       "Resolution": "--resolution"}
+       "Resolution": "--resolution", "CutCellMinimumAngle": "--cut-cell-angle",
+       "CutCellPointsPerVertex": "--cut-cell-points"}
 for name, flag in cli.items():
     text = help_of.get(flag, "")
     m = re.search(r"\(default ([0-9.e+-]+)", text)
     check(m is not None and same(m.group(1), table[name][0]),
           "CLI %s default %s, table %s" % (flag, m.group(1) if m else None, table[name][0]))
-for name, flag in (("LoopTolerance", "--loop-tolerance"), ("NodeSnapFraction", "--node-snap")):
+for name, flag in (("LoopTolerance", "--loop-tolerance"), ("NodeSnapFraction", "--node-snap"),
+                   ("CutCellMinimumAngle", "--cut-cell-angle"),
+                   ("CutCellPointsPerVertex", "--cut-cell-points")):
     m = re.search(r"at most ([0-9.e+-]+)", help_of.get(flag, ""))
     check(m is not None and same(m.group(1), table[name][2]),
           "CLI %s maximum %s, table %s" % (flag, m.group(1) if m else None, table[name][2]))
 # The CLI refuses values just past the table's ranges and takes the ends.
 for name, flag, bad, good in (("LoopTolerance", "--loop-tolerance", "0.0011", "0.001"),
                               ("NodeSnapFraction", "--node-snap", "0.46", "0.45"),
+                              ("CutCellMinimumAngle", "--cut-cell-angle", "30.5", "30"),
                               ("MaximumResolution", "--max-resolution", "1048577", "1048576"),
                               ("NumberOfThreads", "--threads", "257", "256")):
     check(same(good, table[name][2]), "%s end %s is the table's %s" % (flag, good, table[name][2]))

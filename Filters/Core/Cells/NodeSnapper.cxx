@@ -105,7 +105,8 @@ std::vector<Candidate> Candidates(const TracedLoops& traced, double fraction)
 // edges meet except at shared end points) with outer rings of positive area; `area` is their
 // area. A cell no loop passes through is inside or outside as a whole, like its lower left
 // node; an outside one stays empty.
-bool CellStaysSimple(const TracedLoops& traced, CellClipper& clipper, int i, int j, double& area)
+bool CellStaysSimple(const TracedLoops& traced, CellClipper& clipper, int i, int j, double& area,
+  std::vector<std::int64_t>& loopPoints)
 {
   area = 0.0;
   const Span<const Chain> chains = traced.ChainsInCell(traced.Grid().CellIndex(i, j));
@@ -117,10 +118,13 @@ bool CellStaysSimple(const TracedLoops& traced, CellClipper& clipper, int i, int
   CellPolygons polygons;
   clipper.Clip(i, j, chains, inside, polygons);
   std::vector<std::pair<Vec2, Vec2>> edges;
-  auto addEdges = [&edges](const Ring& ring)
+  const std::int64_t nodes = traced.Grid().NumberOfNodes();
+  auto addEdges = [&edges, &loopPoints, nodes](const Ring& ring, bool holdsArea)
   {
     for (std::size_t k = 0; k < ring.size(); ++k)
     {
+      if (holdsArea && ring[k].Id >= nodes)
+        loopPoints.push_back(ring[k].Id);
       const Vec2& p = ring[k].P;
       const Vec2& q = ring[(k + 1) % ring.size()].P;
       if (p != q)
@@ -134,12 +138,15 @@ bool CellStaysSimple(const TracedLoops& traced, CellClipper& clipper, int i, int
     {
       return false;
     }
+    // The loop points of rings with no area (a strip between a loop and its lattice line,
+    // flattened by a move) get no triangle: they do not count as held.
+    const bool holdsArea = outerArea > 0.0;
     area += outerArea;
-    addEdges(polygons.Outers[o]);
+    addEdges(polygons.Outers[o], holdsArea);
     for (const Ring& h : polygons.Holes[o])
     {
       area += SignedArea(h);
-      addEdges(h);
+      addEdges(h, holdsArea);
     }
   }
   for (std::size_t x = 0; x < edges.size(); ++x)
@@ -184,25 +191,34 @@ NodeAliases SnapNodes(const TracedLoops& traced, double fraction)
     // same area together (a corner moved across a trim would cover some of it twice).
     const int ni = static_cast<int>(c.Node % stride);
     const int nj = static_cast<int>(c.Node / stride);
-    auto fourCells = [&](double& total)
+    // The loop points the four cells' polygons hold: a move must keep every one of them (a
+    // node moved onto a trim point next to a loop running along its lattice line would
+    // drop the loop's vertices between them from both cells).
+    std::vector<std::int64_t> pointsBefore, pointsAfter;
+    auto fourCells = [&](double& total, std::vector<std::int64_t>& points)
     {
       total = 0.0;
+      points.clear();
       for (int cj = nj - 1; cj <= nj; ++cj)
         for (int ci = ni - 1; ci <= ni; ++ci)
           if (ci >= 0 && cj >= 0 && ci < grid.NU() && cj < grid.NV())
           {
             double a = 0.0;
-            if (!CellStaysSimple(traced, clipper, ci, cj, a))
+            if (!CellStaysSimple(traced, clipper, ci, cj, a, points))
               return false;
             total += a;
           }
+      std::sort(points.begin(), points.end());
+      points.erase(std::unique(points.begin(), points.end()), points.end());
       return true;
     };
     double before = 0.0, after = 0.0;
-    const bool wasSimple = fourCells(before);
+    const bool wasSimple = fourCells(before, pointsBefore);
     aliases.Move(c.Node, c.Id);
-    if (!(wasSimple && fourCells(after) &&
-          std::abs(after - before) <= tolerance::SnapAreaCheck * cellArea))
+    if (!(wasSimple && fourCells(after, pointsAfter) &&
+          std::abs(after - before) <= tolerance::SnapAreaCheck * cellArea &&
+          std::includes(
+            pointsAfter.begin(), pointsAfter.end(), pointsBefore.begin(), pointsBefore.end())))
     {
       aliases.Undo(c.Node);
       continue;

@@ -452,8 +452,9 @@ double SnapToLine(const Lattice& grid, bool alongU, double x, double tol)
 
 // Stage "mesh faces", one face: its loops from the shared edge samples, the planar stages,
 // the edge points recognised in the result, lifted through the surface.
-bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vector<EdgeState>& edges,
-  const std::vector<std::array<double, 3>>& keyPositions, const MeshOptions& base, FaceResult& out)
+bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
+  const std::vector<EdgeState>& edges, const std::vector<std::array<double, 3>>& keyPositions,
+  const MeshOptions& base, FaceResult& out)
 {
   const ModelFace& face = *fs.Face;
   const Lattice grid(fs.Dom, fs.NU, fs.NV);
@@ -510,6 +511,8 @@ bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vecto
   options.MaximumEdgeLength = 0.0;
   options.ParallelFor = ParallelFor();
   options.Progress = {};
+  // The face's boundary is shared with its neighbours: refinement must not add points to it.
+  options.SplitTrimSegments = false;
   // Which planar points are edge points: equal (up to the rounding by which the loop stages
   // may move a point onto a lattice line) to a loop point.
   std::sort(keyed.begin(), keyed.end(),
@@ -665,6 +668,46 @@ bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vecto
   if (base.ChordalDeviation)
     out.Planar = std::move(planar);
   return true;
+}
+
+// Whether a triangle of the lifted face turns against the surface normals at its corners.
+bool HasInwardTriangle(const FaceResult& out)
+{
+  for (std::size_t t = 0; 3 * t + 2 < out.Triangles.size(); ++t)
+  {
+    const std::size_t a = static_cast<std::size_t>(out.Triangles[3 * t]);
+    const std::size_t b = static_cast<std::size_t>(out.Triangles[3 * t + 1]);
+    const std::size_t c = static_cast<std::size_t>(out.Triangles[3 * t + 2]);
+    double e1[3], e2[3], nsum[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      e1[k] = out.Points[3 * b + k] - out.Points[3 * a + k];
+      e2[k] = out.Points[3 * c + k] - out.Points[3 * a + k];
+      nsum[k] = out.Normals[3 * a + k] + out.Normals[3 * b + k] + out.Normals[3 * c + k];
+    }
+    const double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+      e1[0] * e2[1] - e1[1] * e2[0] };
+    if (n[0] * nsum[0] + n[1] * nsum[1] + n[2] * nsum[2] < 0.0)
+      return true;
+  }
+  return false;
+}
+
+// A face whose refined cut cells give a triangle turned against the surface in 3D (thin
+// triangles at the face boundary, where edge points take their edge's 3D position) is meshed
+// again without refinement, as before it existed.
+bool MeshFace(const Model& model, std::size_t f, FaceState& fs, const std::vector<EdgeState>& edges,
+  const std::vector<std::array<double, 3>>& keyPositions, const MeshOptions& base, FaceResult& out)
+{
+  const Diagnostics messages = fs.Messages;
+  const bool ok = MeshFaceOnce(model, f, fs, edges, keyPositions, base, out);
+  if (!ok || !(base.CutCellMinimumAngle > 0.0) || !HasInwardTriangle(out))
+    return ok;
+  fs.Messages = messages;
+  out = FaceResult();
+  MeshOptions plain = base;
+  plain.CutCellMinimumAngle = 0.0;
+  return MeshFaceOnce(model, f, fs, edges, keyPositions, plain, out);
 }
 
 // Stage "measure chordal deviation", one face: each output triangle's, on its (u,v) triangle.

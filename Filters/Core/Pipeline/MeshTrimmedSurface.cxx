@@ -107,6 +107,23 @@ bool MeshWithIndex(const Surface& surface, const std::vector<Loop>& loops,
       {
         MeasureMinimumAngles(points.data(), planar.Triangles.data(), planar.NumberOfTriangles(),
           mesh.MinimumAngle.data());
+        // The share of those under 10 degrees that the input does not force, in 3D; the cell
+        // aspect from the surface at the lattice nodes.
+        const Lattice grid(options.Domain, report.NU, report.NV);
+        auto corners = [&](int i, int j)
+        {
+          std::array<std::array<double, 3>, 4> c;
+          const int ci[4] = { i, i + 1, i + 1, i };
+          const int cj[4] = { j, j, j + 1, j + 1 };
+          for (std::size_t k = 0; k < 4; ++k)
+          {
+            double du[3], dv[3];
+            surface.Evaluate(grid.U(ci[k]), grid.V(cj[k]), c[k].data(), du, dv);
+          }
+          return c;
+        };
+        report.Quality = MeasureQuality(planar, grid, QualityOptions(), points.data(), corners);
+        report.QualityMeasured = true;
       },
       mesh.Points);
     clock.Done("measure angles");
@@ -127,7 +144,8 @@ std::size_t SurfaceMesh::NumberOfPoints() const
 }
 
 bool SampleTrimCurves(const Surface& surface, const std::vector<CurveLoop>& curveLoops,
-  const MeshOptions& options, std::vector<Loop>& loops, Diagnostics& diagnostics)
+  const MeshOptions& options, std::vector<Loop>& loops, Diagnostics& diagnostics,
+  const Lattice* grid)
 {
   if (curveLoops.empty())
   {
@@ -136,7 +154,8 @@ bool SampleTrimCurves(const Surface& surface, const std::vector<CurveLoop>& curv
   const double size = SurfaceSize(surface, options.Domain);
   const double tolerance = std::max(tolerance::TrimCurveFloor * size,
     options.ChordalTolerance > 0.0 ? options.ChordalTolerance : tolerance::TrimCurveDefault * size);
-  SampleCurveLoops(curveLoops, surface, options.Domain, tolerance, loops, diagnostics);
+  SampleCurveLoops(curveLoops, surface, options.Domain, tolerance, loops, diagnostics,
+    options.CutCellMinimumAngle > 0.0 ? grid : nullptr);
   return diagnostics.Ok();
 }
 
@@ -202,16 +221,19 @@ bool MeshTrimmedSurface(const Surface& surface, const TrimInput& trims, const Me
   {
     return false;
   }
+  // The lattice first, so that trim curve samples can keep clear of its lines.
+  ChooseLattice(surface, options, !trims.Loops.empty() || !trims.CurveLoops.empty(), report);
+  clock.Done("choose lattice");
   std::vector<Loop> loops = trims.Loops;
-  if (!SampleTrimCurves(surface, trims.CurveLoops, options, loops, report.Messages))
+  const Lattice grid(options.Domain, report.NU, report.NV);
+  if (!SampleTrimCurves(surface, trims.CurveLoops, options, loops, report.Messages, &grid))
   {
     return false;
   }
   clock.Done("sample trim curves");
-  ChooseLattice(surface, options, !loops.empty(), report);
-  clock.Done("choose lattice");
   // 32-bit ids and cell indices where they fit: half the memory, and faster.
-  const bool ok = FitsInt32(report.NU, report.NV, loops)
+  const bool ok = FitsInt32(report.NU, report.NV, loops,
+                    options.CutCellMinimumAngle > 0.0 ? options.CutCellPointsPerVertex : 0.0)
     ? MeshWithIndex<std::int32_t>(surface, loops, options, mesh, report, clock)
     : MeshWithIndex<std::int64_t>(surface, loops, options, mesh, report, clock);
   if (!ok)

@@ -14,6 +14,7 @@
 #include "MeshOptions.h"
 #include "PlanarMesh.h"
 #include "Surface.h"
+#include "TriangleQuality.h"
 #include "TrimCurves.h"
 #include "TrimLoops.h"
 
@@ -59,6 +60,10 @@ struct MeshReport
   DensityChoice Density; // when LatticeChosen
   bool DeviationMeasured = false;
   DeviationSummary Deviation; // when DeviationMeasured
+  /// With the options' MinimumAngle: triangles under 10 degrees and those of them not forced by
+  /// the input (TriangleQuality.h), measured over the 3D points.
+  bool QualityMeasured = false;
+  QualityReport Quality; // when QualityMeasured
   /// Wall-clock seconds of each stage that ran, in order.
   std::vector<std::pair<std::string, double>> StageSeconds;
 };
@@ -66,8 +71,11 @@ struct MeshReport
 /// Stage "sample trim curves": the curve loops as polylines that follow the curves on the
 /// surface to the options' ChordalTolerance (or 1e-4 of the surface's size when none is set;
 /// never below 1e-10 of it), appended to `loops`. Returns false (with errors) on bad curves.
+/// With the lattice given and refinement on (CutCellMinimumAngle > 0), samples next to a lattice
+/// line move onto it (SampleCurveLoops).
 bool SampleTrimCurves(const Surface& surface, const std::vector<CurveLoop>& curveLoops,
-  const MeshOptions& options, std::vector<Loop>& loops, Diagnostics& diagnostics);
+  const MeshOptions& options, std::vector<Loop>& loops, Diagnostics& diagnostics,
+  const Lattice* grid = nullptr);
 
 /// Stage "choose the lattice": with an accuracy limit set, the coarsest lattice that meets it
 /// (warning when MaximumResolution caps it); else the options' NU x NV. `trimmed` says whether

@@ -1,8 +1,10 @@
 #include "TriangulateDomain.h"
 
 #include "CellClipper.h"
+#include "ConstrainedDelaunay.h"
 #include "PolygonTriangulator.h"
 
+#include <algorithm>
 #include <sstream>
 
 #if defined(__unix__) || defined(__APPLE__)
@@ -101,7 +103,7 @@ bool ValidateLattice(const MeshOptions& options, Diagnostics& diagnostics)
   return true;
 }
 
-bool FitsInt32(int nu, int nv, Span<const Loop> loops)
+bool FitsInt32(int nu, int nv, Span<const Loop> loops, double steinerPerVertex)
 {
   const double limit = 2147483647.0;
   double vertices = 0.0;
@@ -110,7 +112,10 @@ bool FitsInt32(int nu, int nv, Span<const Loop> loops)
     vertices += static_cast<double>(loop.Points.size());
   }
   // Each segment crosses at most nu + nv lattice lines.
-  const double points = (nu + 1.0) * (nv + 1.0) + vertices * (1.0 + nu + nv);
+  const double traced = vertices * (1.0 + nu + nv);
+  // Every cut cell holds at least one traced point; its polygons at most 4 corners more.
+  const double steiner = steinerPerVertex > 0.0 ? (steinerPerVertex * 5.0 + 8.0) * traced : 0.0;
+  const double points = (nu + 1.0) * (nv + 1.0) + traced + steiner;
   // Triangles: 2 per cell plus, per cut cell polygon, at most its vertex count.
   const double triangles = 2.0 * nu * nv + 2.0 * points;
   return points < limit && 3.0 * triangles < limit;
@@ -159,6 +164,18 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
   const RowProgress progress(options.Progress, grid.NV());
   CellClipper clipper(traced, nodes);
   PolygonTriangulator triangulator;
+  ConstrainedDelaunay cdt;
+  RefinementOptions refinement;
+  refinement.MinimumAngle = options.CutCellMinimumAngle;
+  refinement.PointsPerVertex = options.CutCellPointsPerVertex;
+  refinement.SplitTrimSegments = options.SplitTrimSegments;
+  // A snapped node leaves its lattice lines by up to the snap distance: the cell sides at it
+  // are bent, and must still not be split (the neighbouring cell shares them).
+  refinement.SideTolerance =
+    options.NodeSnapFraction * std::max(grid.CellWidth(), grid.CellHeight());
+  const bool useCdt = options.CutCellMinimumAngle > 0.0;
+  const std::int64_t firstSteinerId = traced.NumberOfIds();
+  std::vector<const Ring*> rings;
   CellPolygons polygons;
   out.Triangles.reserve(6 * static_cast<std::size_t>(grid.NumberOfCells()));
   out.Cells.reserve(2 * static_cast<std::size_t>(grid.NumberOfCells()));
@@ -200,11 +217,25 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
         continue;
       }
       clipper.Clip(i, j, chains, inside, polygons);
+      const Vec2 low = grid.Node(i, j);
+      const Vec2 high = grid.Node(i + 1, j + 1);
+      const CellBox box{ low.u, low.v, high.u, high.v };
       for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
       {
-        const std::size_t added =
+        const std::size_t before = out.Triangles.size();
+        bool done = false;
+        if (useCdt)
+        {
+          rings.assign(1, &polygons.Outers[o]);
+          for (const Ring& hole : polygons.Holes[o])
+            rings.push_back(&hole);
+          done = cdt.Triangulate(rings, box, refinement,
+            firstSteinerId + static_cast<std::int64_t>(out.SteinerPoints.size()), out.Triangles,
+            out.SteinerPoints);
+        }
+        if (!done)
           triangulator.Triangulate(polygons.Outers[o], polygons.Holes[o], out.Triangles);
-        out.Cells.Append(added, static_cast<Index>(cell));
+        out.Cells.Append((out.Triangles.size() - before) / 3, static_cast<Index>(cell));
       }
     }
   }
@@ -215,7 +246,8 @@ template<typename Index>
 void CompactPoints(
   const TracedLoops& traced, CellTriangles<Index>& cells, BasicPlanarMesh<Index>& mesh)
 {
-  const std::int64_t totalIds = traced.NumberOfIds();
+  const std::int64_t tracedIds = traced.NumberOfIds();
+  const std::int64_t totalIds = tracedIds + static_cast<std::int64_t>(cells.SteinerPoints.size());
   std::vector<std::int64_t> remap(static_cast<std::size_t>(totalIds), -1);
   for (std::int64_t id : cells.Triangles)
   {
@@ -235,7 +267,9 @@ void CompactPoints(
     const std::int64_t r = remap[static_cast<std::size_t>(id)];
     if (r >= 0)
     {
-      mesh.Points[static_cast<std::size_t>(r)] = traced.Point(id);
+      mesh.Points[static_cast<std::size_t>(r)] = id < tracedIds
+        ? traced.Point(id)
+        : cells.SteinerPoints[static_cast<std::size_t>(id - tracedIds)];
     }
   }
   mesh.Triangles.resize(cells.Triangles.size());
@@ -268,7 +302,9 @@ void Triangulate(const MeshOptions& options, Span<const Loop> loops, BasicPlanar
     diagnostics.Warnings.push_back("the trimmed region has zero area: the mesh is empty");
     return;
   }
-  if (sizeof(Index) < sizeof(std::int64_t) && !FitsInt32(options.NU, options.NV, loops))
+  if (sizeof(Index) < sizeof(std::int64_t) &&
+    !FitsInt32(options.NU, options.NV, loops,
+      options.CutCellMinimumAngle > 0.0 ? options.CutCellPointsPerVertex : 0.0))
   {
     diagnostics.Errors.push_back("the mesh is too large for 32-bit point ids");
     return;

@@ -32,21 +32,28 @@ std::uint64_t EstimateMemoryBytes(int nu, int nv);
 bool ValidateLattice(const MeshOptions& options, Diagnostics& diagnostics);
 
 /// Whether every point id, cell index and connectivity offset of the mesh of `loops` on an
-/// NU x NV lattice is sure to fit in 32 bits (a bound on the number of crossings is used).
-bool FitsInt32(int nu, int nv, Span<const Loop> loops);
+/// NU x NV lattice is sure to fit in 32 bits (a bound on the number of crossings is used, and
+/// on the Steiner points refinement may add: at most steinerPerVertex per polygon vertex plus 8
+/// per cut cell).
+bool FitsInt32(int nu, int nv, Span<const Loop> loops, double steinerPerVertex = 0.0);
 
 /// The triangles of every cell, before compaction: 64-bit ids (lattice nodes and traced
-/// points, numbered sparsely) and the cell of each triangle.
+/// points, numbered sparsely, then the Steiner points refinement added, from
+/// TracedLoops::NumberOfIds() on) and the cell of each triangle.
 template<typename Index>
 struct CellTriangles
 {
   Buffer<std::int64_t> Triangles;
   Buffer<Index> Cells;
+  std::vector<Vec2> SteinerPoints; // id = traced.NumberOfIds() + index
 };
 
 /// Stage "clip and triangulate cells": full cells become two triangles, cut cells (chains,
-/// points on their sides or moved corners) their clipped polygons, triangulated. Row by row,
-/// cells in order. Returns false when progress asked to abort.
+/// points on their sides or moved corners) their clipped polygons, triangulated: as a
+/// constrained Delaunay triangulation refined towards options.CutCellMinimumAngle (Steiner
+/// points inside the cell, never on its sides), or, when that is 0 or the polygon defeats the
+/// CDT (rings crossing themselves), by ear clipping and flips. Row by row, cells in order.
+/// Returns false when progress asked to abort.
 template<typename Index>
 bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes,
   const MeshOptions& options, CellTriangles<Index>& out);
