@@ -17,6 +17,7 @@ add_library(LatticeTriangulationCore STATIC
   Lattice/Lattice.cxx
   Lattice/LatticeDensity.cxx
   Cells/CellClipper.cxx
+  Cells/CellSides.cxx
   Cells/ConstrainedDelaunay.cxx
   Cells/LoopTracer.cxx
   Cells/NodeSnapper.cxx

@@ -10,10 +10,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -121,8 +123,9 @@ TEST(Pipeline, StagesComposedByHandEqualTriangulateDomain)
   lattice::SnapToLatticeLines(grid, prepared);
   const lattice::TracedLoops traced = lattice::TraceLoops(grid, prepared);
   const lattice::NodeAliases nodes = lattice::SnapNodes(traced, options.NodeSnapFraction);
+  const lattice::SidePoints sides = lattice::SplitCellSides(traced, nodes, traced.NumberOfIds());
   lattice::CellTriangles<std::int64_t> cells;
-  ASSERT_TRUE(lattice::ClipAndTriangulateCells(traced, nodes, options, cells));
+  ASSERT_TRUE(lattice::ClipAndTriangulateCells(traced, nodes, options, cells, &sides));
   lattice::PlanarMesh byHand;
   lattice::CompactPoints(traced, cells, byHand);
   EXPECT_TRUE(byHand.Points == whole.Points);
@@ -323,4 +326,92 @@ TEST(Pipeline, AbortIsHonouredBetweenStages)
     EXPECT_EQ(report.Messages.Errors.back(), "aborted") << stopAt;
     EXPECT_EQ(mesh.NumberOfTriangles(), 0u) << stopAt;
   }
+}
+
+// Stage "split cell sides": points only on lattice edges between two cells that loops pass
+// through (or on the domain border), strictly inside the edge and exactly on its line; each is
+// a vertex of the mesh used by the triangles of every cell beside it (the mesh stays
+// conforming), and a trim vertex hovering over the middle of a long edge gets points there.
+TEST(Pipeline, SidePointsLieBetweenCutCellsAndBothCellsUseThem)
+{
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::size_t checked = 0;
+  for (int c = 0; c < 40; ++c)
+  {
+    Loop star;
+    const int n = 8 + static_cast<int>(unit(rng) * 60);
+    for (int k = 0; k < n; ++k)
+    {
+      const double a = 2.0 * 3.14159265358979 * (k + 0.4 * unit(rng)) / n;
+      const double r = 0.2 + 0.25 * unit(rng);
+      star.Points.push_back({ 0.5 + r * std::cos(a), 0.5 + r * std::sin(a) });
+    }
+    lattice::MeshOptions options;
+    options.NU = 3 + c % 11;
+    options.NV = 2 + c % 7;
+    const std::vector<Loop> loops = { star };
+    std::vector<Loop> prepared;
+    lattice::Diagnostics diagnostics;
+    lattice::PrepareLoops(loops, options.Domain, prepared, diagnostics, options.LoopTolerance);
+    const lattice::Lattice grid(options.Domain, options.NU, options.NV);
+    lattice::SnapToLatticeLines(grid, prepared);
+    const lattice::TracedLoops traced = lattice::TraceLoops(grid, prepared);
+    const lattice::NodeAliases nodes = lattice::SnapNodes(traced, options.NodeSnapFraction);
+    const lattice::SidePoints sides = lattice::SplitCellSides(traced, nodes, traced.NumberOfIds());
+    lattice::PlanarMesh mesh;
+    lattice::TriangulateDomain(options, loops, mesh, diagnostics);
+    ASSERT_TRUE(diagnostics.Ok());
+    for (const lattice::EdgePoint& e : sides.Points)
+    {
+      const bool vertical = (e.Edge & 1) == 0;
+      const std::int64_t packed = e.Edge >> 1;
+      const int line = static_cast<int>(packed >> 32);
+      const int index = static_cast<int>(packed & 0xffffffff);
+      const Vec2 p = sides.Positions[static_cast<std::size_t>(e.Id - sides.FirstId)];
+      EXPECT_EQ(vertical ? p.u : p.v, vertical ? grid.U(line) : grid.V(line));
+      const double lo = vertical ? grid.V(index) : grid.U(index);
+      const double hi = vertical ? grid.V(index + 1) : grid.U(index + 1);
+      EXPECT_TRUE(e.T > lo && e.T < hi);
+      // The cells beside the edge: both on the lattice have chains and triangles at p.
+      const int ai = vertical ? line - 1 : index, aj = vertical ? index : line - 1;
+      const int bi = vertical ? line : index, bj = vertical ? index : line;
+      const auto at = std::find(mesh.Points.begin(), mesh.Points.end(), p);
+      const bool used = at != mesh.Points.end();
+      for (const auto& [ci, cj] : { std::make_pair(ai, aj), std::make_pair(bi, bj) })
+      {
+        if (ci < 0 || cj < 0 || ci >= grid.NU() || cj >= grid.NV())
+          continue;
+        const std::int64_t cell = grid.CellIndex(ci, cj);
+        EXPECT_FALSE(traced.ChainsInCell(cell).empty());
+        if (!used)
+          continue; // a piece outside the region: no polygon holds it
+        const std::int64_t id = at - mesh.Points.begin();
+        bool inCell = false;
+        for (std::size_t t = 0; t < mesh.NumberOfTriangles() && !inCell; ++t)
+          inCell = mesh.TriangleCells[t] == cell &&
+            (mesh.Triangles[3 * t] == id || mesh.Triangles[3 * t + 1] == id ||
+              mesh.Triangles[3 * t + 2] == id);
+        EXPECT_TRUE(inCell) << "side point (" << p.u << ", " << p.v << ") unused by cell " << ci
+                            << ", " << cj;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 50u);
+
+  // A trim vertex 0.02 above the middle of the edge v = 0.5 between cells (0,0) and (0,1) of a
+  // 1 x 2 lattice, the loop crossing that edge near its ends.
+  const std::vector<Loop> hover = { Loop{
+    { { 0.02, 0.2 }, { 0.98, 0.2 }, { 0.98, 0.8 }, { 0.97, 0.8 }, { 0.97, 0.45 }, { 0.5, 0.52 },
+      { 0.03, 0.45 }, { 0.03, 0.8 }, { 0.02, 0.8 } } } };
+  const lattice::Lattice grid({ 0.0, 1.0, 0.0, 1.0 }, 1, 2);
+  std::vector<Loop> prepared;
+  lattice::Diagnostics diagnostics;
+  lattice::PrepareLoops(hover, grid.GetDomain(), prepared, diagnostics, 1e-10);
+  const lattice::TracedLoops traced = lattice::TraceLoops(grid, prepared);
+  const lattice::NodeAliases nodes = lattice::SnapNodes(traced, 0.1);
+  const lattice::SidePoints sides = lattice::SplitCellSides(traced, nodes, traced.NumberOfIds());
+  const auto onMiddleEdge = sides.OnEdge(lattice::EdgeKey(false, 1, 0));
+  EXPECT_GE(onMiddleEdge.size(), 1u);
 }

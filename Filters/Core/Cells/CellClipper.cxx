@@ -14,6 +14,14 @@ CellClipper::CellClipper(const TracedLoops& traced, const NodeAliases& nodes)
 {
 }
 
+CellClipper::CellClipper(
+  const TracedLoops& traced, const NodeAliases& nodes, const SidePoints* sides)
+  : Traced(traced)
+  , Nodes(nodes)
+  , Sides(sides && !sides->Empty() ? sides : nullptr)
+{
+}
+
 CellClipper::BoundaryEvent CellClipper::MakeEvent(int i, int j, std::int64_t id, std::int32_t line,
   double shift, bool entry, std::size_t chain) const
 {
@@ -47,7 +55,7 @@ void CellClipper::AppendChain(const Chain& chain, Ring& ring) const
 
 void CellClipper::InsertEdgePoints(int i, int j, const std::int64_t (&corner)[4], Ring& ring) const
 {
-  if (this->Traced.AllEdgePoints().empty() || ring.size() < 2)
+  if ((this->Traced.AllEdgePoints().empty() && !this->Sides) || ring.size() < 2)
   {
     return;
   }
@@ -101,6 +109,23 @@ void CellClipper::InsertEdgePoints(int i, int j, const std::int64_t (&corner)[4]
       if (e.T > lo && e.T < hi)
       {
         out.push_back({ e.Id, this->Traced.Point(e.Id) });
+      }
+    }
+    if (this->Sides)
+    {
+      const std::size_t traced = out.size();
+      for (const EdgePoint& e : this->Sides->OnEdge(edge))
+        if (e.T > lo && e.T < hi)
+          out.push_back({ e.Id,
+            this->Sides->Positions[static_cast<std::size_t>(e.Id - this->Sides->FirstId)] });
+      if (out.size() > traced && traced > before)
+      {
+        // Both kinds of points, in order along the edge (side points never coincide with
+        // traced ones: they split the pieces between them).
+        const bool vertical = (edge & 1) == 0;
+        std::sort(out.begin() + static_cast<std::ptrdiff_t>(before), out.end(),
+          [vertical](const RingVertex& x, const RingVertex& y)
+          { return vertical ? x.P.v < y.P.v : x.P.u < y.P.u; });
       }
     }
     if (ta > tb)

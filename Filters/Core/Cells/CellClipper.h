@@ -4,6 +4,7 @@
 #ifndef LatticeTriangulation_CellClipper_h
 #define LatticeTriangulation_CellClipper_h
 
+#include "CellSides.h"
 #include "Lattice.h"
 #include "LoopTracer.h"
 #include "NodeSnapper.h"
@@ -33,6 +34,9 @@ public:
   /// Clips against `traced`, with the lattice corners where `nodes` put them. Both are only
   /// read, and must outlive the clipper.
   CellClipper(const TracedLoops& traced, const NodeAliases& nodes);
+  /// The same, with points added on the cells' sides (SplitCellSides), inserted like the
+  /// traced points on lattice edges; `sides` must outlive the clipper.
+  CellClipper(const TracedLoops& traced, const NodeAliases& nodes, const SidePoints* sides);
 
   /// Builds the polygons of cell (i, j) from its chains. `cellInside` is the even-odd status
   /// of the cell's corners when no chain crosses its boundary. Open chains are joined along
@@ -60,6 +64,7 @@ private:
 
   const TracedLoops& Traced;
   const NodeAliases& Nodes;
+  const SidePoints* Sides = nullptr;
   std::vector<BoundaryEvent> Events;
   std::vector<char> Used;
 };

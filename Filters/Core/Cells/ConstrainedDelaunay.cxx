@@ -15,6 +15,18 @@ constexpr std::uint8_t kConstrained = 1; // a constraint edge
 constexpr std::uint8_t kParity = 2;      // odd boundary multiplicity: a region boundary
 constexpr std::uint8_t kSplittable = 4;  // may get a Steiner point
 
+// sin^2 of the smallest angle of triangle (a, b, c) (0 when degenerate).
+double MinAngleSin2(const Vec2& a, const Vec2& b, const Vec2& c)
+{
+  const double la = (b.u - c.u) * (b.u - c.u) + (b.v - c.v) * (b.v - c.v);
+  const double lb = (c.u - a.u) * (c.u - a.u) + (c.v - a.v) * (c.v - a.v);
+  const double lc = (a.u - b.u) * (a.u - b.u) + (a.v - b.v) * (a.v - b.v);
+  const double cross = Orient(a, b, c);
+  // The smallest angle is opposite the shortest edge: sin = cross / (product of the others).
+  const double product = la <= lb && la <= lc ? lb * lc : (lb <= lc ? la * lc : la * lb);
+  return product > 0.0 ? cross * cross / product : 0.0;
+}
+
 inline int Next(int h)
 {
   return h % 3 == 2 ? h - 2 : h + 1;
@@ -566,14 +578,16 @@ bool ConstrainedDelaunay::BuildCavity(
       }
       else
       {
-        // A segment that stays whole: a point from which it would make a triangle with a
-        // base angle under the target (over the segment, lower than tan(target) times the
-        // distance to the nearer end) would only make that triangle.
+        // A segment that stays whole gets x as the apex of its triangle: refused when that
+        // triangle would have a base angle under the target (x over the segment, lower than
+        // tan(target) times the distance to the nearer end) and be worse than the one it
+        // replaces.
         const double eu = pb.u - pa.u, ev = pb.v - pa.v;
         const double l2 = eu * eu + ev * ev;
         const double along = ((x.u - pa.u) * eu + (x.v - pa.v) * ev) / l2;
         const double height = std::abs(eu * (x.v - pa.v) - ev * (x.u - pa.u)) / l2;
-        if (along > 0.0 && along < 1.0 && height < this->TanTarget * std::min(along, 1.0 - along))
+        if (along > 0.0 && along < 1.0 && height < this->TanTarget * std::min(along, 1.0 - along) &&
+          MinAngleSin2(pa, pb, x) < MinAngleSin2(pa, pb, this->P[this->V[Prev(he)]]))
           encroached = he;
       }
     }

@@ -17,6 +17,13 @@ double RobustOrient(const Vec2& a, const Vec2& b, const Vec2& c)
   const double left = (a.u - c.u) * (b.v - c.v);
   const double right = (a.v - c.v) * (b.u - c.u);
   const double det = left - right;
+  // Shewchuk's exits: the differences keep their signs under rounding (and are 0 only for
+  // equal coordinates), so products of opposite signs or a zero one give det's sign exactly
+  // (points on one lattice line, the common case, end here).
+  if ((left > 0.0 && right <= 0.0) || (left < 0.0 && right >= 0.0) || left == 0.0)
+  {
+    return det;
+  }
   const double eps = std::numeric_limits<double>::epsilon() * 0.5;
   const double bound = (3.0 + 16.0 * eps) * eps * (std::abs(left) + std::abs(right));
   if (det > bound || -det > bound)

@@ -41,6 +41,11 @@ struct MeshOptions
   double CutCellMinimumAngle = parameters::CutCellMinimumAngle.Default;
   double CutCellPointsPerVertex = parameters::CutCellPointsPerVertex.Default;
   bool SplitTrimSegments = true;
+  /// How much longer the surface is along v than along u at a (u,v) point (|S_v| / |S_u|):
+  /// refinement then measures angles in a cut cell stretched by the nearest power of two of
+  /// it, so that its triangles are good on the surface rather than in (u,v) (a power of two
+  /// keeps every coordinate exact). Empty: angles in (u,v).
+  std::function<double(const Vec2&)> Stretch;
   /// Refuse (with the estimate in the error) when the mesh would need more memory than this;
   /// 0 means "physical memory of this machine".
   std::uint64_t MemoryLimitBytes = 0;

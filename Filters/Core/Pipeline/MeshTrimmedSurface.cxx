@@ -76,6 +76,14 @@ bool MeshWithIndex(const Surface& surface, const std::vector<Loop>& loops,
   lattice.NU = report.NU;
   lattice.NV = report.NV;
   lattice.Progress = ProgressBetween(options, 0.0, 0.7);
+  lattice.Stretch = [&surface, &options](const Vec2& uv)
+  {
+    double p[3], du[3], dv[3];
+    SurfaceDerivatives(surface, options.Domain, uv.u, uv.v, p, du, dv);
+    const double lu = std::sqrt(du[0] * du[0] + du[1] * du[1] + du[2] * du[2]);
+    const double lv = std::sqrt(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
+    return lu > 0.0 && lv > 0.0 && std::isfinite(lu) && std::isfinite(lv) ? lv / lu : 1.0;
+  };
   BasicPlanarMesh<Index>& planar = mesh.Planar.emplace<BasicPlanarMesh<Index>>();
   TriangulateDomain(lattice, loops, planar, report.Messages);
   clock.Done("triangulate domain");
@@ -232,8 +240,9 @@ bool MeshTrimmedSurface(const Surface& surface, const TrimInput& trims, const Me
   }
   clock.Done("sample trim curves");
   // 32-bit ids and cell indices where they fit: half the memory, and faster.
-  const bool ok = FitsInt32(report.NU, report.NV, loops,
-                    options.CutCellMinimumAngle > 0.0 ? options.CutCellPointsPerVertex : 0.0)
+  const bool ok =
+    FitsInt32(report.NU, report.NV, loops,
+      options.CutCellMinimumAngle > 0.0 ? options.CutCellPointsPerVertex : 0.0, &options.Domain)
     ? MeshWithIndex<std::int32_t>(surface, loops, options, mesh, report, clock)
     : MeshWithIndex<std::int64_t>(surface, loops, options, mesh, report, clock);
   if (!ok)

@@ -5,6 +5,7 @@
 #include "PolygonTriangulator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #if defined(__unix__) || defined(__APPLE__)
@@ -103,18 +104,34 @@ bool ValidateLattice(const MeshOptions& options, Diagnostics& diagnostics)
   return true;
 }
 
-bool FitsInt32(int nu, int nv, Span<const Loop> loops, double steinerPerVertex)
+bool FitsInt32(
+  int nu, int nv, Span<const Loop> loops, double steinerPerVertex, const Domain* domain)
 {
   const double limit = 2147483647.0;
-  double vertices = 0.0;
+  double traced = 0.0; // loop vertices and crossings
   for (const Loop& loop : loops)
   {
-    vertices += static_cast<double>(loop.Points.size());
+    const std::size_t n = loop.Points.size();
+    if (!domain)
+    {
+      // Each segment crosses at most nu + nv lattice lines.
+      traced += static_cast<double>(n) * (1.0 + nu + nv);
+      continue;
+    }
+    // Each segment crosses the lines between its ends' columns and rows, and no other.
+    const double su = nu / (domain->u1 - domain->u0), sv = nv / (domain->v1 - domain->v0);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const Vec2& a = loop.Points[k];
+      const Vec2& b = loop.Points[(k + 1) % n];
+      traced +=
+        2.0 + std::floor(std::abs(b.u - a.u) * su) + std::floor(std::abs(b.v - a.v) * sv) + 2.0;
+    }
   }
-  // Each segment crosses at most nu + nv lattice lines.
-  const double traced = vertices * (1.0 + nu + nv);
-  // Every cut cell holds at least one traced point; its polygons at most 4 corners more.
-  const double steiner = steinerPerVertex > 0.0 ? (steinerPerVertex * 5.0 + 8.0) * traced : 0.0;
+  // Every cut cell holds at least one traced point; its polygons at most 4 corners more, and
+  // each of its sides at most 2^6 side points per piece (SplitCellSides).
+  const double steiner =
+    steinerPerVertex > 0.0 ? (steinerPerVertex * 5.0 + 8.0 + 4.0 * 64.0) * traced : 0.0;
   const double points = (nu + 1.0) * (nv + 1.0) + traced + steiner;
   // Triangles: 2 per cell plus, per cut cell polygon, at most its vertex count.
   const double triangles = 2.0 * nu * nv + 2.0 * points;
@@ -158,11 +175,13 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
 
 template<typename Index>
 bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes,
-  const MeshOptions& options, CellTriangles<Index>& out)
+  const MeshOptions& options, CellTriangles<Index>& out, const SidePoints* sides)
 {
   const Lattice& grid = traced.Grid();
   const RowProgress progress(options.Progress, grid.NV());
-  CellClipper clipper(traced, nodes);
+  CellClipper clipper(traced, nodes, sides);
+  if (sides)
+    out.SteinerPoints = sides->Positions; // their ids follow the traced ones
   PolygonTriangulator triangulator;
   ConstrainedDelaunay cdt;
   RefinementOptions refinement;
@@ -174,8 +193,11 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
   refinement.SideTolerance =
     options.NodeSnapFraction * std::max(grid.CellWidth(), grid.CellHeight());
   const bool useCdt = options.CutCellMinimumAngle > 0.0;
+  RefinementOptions plain = refinement;
+  plain.MinimumAngle = 0.0;
   const std::int64_t firstSteinerId = traced.NumberOfIds();
   std::vector<const Ring*> rings;
+  std::vector<Ring> stretched;
   CellPolygons polygons;
   out.Triangles.reserve(6 * static_cast<std::size_t>(grid.NumberOfCells()));
   out.Cells.reserve(2 * static_cast<std::size_t>(grid.NumberOfCells()));
@@ -220,16 +242,49 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
       const Vec2 low = grid.Node(i, j);
       const Vec2 high = grid.Node(i + 1, j + 1);
       const CellBox box{ low.u, low.v, high.u, high.v };
+      // Angles measured as on the surface: v scaled by a power of two (exactly).
+      double stretch = 1.0;
+      if (useCdt && options.Stretch)
+      {
+        const double s = options.Stretch({ 0.5 * (low.u + high.u), 0.5 * (low.v + high.v) });
+        if (s > 0.0 && std::isfinite(s))
+          stretch = std::ldexp(
+            1.0, std::max(-30, std::min(30, static_cast<int>(std::lround(std::log2(s))))));
+      }
+      const CellBox stretchedBox{ box.u0, box.v0 * stretch, box.u1, box.v1 * stretch };
+      // A cell no loop passes through (clipped only for a point on a side or a moved corner)
+      // is not refined: it keeps its fewest triangles, two for a square.
+      RefinementOptions cellRefinement = chains.empty() ? plain : refinement;
+      cellRefinement.SideTolerance *= std::max(1.0, stretch);
       for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
       {
         const std::size_t before = out.Triangles.size();
         bool done = false;
-        if (useCdt)
+        if (useCdt && stretch != 1.0)
+        {
+          stretched.assign(1 + polygons.Holes[o].size(), Ring());
+          stretched[0] = polygons.Outers[o];
+          for (std::size_t h = 0; h < polygons.Holes[o].size(); ++h)
+            stretched[h + 1] = polygons.Holes[o][h];
+          rings.clear();
+          for (Ring& ring : stretched)
+          {
+            for (RingVertex& x : ring)
+              x.P.v *= stretch;
+            rings.push_back(&ring);
+          }
+          const std::size_t first = out.SteinerPoints.size();
+          done = cdt.Triangulate(rings, stretchedBox, cellRefinement,
+            firstSteinerId + static_cast<std::int64_t>(first), out.Triangles, out.SteinerPoints);
+          for (std::size_t k = first; k < out.SteinerPoints.size(); ++k)
+            out.SteinerPoints[k].v /= stretch;
+        }
+        else if (useCdt)
         {
           rings.assign(1, &polygons.Outers[o]);
           for (const Ring& hole : polygons.Holes[o])
             rings.push_back(&hole);
-          done = cdt.Triangulate(rings, box, refinement,
+          done = cdt.Triangulate(rings, box, cellRefinement,
             firstSteinerId + static_cast<std::int64_t>(out.SteinerPoints.size()), out.Triangles,
             out.SteinerPoints);
         }
@@ -304,7 +359,7 @@ void Triangulate(const MeshOptions& options, Span<const Loop> loops, BasicPlanar
   }
   if (sizeof(Index) < sizeof(std::int64_t) &&
     !FitsInt32(options.NU, options.NV, loops,
-      options.CutCellMinimumAngle > 0.0 ? options.CutCellPointsPerVertex : 0.0))
+      options.CutCellMinimumAngle > 0.0 ? options.CutCellPointsPerVertex : 0.0, &options.Domain))
   {
     diagnostics.Errors.push_back("the mesh is too large for 32-bit point ids");
     return;
@@ -320,8 +375,13 @@ void Triangulate(const MeshOptions& options, Span<const Loop> loops, BasicPlanar
     SnapToLatticeLines(grid, prepared);
     const TracedLoops traced = TraceLoops(grid, prepared);
     const NodeAliases nodes = SnapNodes(traced, options.NodeSnapFraction);
+    // Points on the sides of cut cells, for refinement (not for a model face: its lattice
+    // lines at the domain border may be its edges, shared with other faces).
+    const SidePoints sides = options.CutCellMinimumAngle > 0.0 && options.SplitTrimSegments
+      ? SplitCellSides(traced, nodes, traced.NumberOfIds())
+      : SidePoints();
     CellTriangles<Index> cells;
-    finished = ClipAndTriangulateCells(traced, nodes, options, cells);
+    finished = ClipAndTriangulateCells(traced, nodes, options, cells, &sides);
     if (finished)
     {
       CompactPoints(traced, cells, mesh);
@@ -349,10 +409,10 @@ void TriangulateDomain(
 
 template bool MeshFullLattice(const Lattice&, const MeshOptions&, PlanarMesh&);
 template bool MeshFullLattice(const Lattice&, const MeshOptions&, PlanarMesh32&);
-template bool ClipAndTriangulateCells(
-  const TracedLoops&, const NodeAliases&, const MeshOptions&, CellTriangles<std::int64_t>&);
-template bool ClipAndTriangulateCells(
-  const TracedLoops&, const NodeAliases&, const MeshOptions&, CellTriangles<std::int32_t>&);
+template bool ClipAndTriangulateCells(const TracedLoops&, const NodeAliases&, const MeshOptions&,
+  CellTriangles<std::int64_t>&, const SidePoints*);
+template bool ClipAndTriangulateCells(const TracedLoops&, const NodeAliases&, const MeshOptions&,
+  CellTriangles<std::int32_t>&, const SidePoints*);
 template void CompactPoints(const TracedLoops&, CellTriangles<std::int64_t>&, PlanarMesh&);
 template void CompactPoints(const TracedLoops&, CellTriangles<std::int32_t>&, PlanarMesh32&);
 

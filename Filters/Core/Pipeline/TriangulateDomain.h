@@ -10,6 +10,7 @@
 #define LatticeTriangulation_TriangulateDomain_h
 
 #include "Buffer.h"
+#include "CellSides.h"
 #include "Diagnostics.h"
 #include "Lattice.h"
 #include "LoopTracer.h"
@@ -34,8 +35,10 @@ bool ValidateLattice(const MeshOptions& options, Diagnostics& diagnostics);
 /// Whether every point id, cell index and connectivity offset of the mesh of `loops` on an
 /// NU x NV lattice is sure to fit in 32 bits (a bound on the number of crossings is used, and
 /// on the Steiner points refinement may add: at most steinerPerVertex per polygon vertex plus 8
-/// per cut cell).
-bool FitsInt32(int nu, int nv, Span<const Loop> loops, double steinerPerVertex = 0.0);
+/// per cut cell, and the side points). With the domain, the crossings are counted per segment
+/// (else every segment may cross every line).
+bool FitsInt32(int nu, int nv, Span<const Loop> loops, double steinerPerVertex = 0.0,
+  const Domain* domain = nullptr);
 
 /// The triangles of every cell, before compaction: 64-bit ids (lattice nodes and traced
 /// points, numbered sparsely, then the Steiner points refinement added, from
@@ -54,9 +57,11 @@ struct CellTriangles
 /// points inside the cell, never on its sides), or, when that is 0 or the polygon defeats the
 /// CDT (rings crossing themselves), by ear clipping and flips. Row by row, cells in order.
 /// Returns false when progress asked to abort.
+/// `sides`: points on the cells' sides (SplitCellSides, ids from traced.NumberOfIds() on),
+/// which become the first Steiner points.
 template<typename Index>
 bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes,
-  const MeshOptions& options, CellTriangles<Index>& out);
+  const MeshOptions& options, CellTriangles<Index>& out, const SidePoints* sides = nullptr);
 
 /// Stage "compact points": keeps the points the triangles use, numbered in id order (lattice
 /// nodes row-major first), and renumbers the triangles.
