@@ -336,6 +336,21 @@ void MoveModelToPolyData(lattice::ModelMesh& mesh, const lattice::Model& model,
     perTriangle("ChordalDeviation", mesh.ChordalDeviation);
   if (options.MinimumAngle)
     perTriangle("MinimumAngle", mesh.MinimumAngle);
+  if (report.QualityMeasured)
+  {
+    // Triangles under 10 degrees not forced (TriangleQuality.h; face edges count as fixed).
+    const lattice::QualityReport& q = report.Quality;
+    vtkNew<vtkDoubleArray> quality;
+    quality->SetName("SmallAngleReport");
+    quality->SetNumberOfComponents(4);
+    quality->SetComponentName(0, "Triangles");
+    quality->SetComponentName(1, "Small");
+    quality->SetComponentName(2, "SmallNotForced");
+    quality->SetComponentName(3, "PercentNotForced");
+    quality->InsertNextTuple4(static_cast<double>(q.Triangles), static_cast<double>(q.Small),
+      static_cast<double>(q.SmallNotForced()), q.ShareSmallNotForced());
+    output->GetFieldData()->AddArray(quality);
+  }
   vtkNew<vtkIntArray> lattices;
   lattices->SetName("FaceLatticeResolution");
   lattices->SetNumberOfComponents(2);
@@ -493,7 +508,14 @@ int vtkTrimmedSurfaceTriangulator::RequestModel(vtkMultiBlockDataSet* blocks, vt
   this->MeasuredDeviation[0] = report.DeviationMeasured ? report.Deviation.Max : 0.0;
   this->MeasuredDeviation[1] = report.DeviationMeasured ? report.Deviation.Mean : 0.0;
   this->MeasuredLongestEdge = report.DeviationMeasured ? report.Deviation.MaxEdgeLength : 0.0;
-  std::fill(this->SmallAngleReport, this->SmallAngleReport + 4, 0.0); // not measured for models
+  std::fill(this->SmallAngleReport, this->SmallAngleReport + 4, 0.0);
+  if (report.QualityMeasured)
+  {
+    this->SmallAngleReport[0] = static_cast<double>(report.Quality.Triangles);
+    this->SmallAngleReport[1] = static_cast<double>(report.Quality.Small);
+    this->SmallAngleReport[2] = static_cast<double>(report.Quality.SmallNotForced());
+    this->SmallAngleReport[3] = report.Quality.ShareSmallNotForced();
+  }
   this->Stages = report.StageSeconds;
   if (!ok)
   {

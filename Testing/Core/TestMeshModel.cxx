@@ -313,3 +313,29 @@ TEST(MeshModel, PlacedCopiesAreMeshedOnceAndPlaced)
   EXPECT_EQ(plain.NumberOfTriangles(), mesh.NumberOfTriangles());
   EXPECT_EQ(plainReport.BoundaryEdges, 0u);
 }
+
+// With MinimumAngle, the report counts every face triangle once and the small ones not forced
+// (face edges fixed); a sphere's curved faces stay closed and refined cut cells leave no more
+// such slivers than ear clipping.
+TEST(MeshModel, QualityReportCountsTheFacesTriangles)
+{
+  std::size_t notForced[2] = { 0, 0 };
+  for (const double angle : { 0.0, 20.0 })
+  {
+    ModelMeshOptions o = Options(true);
+    o.Face.MinimumAngle = true;
+    o.Face.CutCellMinimumAngle = angle;
+    o.RelativeTolerance = 1e-3;
+    ModelMesh mesh;
+    ModelReport report;
+    ASSERT_TRUE(lattice::MeshModel(Sphere(1.0, false), o, mesh, report));
+    ASSERT_TRUE(report.QualityMeasured);
+    // Collapsed pole triangles are counted in the face's (u,v) mesh, not in the output.
+    EXPECT_GE(report.Quality.Triangles, mesh.NumberOfTriangles());
+    EXPECT_LE(report.Quality.SmallForced, report.Quality.Small);
+    EXPECT_EQ(report.Quality.Angles.size(), report.Quality.Triangles);
+    EXPECT_EQ(report.BoundaryEdges, 0u);
+    notForced[angle > 0.0 ? 1 : 0] = report.Quality.SmallNotForced();
+  }
+  EXPECT_LE(notForced[1], notForced[0]);
+}

@@ -183,6 +183,8 @@ bool ConstrainedDelaunay::Triangulate(const std::vector<const Ring*>& rings, con
   std::vector<Vec2>& newPoints)
 {
   this->Stats = CdtStats();
+  if (this->TriangulateSmall(rings, options, triangles))
+    return true;
   bool ok = false;
   try
   {
@@ -233,6 +235,52 @@ bool ConstrainedDelaunay::Triangulate(const std::vector<const Ring*>& rings, con
   newPoints.insert(newPoints.end(),
     this->P.begin() + static_cast<std::ptrdiff_t>(this->FirstSteiner), this->P.end());
   this->Stats.Triangles = count;
+  return true;
+}
+
+bool ConstrainedDelaunay::TriangulateSmall(const std::vector<const Ring*>& rings,
+  const RefinementOptions& options, Buffer<std::int64_t>& triangles)
+{
+  // Most cut cells are one convex triangle or quadrilateral whose Delaunay triangulation is
+  // already good: written directly, it is the result the general path would give.
+  if (rings.size() != 1)
+    return false;
+  const Ring& ring = *rings[0];
+  const RingVertex* v[4];
+  int n = 0;
+  for (const RingVertex& x : ring)
+  {
+    if (n > 0 && x.P == v[n - 1]->P)
+      continue;
+    if (n == 4)
+      return false;
+    v[n++] = &x;
+  }
+  while (n > 0 && v[n - 1]->P == v[0]->P)
+    --n;
+  if (n < 3)
+    return false;
+  for (int k = 0; k < n; ++k)
+    if (RobustOrient(v[k]->P, v[(k + 1) % n]->P, v[(k + 2) % n]->P) <= 0.0)
+      return false; // not strictly convex
+  int t[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
+  if (n == 4 && RobustInCircle(v[0]->P, v[1]->P, v[2]->P, v[3]->P) > 0.0)
+  {
+    // The other diagonal is the Delaunay one.
+    t[0][0] = 1, t[0][1] = 2, t[0][2] = 3;
+    t[1][0] = 1, t[1][1] = 3, t[1][2] = 0;
+  }
+  const int count = n == 4 ? 2 : 1;
+  const double pi = 3.14159265358979323846;
+  const double target = std::sin(std::min(options.MinimumAngle, 60.0) * pi / 180.0);
+  for (int k = 0; k < count; ++k)
+    if (options.MinimumAngle > 0.0 &&
+      MinAngleSin2(v[t[k][0]]->P, v[t[k][1]]->P, v[t[k][2]]->P) < target * target)
+      return false; // to be refined
+  for (int k = 0; k < count; ++k)
+    for (int c = 0; c < 3; ++c)
+      triangles.push_back(v[t[k][c]]->Id);
+  this->Stats.Triangles = static_cast<std::size_t>(count);
   return true;
 }
 

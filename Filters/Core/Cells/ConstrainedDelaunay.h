@@ -75,6 +75,8 @@ private:
     int T;
   };
 
+  bool TriangulateSmall(const std::vector<const Ring*>& rings, const RefinementOptions& options,
+    Buffer<std::int64_t>& triangles);
   bool Run(
     const std::vector<const Ring*>& rings, const CellBox& box, const RefinementOptions& options);
   bool CollectInput(const std::vector<const Ring*>& rings);

@@ -426,6 +426,7 @@ struct FaceResult
   std::vector<std::size_t> Kept; // the planar triangle of each output triangle
   std::size_t UnsharedBoundaryPoints = 0;
   std::size_t LostEdgePoints = 0;
+  QualityReport Quality; // with MinimumAngle
 };
 
 struct KeyedPoint
@@ -664,6 +665,19 @@ bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
     if (face.Reversed)
       for (int c = 0; c < 3; ++c)
         out.Normals[3 * p + c] = -out.Normals[3 * p + c];
+  }
+  if (base.MinimumAngle)
+  {
+    // In 3D, over the face's own (u,v) mesh; its trims are shared edges, never split.
+    std::vector<double> at(3 * np);
+    for (std::size_t p = 0; p < np; ++p)
+      for (int c = 0; c < 3; ++c)
+        at[3 * p + static_cast<std::size_t>(c)] =
+          out.Points[3 * static_cast<std::size_t>(local[p]) + static_cast<std::size_t>(c)];
+    QualityOptions quality;
+    quality.TrimEdgesFixed = true;
+    quality.KeepAngles = true;
+    out.Quality = MeasureQuality(planar, grid, quality, at.data());
   }
   if (base.ChordalDeviation)
     out.Planar = std::move(planar);
@@ -1191,6 +1205,11 @@ bool MeshModel(
     fr.MaxDeviation = results[f].MaxDeviation;
     fr.UnsharedBoundaryPoints = results[f].UnsharedBoundaryPoints;
     fr.LostEdgePoints = results[f].LostEdgePoints;
+    if (base.MinimumAngle && faces[f].Ok)
+    {
+      Merge(report.Quality, results[f].Quality);
+      report.QualityMeasured = true;
+    }
     if (fr.LostEdgePoints > 0)
       report.Messages.Warnings.push_back(FaceLabel(model.Faces[f]) + ": its mesh lacks " +
         std::to_string(fr.LostEdgePoints) + " points of its edges (the mesh may crack there)");

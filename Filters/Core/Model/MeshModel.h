@@ -12,6 +12,7 @@
 #include "MeshMeasures.h"
 #include "MeshOptions.h"
 #include "Model.h"
+#include "TriangleQuality.h"
 
 #include <cstdint>
 #include <string>
@@ -87,6 +88,10 @@ struct ModelReport
   std::size_t NonManifoldEdges = 0;
   bool DeviationMeasured = false;
   DeviationSummary Deviation;
+  /// With MinimumAngle: triangles under 10 degrees not forced (TriangleQuality.h), over the
+  /// meshed faces (placed copies not counted again), in 3D, every face edge fixed (shared).
+  bool QualityMeasured = false;
+  QualityReport Quality;
   std::vector<std::pair<std::string, double>> StageSeconds;
 };
 
