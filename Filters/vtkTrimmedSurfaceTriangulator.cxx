@@ -152,6 +152,35 @@ vtkSmartPointer<ArrayT> AdoptNamed(const char* name, lattice::Buffer<T>& buffer,
   return array;
 }
 
+// The figures of GetSmallAngleReport: triangles, small, small not forced, percent not forced
+// (zeros when not measured).
+void SmallAngleFigures(bool measured, const lattice::QualityReport& q, double figures[4])
+{
+  const lattice::QualityReport none;
+  const lattice::QualityReport& r = measured ? q : none;
+  figures[0] = static_cast<double>(r.Triangles);
+  figures[1] = static_cast<double>(r.Small);
+  figures[2] = static_cast<double>(r.SmallNotForced());
+  figures[3] = r.ShareSmallNotForced();
+}
+
+// Field array SmallAngleReport: triangles under 10 degrees not forced by the input
+// (TriangleQuality.h), the same figures as GetSmallAngleReport.
+void AddSmallAngleReport(const lattice::QualityReport& q, vtkFieldData* fields)
+{
+  double figures[4];
+  SmallAngleFigures(true, q, figures);
+  vtkNew<vtkDoubleArray> quality;
+  quality->SetName("SmallAngleReport");
+  quality->SetNumberOfComponents(4);
+  quality->SetComponentName(0, "Triangles");
+  quality->SetComponentName(1, "Small");
+  quality->SetComponentName(2, "SmallNotForced");
+  quality->SetComponentName(3, "PercentNotForced");
+  quality->InsertNextTuple(figures);
+  fields->AddArray(quality);
+}
+
 // The core's mesh into `output`, every array adopted without copying.
 void MoveToPolyData(lattice::SurfaceMesh& mesh, const lattice::MeshReport& report,
   const lattice::MeshOptions& options, vtkPolyData* output)
@@ -209,20 +238,7 @@ void MoveToPolyData(lattice::SurfaceMesh& mesh, const lattice::MeshReport& repor
     output->GetFieldData()->AddArray(bound);
   }
   if (report.QualityMeasured)
-  {
-    // Triangles under 10 degrees not forced by the input (TriangleQuality.h).
-    const lattice::QualityReport& q = report.Quality;
-    vtkNew<vtkDoubleArray> quality;
-    quality->SetName("SmallAngleReport");
-    quality->SetNumberOfComponents(4);
-    quality->SetComponentName(0, "Triangles");
-    quality->SetComponentName(1, "Small");
-    quality->SetComponentName(2, "SmallNotForced");
-    quality->SetComponentName(3, "PercentNotForced");
-    quality->InsertNextTuple4(static_cast<double>(q.Triangles), static_cast<double>(q.Small),
-      static_cast<double>(q.SmallNotForced()), q.ShareSmallNotForced());
-    output->GetFieldData()->AddArray(quality);
-  }
+    AddSmallAngleReport(report.Quality, output->GetFieldData());
 }
 
 // A cell array over the feature-edge lines (first, as vtkPolyData orders lines before polys)
@@ -336,21 +352,8 @@ void MoveModelToPolyData(lattice::ModelMesh& mesh, const lattice::Model& model,
     perTriangle("ChordalDeviation", mesh.ChordalDeviation);
   if (options.MinimumAngle)
     perTriangle("MinimumAngle", mesh.MinimumAngle);
-  if (report.QualityMeasured)
-  {
-    // Triangles under 10 degrees not forced (TriangleQuality.h; face edges count as fixed).
-    const lattice::QualityReport& q = report.Quality;
-    vtkNew<vtkDoubleArray> quality;
-    quality->SetName("SmallAngleReport");
-    quality->SetNumberOfComponents(4);
-    quality->SetComponentName(0, "Triangles");
-    quality->SetComponentName(1, "Small");
-    quality->SetComponentName(2, "SmallNotForced");
-    quality->SetComponentName(3, "PercentNotForced");
-    quality->InsertNextTuple4(static_cast<double>(q.Triangles), static_cast<double>(q.Small),
-      static_cast<double>(q.SmallNotForced()), q.ShareSmallNotForced());
-    output->GetFieldData()->AddArray(quality);
-  }
+  if (report.QualityMeasured) // face edges count as fixed
+    AddSmallAngleReport(report.Quality, output->GetFieldData());
   vtkNew<vtkIntArray> lattices;
   lattices->SetName("FaceLatticeResolution");
   lattices->SetNumberOfComponents(2);
@@ -508,14 +511,7 @@ int vtkTrimmedSurfaceTriangulator::RequestModel(vtkMultiBlockDataSet* blocks, vt
   this->MeasuredDeviation[0] = report.DeviationMeasured ? report.Deviation.Max : 0.0;
   this->MeasuredDeviation[1] = report.DeviationMeasured ? report.Deviation.Mean : 0.0;
   this->MeasuredLongestEdge = report.DeviationMeasured ? report.Deviation.MaxEdgeLength : 0.0;
-  std::fill(this->SmallAngleReport, this->SmallAngleReport + 4, 0.0);
-  if (report.QualityMeasured)
-  {
-    this->SmallAngleReport[0] = static_cast<double>(report.Quality.Triangles);
-    this->SmallAngleReport[1] = static_cast<double>(report.Quality.Small);
-    this->SmallAngleReport[2] = static_cast<double>(report.Quality.SmallNotForced());
-    this->SmallAngleReport[3] = report.Quality.ShareSmallNotForced();
-  }
+  SmallAngleFigures(report.QualityMeasured, report.Quality, this->SmallAngleReport);
   this->Stages = report.StageSeconds;
   if (!ok)
   {
@@ -584,12 +580,7 @@ void vtkTrimmedSurfaceTriangulator::KeepReport(const lattice::MeshReport& report
   this->MeasuredDeviation[0] = report.DeviationMeasured ? report.Deviation.Max : 0.0;
   this->MeasuredDeviation[1] = report.DeviationMeasured ? report.Deviation.Mean : 0.0;
   this->MeasuredLongestEdge = report.DeviationMeasured ? report.Deviation.MaxEdgeLength : 0.0;
-  const lattice::QualityReport quality =
-    report.QualityMeasured ? report.Quality : lattice::QualityReport();
-  this->SmallAngleReport[0] = static_cast<double>(quality.Triangles);
-  this->SmallAngleReport[1] = static_cast<double>(quality.Small);
-  this->SmallAngleReport[2] = static_cast<double>(quality.SmallNotForced());
-  this->SmallAngleReport[3] = quality.ShareSmallNotForced();
+  SmallAngleFigures(report.QualityMeasured, report.Quality, this->SmallAngleReport);
   this->Stages = report.StageSeconds;
 }
 

@@ -62,13 +62,15 @@ struct TriangulationRun
   lattice::Diagnostics Diagnostics;
 };
 
-TriangulationRun Triangulate(const Domain& d, int nu, int nv, const std::vector<Loop>& loops)
+TriangulationRun Triangulate(const Domain& d, int nu, int nv, const std::vector<Loop>& loops,
+  double cutCellAngle = lattice::parameters::CutCellMinimumAngle.Default)
 {
   TriangulationRun run;
   lattice::MeshOptions options;
   options.Domain = d;
   options.NU = nu;
   options.NV = nv;
+  options.CutCellMinimumAngle = cutCellAngle;
   lattice::TriangulateDomain(options, loops, run.Mesh, run.Diagnostics);
   return run;
 }
@@ -150,14 +152,9 @@ TEST(LatticeTriangulator, HoleInsideOneCell)
   double smallest[2] = { 0.0, 0.0 };
   for (const double angle : { 0.0, 20.0 })
   {
-    lattice::MeshOptions options;
-    options.Domain = d;
-    options.NU = options.NV = 10;
-    options.CutCellMinimumAngle = angle;
-    lattice::PlanarMesh mesh;
-    lattice::Diagnostics diagnostics;
-    lattice::TriangulateDomain(options, loops, mesh, diagnostics);
-    ASSERT_TRUE(diagnostics.Ok());
+    const TriangulationRun run = Triangulate(d, 10, 10, loops, angle);
+    ASSERT_TRUE(run.Diagnostics.Ok());
+    const lattice::PlanarMesh& mesh = run.Mesh;
     const auto count = std::count(mesh.TriangleCells.begin(), mesh.TriangleCells.end(), cell);
     if (angle == 0.0)
       EXPECT_EQ(count, 16);
@@ -479,15 +476,9 @@ TEST(LatticeTriangulator, RefinementRemovesSliversThatTheInputDoesNotForce)
     const int nv = c % 3 == 2 ? 61 : n;
     for (const double angle : { 0.0, 20.0 })
     {
-      lattice::MeshOptions options;
-      options.Domain = d;
-      options.NU = n;
-      options.NV = nv;
-      options.CutCellMinimumAngle = angle;
-      lattice::PlanarMesh mesh;
-      lattice::Diagnostics diagnostics;
-      lattice::TriangulateDomain(options, loops, mesh, diagnostics);
-      ASSERT_TRUE(diagnostics.Ok());
+      const TriangulationRun run = Triangulate(d, n, nv, loops, angle);
+      ASSERT_TRUE(run.Diagnostics.Ok());
+      const lattice::PlanarMesh& mesh = run.Mesh;
       const meshchecks::Report check =
         meshchecks::CheckMesh(mesh, d, n, nv, loops, NestedArea(loops));
       EXPECT_TRUE(check.Failures.empty()) << "case " << c << " angle " << angle << check.Text();

@@ -332,6 +332,36 @@ TEST(Pipeline, AbortIsHonouredBetweenStages)
 // through (or on the domain border), strictly inside the edge and exactly on its line; each is
 // a vertex of the mesh used by the triangles of every cell beside it (the mesh stays
 // conforming), and a trim vertex hovering over the middle of a long edge gets points there.
+namespace
+{
+// The planar stages up to "split cell sides", as TriangulateDomain runs them.
+std::vector<Loop> PreparedLoops(
+  const lattice::Lattice& grid, const lattice::MeshOptions& options, const std::vector<Loop>& loops)
+{
+  std::vector<Loop> prepared;
+  lattice::Diagnostics diagnostics;
+  lattice::PrepareLoops(loops, options.Domain, prepared, diagnostics, options.LoopTolerance);
+  lattice::SnapToLatticeLines(grid, prepared);
+  return prepared;
+}
+
+struct SplitSides
+{
+  SplitSides(const lattice::MeshOptions& options, const std::vector<Loop>& loops)
+    : Grid(options.Domain, options.NU, options.NV)
+    , Traced(lattice::TraceLoops(this->Grid, PreparedLoops(this->Grid, options, loops)))
+    , Nodes(lattice::SnapNodes(this->Traced, options.NodeSnapFraction))
+    , Sides(lattice::SplitCellSides(this->Traced, this->Nodes, this->Traced.NumberOfIds()))
+  {
+  }
+  SplitSides(const SplitSides&) = delete; // Traced refers to Grid
+  const lattice::Lattice Grid;
+  const lattice::TracedLoops Traced;
+  const lattice::NodeAliases Nodes;
+  const lattice::SidePoints Sides;
+};
+} // namespace
+
 TEST(Pipeline, SidePointsLieBetweenCutCellsAndBothCellsUseThem)
 {
   std::mt19937_64 rng(3);
@@ -351,14 +381,11 @@ TEST(Pipeline, SidePointsLieBetweenCutCellsAndBothCellsUseThem)
     options.NU = 3 + c % 11;
     options.NV = 2 + c % 7;
     const std::vector<Loop> loops = { star };
-    std::vector<Loop> prepared;
+    const SplitSides split(options, loops);
+    const lattice::Lattice& grid = split.Grid;
+    const lattice::TracedLoops& traced = split.Traced;
+    const lattice::SidePoints& sides = split.Sides;
     lattice::Diagnostics diagnostics;
-    lattice::PrepareLoops(loops, options.Domain, prepared, diagnostics, options.LoopTolerance);
-    const lattice::Lattice grid(options.Domain, options.NU, options.NV);
-    lattice::SnapToLatticeLines(grid, prepared);
-    const lattice::TracedLoops traced = lattice::TraceLoops(grid, prepared);
-    const lattice::NodeAliases nodes = lattice::SnapNodes(traced, options.NodeSnapFraction);
-    const lattice::SidePoints sides = lattice::SplitCellSides(traced, nodes, traced.NumberOfIds());
     lattice::PlanarMesh mesh;
     lattice::TriangulateDomain(options, loops, mesh, diagnostics);
     ASSERT_TRUE(diagnostics.Ok());
@@ -405,13 +432,10 @@ TEST(Pipeline, SidePointsLieBetweenCutCellsAndBothCellsUseThem)
   const std::vector<Loop> hover = { Loop{
     { { 0.02, 0.2 }, { 0.98, 0.2 }, { 0.98, 0.8 }, { 0.97, 0.8 }, { 0.97, 0.45 }, { 0.5, 0.52 },
       { 0.03, 0.45 }, { 0.03, 0.8 }, { 0.02, 0.8 } } } };
-  const lattice::Lattice grid({ 0.0, 1.0, 0.0, 1.0 }, 1, 2);
-  std::vector<Loop> prepared;
-  lattice::Diagnostics diagnostics;
-  lattice::PrepareLoops(hover, grid.GetDomain(), prepared, diagnostics, 1e-10);
-  const lattice::TracedLoops traced = lattice::TraceLoops(grid, prepared);
-  const lattice::NodeAliases nodes = lattice::SnapNodes(traced, 0.1);
-  const lattice::SidePoints sides = lattice::SplitCellSides(traced, nodes, traced.NumberOfIds());
-  const auto onMiddleEdge = sides.OnEdge(lattice::EdgeKey(false, 1, 0));
+  lattice::MeshOptions options;
+  options.NU = 1;
+  options.NV = 2;
+  const SplitSides split(options, hover);
+  const auto onMiddleEdge = split.Sides.OnEdge(lattice::EdgeKey(false, 1, 0));
   EXPECT_GE(onMiddleEdge.size(), 1u);
 }

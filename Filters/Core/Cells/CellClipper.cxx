@@ -8,12 +8,6 @@
 namespace lattice
 {
 
-CellClipper::CellClipper(const TracedLoops& traced, const NodeAliases& nodes)
-  : Traced(traced)
-  , Nodes(nodes)
-{
-}
-
 CellClipper::CellClipper(
   const TracedLoops& traced, const NodeAliases& nodes, const SidePoints* sides)
   : Traced(traced)

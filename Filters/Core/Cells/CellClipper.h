@@ -31,12 +31,11 @@ struct CellPolygons
 class CellClipper
 {
 public:
-  /// Clips against `traced`, with the lattice corners where `nodes` put them. Both are only
-  /// read, and must outlive the clipper.
-  CellClipper(const TracedLoops& traced, const NodeAliases& nodes);
-  /// The same, with points added on the cells' sides (SplitCellSides), inserted like the
-  /// traced points on lattice edges; `sides` must outlive the clipper.
-  CellClipper(const TracedLoops& traced, const NodeAliases& nodes, const SidePoints* sides);
+  /// Clips against `traced`, with the lattice corners where `nodes` put them, and the points
+  /// `sides` adds on the cells' sides (SplitCellSides; may be null), inserted like the traced
+  /// points on lattice edges. All are only read, and must outlive the clipper.
+  CellClipper(
+    const TracedLoops& traced, const NodeAliases& nodes, const SidePoints* sides = nullptr);
 
   /// Builds the polygons of cell (i, j) from its chains. `cellInside` is the even-odd status
   /// of the cell's corners when no chain crosses its boundary. Open chains are joined along

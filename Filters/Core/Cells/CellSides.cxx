@@ -148,20 +148,24 @@ SidePoints SplitCellSides(
       }
     }
   };
+  // Only the cells with chains, row by row and in order: each edge once, as the bottom or
+  // left side of the cell above or right of it, or the top or right side of a cell on the
+  // domain border (an inner top or right side is split only if the cell beyond has chains,
+  // which then takes it as its bottom or left side).
   for (int j = 0; j < nv; ++j)
   {
-    for (int i = 0; i < nu; ++i)
+    std::int64_t previous = -1;
+    for (const Chain& chain : traced.ChainsInRow(j))
     {
-      if (!hasChains(i, j))
+      if (chain.Cell == previous)
         continue;
-      // Each edge once: the bottom and left sides of every cell with chains, and the top and
-      // right sides where no cell lies beyond them (the domain border) or the cell beyond has
-      // no chains (then nothing is split: see `split`).
+      previous = chain.Cell;
+      const int i = static_cast<int>(chain.Cell - grid.CellIndex(0, j));
       split(false, j, i, i, j - 1, i, j);
       split(true, i, j, i - 1, j, i, j);
-      if (j + 1 == nv || !hasChains(i, j + 1))
+      if (j + 1 == nv)
         split(false, j + 1, i, i, j, i, j + 1);
-      if (i + 1 == nu || !hasChains(i + 1, j))
+      if (i + 1 == nu)
         split(true, i + 1, j, i, j, i + 1, j);
     }
   }

@@ -70,7 +70,8 @@ void CappedWarning(const MeshOptions& options, const DensityChoice& choice, Diag
 
 template<typename Index>
 bool MeshWithIndex(const Surface& surface, const std::vector<Loop>& loops,
-  const MeshOptions& options, SurfaceMesh& mesh, MeshReport& report, StageClock& clock)
+  const MeshOptions& options, const Lattice& grid, SurfaceMesh& mesh, MeshReport& report,
+  StageClock& clock)
 {
   MeshOptions lattice = options;
   lattice.NU = report.NU;
@@ -117,7 +118,6 @@ bool MeshWithIndex(const Surface& surface, const std::vector<Loop>& loops,
           mesh.MinimumAngle.data());
         // The share of those under 10 degrees that the input does not force, in 3D; the cell
         // aspect from the surface at the lattice nodes.
-        const Lattice grid(options.Domain, report.NU, report.NV);
         auto corners = [&](int i, int j)
         {
           std::array<std::array<double, 3>, 4> c;
@@ -243,8 +243,8 @@ bool MeshTrimmedSurface(const Surface& surface, const TrimInput& trims, const Me
   const bool ok =
     FitsInt32(report.NU, report.NV, loops,
       options.CutCellMinimumAngle > 0.0 ? options.CutCellPointsPerVertex : 0.0, &options.Domain)
-    ? MeshWithIndex<std::int32_t>(surface, loops, options, mesh, report, clock)
-    : MeshWithIndex<std::int64_t>(surface, loops, options, mesh, report, clock);
+    ? MeshWithIndex<std::int32_t>(surface, loops, options, grid, mesh, report, clock)
+    : MeshWithIndex<std::int64_t>(surface, loops, options, grid, mesh, report, clock);
   if (!ok)
   {
     mesh = SurfaceMesh();

@@ -124,8 +124,8 @@ bool FitsInt32(
     {
       const Vec2& a = loop.Points[k];
       const Vec2& b = loop.Points[(k + 1) % n];
-      traced +=
-        2.0 + std::floor(std::abs(b.u - a.u) * su) + std::floor(std::abs(b.v - a.v) * sv) + 2.0;
+      // The vertex, the lines crossed, and 3 more for rounding at both ends.
+      traced += 4.0 + std::floor(std::abs(b.u - a.u) * su) + std::floor(std::abs(b.v - a.v) * sv);
     }
   }
   // Every cut cell holds at least one traced point; its polygons at most 4 corners more, and
@@ -241,7 +241,6 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
       clipper.Clip(i, j, chains, inside, polygons);
       const Vec2 low = grid.Node(i, j);
       const Vec2 high = grid.Node(i + 1, j + 1);
-      const CellBox box{ low.u, low.v, high.u, high.v };
       // Angles measured as on the surface: v scaled by a power of two (exactly).
       double stretch = 1.0;
       if (useCdt && options.Stretch)
@@ -251,7 +250,7 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
           stretch = std::ldexp(
             1.0, std::max(-30, std::min(30, static_cast<int>(std::lround(std::log2(s))))));
       }
-      const CellBox stretchedBox{ box.u0, box.v0 * stretch, box.u1, box.v1 * stretch };
+      const CellBox box{ low.u, low.v * stretch, high.u, high.v * stretch };
       // A cell no loop passes through (clipped only for a point on a side or a moved corner)
       // is not refined: it keeps its fewest triangles, two for a square.
       RefinementOptions cellRefinement = chains.empty() ? plain : refinement;
@@ -260,33 +259,28 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
       {
         const std::size_t before = out.Triangles.size();
         bool done = false;
-        if (useCdt && stretch != 1.0)
-        {
-          stretched.assign(1 + polygons.Holes[o].size(), Ring());
-          stretched[0] = polygons.Outers[o];
-          for (std::size_t h = 0; h < polygons.Holes[o].size(); ++h)
-            stretched[h + 1] = polygons.Holes[o][h];
-          rings.clear();
-          for (Ring& ring : stretched)
-          {
-            for (RingVertex& x : ring)
-              x.P.v *= stretch;
-            rings.push_back(&ring);
-          }
-          const std::size_t first = out.SteinerPoints.size();
-          done = cdt.Triangulate(rings, stretchedBox, cellRefinement,
-            firstSteinerId + static_cast<std::int64_t>(first), out.Triangles, out.SteinerPoints);
-          for (std::size_t k = first; k < out.SteinerPoints.size(); ++k)
-            out.SteinerPoints[k].v /= stretch;
-        }
-        else if (useCdt)
+        if (useCdt)
         {
           rings.assign(1, &polygons.Outers[o]);
           for (const Ring& hole : polygons.Holes[o])
             rings.push_back(&hole);
+          if (stretch != 1.0)
+          {
+            // Stretched copies of the rings (the clipper's stay as they are for the fallback).
+            stretched.assign(rings.size(), Ring());
+            for (std::size_t r = 0; r < rings.size(); ++r)
+            {
+              stretched[r] = *rings[r];
+              for (RingVertex& x : stretched[r])
+                x.P.v *= stretch;
+              rings[r] = &stretched[r];
+            }
+          }
+          const std::size_t first = out.SteinerPoints.size();
           done = cdt.Triangulate(rings, box, cellRefinement,
-            firstSteinerId + static_cast<std::int64_t>(out.SteinerPoints.size()), out.Triangles,
-            out.SteinerPoints);
+            firstSteinerId + static_cast<std::int64_t>(first), out.Triangles, out.SteinerPoints);
+          for (std::size_t k = first; k < out.SteinerPoints.size(); ++k)
+            out.SteinerPoints[k].v /= stretch;
         }
         if (!done)
           triangulator.Triangulate(polygons.Outers[o], polygons.Holes[o], out.Triangles);
