@@ -619,6 +619,58 @@ TEST(ConstrainedDelaunay, RefinementReachesTheTargetOnConvexPolygons)
   }
 }
 
+// One simple ring (most cut cells) starts from an ear clipping flipped to Delaunay, without the
+// super-triangle, and its ring segments are split with no triangle outside them. The same ring
+// with a second ring repeating one of its segments (odd multiplicity: still a boundary, no new
+// point) takes the general path: both give the same triangles and Steiner points, exact, for
+// random star polygons (no four points cocircular) with and without refinement, on a box whose
+// bottom side the ring's bottom lies on (never split) or not.
+TEST(ConstrainedDelaunay, SingleRingStartMatchesTheGeneralPath)
+{
+  std::mt19937 rng(5);
+  std::size_t splits = 0;
+  for (int rep = 0; rep < 120; ++rep)
+  {
+    Case single = StarWithHoles(rng, 4 + rep % 20, 0, { 0.0, 0.0, 1.0, 1.0 });
+    if (rep % 3 == 0)
+    {
+      // its lowest vertices onto the box's bottom side
+      for (lattice::RingVertex& v : single.Rings[0])
+        v.P.v = std::max(v.P.v, 0.2);
+      single.Box.v0 = 0.2;
+    }
+    Case both = single;
+    both.Rings.push_back({ single.Rings[0][0], single.Rings[0][1] });
+    for (const RefinementOptions& o : { Plain(), RefinementOptions() })
+    {
+      SCOPED_TRACE(testing::Message() << "rep " << rep << " angle " << o.MinimumAngle);
+      const Output a = RunCdt(single, o), b = RunCdt(both, o);
+      ASSERT_TRUE(a.Ok);
+      ASSERT_TRUE(b.Ok);
+      Check(single, a, o);
+      auto sorted = [](const Output& out)
+      {
+        std::vector<std::array<std::int64_t, 3>> t;
+        for (std::size_t k = 0; k + 2 < out.Triangles.size(); k += 3)
+        {
+          std::array<std::int64_t, 3> x{ out.Triangles[k], out.Triangles[k + 1],
+            out.Triangles[k + 2] };
+          std::rotate(x.begin(), std::min_element(x.begin(), x.end()), x.end());
+          t.push_back(x);
+        }
+        std::sort(t.begin(), t.end());
+        return t;
+      };
+      EXPECT_EQ(sorted(a), sorted(b));
+      ASSERT_EQ(a.NewPoints.size(), b.NewPoints.size());
+      for (std::size_t k = 0; k < a.NewPoints.size(); ++k)
+        EXPECT_TRUE(a.NewPoints[k] == b.NewPoints[k]) << k;
+      splits += a.Stats.SegmentSplits;
+    }
+  }
+  EXPECT_GT(splits, 0u); // ring segments were split without a triangle outside them
+}
+
 TEST(ConstrainedDelaunay, FewerBadTrianglesAfterRefinement)
 {
   std::mt19937 rng(77);

@@ -1,6 +1,7 @@
 // The quality measure of TriangleQuality.h: triangles under 10 degrees and which of them the
 // input forces. Hand-built cells where each clause (a) sharp polygon corner, (b) a vertex
-// over a fixed edge (cell side piece; any trim edge with TrimEdgesFixed), (c) cell aspect applies
+// over a fixed edge (cell side piece; any trim edge with TrimEdgesFixed) or a polygon flat over
+// a side piece, (c) cell aspect applies
 // alone, and where none does (sliver fans, one on a dense trim); the thresholds; the 3D mode; a
 // full lattice; a trimmed domain with a 5-degree spike; the pipeline's report.
 #include "MeshTrimmedSurface.h"
@@ -304,6 +305,39 @@ TEST(TriangleQuality, VertexOverSidePieceForces)
   // At 1.01 tan(10) / 2 that triangle has 10.1 degrees: nothing small.
   std::vector<unsigned char> forced;
   EXPECT_EQ(Measure(Notch(0.5, 1.01 * Tan10 / 2.0), UnitCell, forced).Small, 0u);
+}
+
+// (b) on a flat polygon: the strip 0 <= v <= H of the unit cell under a trim at v = H, meshed
+// as (0,0), (1,0), (1,H) and (0,0), (1,H), (0,H), both with atan(H) at (0,0) or (1,0). No vertex
+// hovers over the bottom side (the top corners' feet are its ends), but for H < tan(10) / 2
+// every vertex is lower than the apex of a triangle with 10-degree base angles on it: forced;
+// just above, a point on the top trim over the side's middle gives the side such a triangle:
+// not forced. In all four turns of the cell (the flat side on each axis and direction).
+TEST(TriangleQuality, FlatPolygonOverSidePieceForces)
+{
+  for (int turns = 0; turns < 4; ++turns)
+    for (const double factor : { 0.99, 1.01 })
+    {
+      const double h = factor * Tan10 / 2.0;
+      PlanarMesh mesh =
+        Mesh({ { 0.0, 0.0 }, { 1.0, 0.0 }, { 1.0, h }, { 0.0, h } }, { { 0, 1, 2 }, { 0, 2, 3 } });
+      for (Vec2& p : mesh.Points)
+        for (int k = 0; k < turns; ++k)
+          p = { 1.0 - p.v, p.u };
+      std::vector<unsigned char> forced;
+      const QualityReport r = Measure(mesh, UnitCell, forced);
+      EXPECT_EQ(r.Small, 2u) << turns << " " << factor;
+      EXPECT_NEAR(r.Minimum, Atan(h), 1e-9) << turns << " " << factor;
+      const unsigned char clause = factor < 1.0 ? lattice::ForcedNearVertex : 0;
+      EXPECT_EQ(forced, (std::vector<unsigned char>{ clause, clause })) << turns << " " << factor;
+      EXPECT_EQ(r.ForcedByNearVertex, factor < 1.0 ? 2u : 0u) << turns << " " << factor;
+    }
+  // Not for a trim edge (it may be split: Steiner points on it): the strip lifted off the side.
+  const double h = 0.99 * Tan10 / 2.0;
+  const PlanarMesh lifted = Mesh({ { 0.0, 0.2 }, { 1.0, 0.2 }, { 1.0, 0.2 + h }, { 0.0, 0.2 + h } },
+    { { 0, 1, 2 }, { 0, 2, 3 } });
+  std::vector<unsigned char> forced;
+  EXPECT_EQ(Measure(lifted, UnitCell, forced).SmallForced, 0u);
 }
 
 // (b) at its threshold, off the middle: p over x = 0.4 of the bottom side. The triangle under

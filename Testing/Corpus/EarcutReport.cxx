@@ -7,13 +7,16 @@
 // the worst input by % not forced, and the wall time of meshing every fixture at that lattice;
 // then the share of triangles each forcing clause applies to.
 //   usage: earcut-report FIXTURE_DIR [MIN_EXACT] [--cut-cell-angle A] [--max-not-forced P]
+//                        [--repeat N]
 // With MIN_EXACT the exit status is 1 when fewer cases are exact, and 77 (skipped) when the
 // corpus is missing. --cut-cell-angle sets MeshOptions::CutCellMinimumAngle (0 = refinement
 // off), to compare before and after in one session. With --max-not-forced the exit status is
 // also 1 when any input at the three quality lattices has more than P % of its triangles under
-// 10 degrees and not forced. Rings with fewer than 3 distinct points (steiner's single-point
-// holes, issue107's two-point ring) are dropped with a warning and the other rings meshed: the
-// case is then checked against the even-odd area of all rings (the dropped ones have none).
+// 10 degrees and not forced, and each such input is listed. --repeat N meshes every case N
+// times and takes the fastest (machines with noisy neighbours). Rings with fewer than 3 distinct
+// points (steiner's single-point holes, issue107's two-point ring) are dropped with a warning and
+// the other rings meshed: the case is then checked against the even-odd area of all rings (the
+// dropped ones have none).
 #include "EarcutFixtures.h"
 #include "MeshChecks.h"
 #include "TriangleQuality.h"
@@ -53,7 +56,7 @@ struct QualityRow
 int Usage()
 {
   std::cerr << "usage: earcut-report FIXTURE_DIR [MIN_EXACT] [--cut-cell-angle A] "
-               "[--max-not-forced P]\n";
+               "[--max-not-forced P] [--repeat N]\n";
   return 2;
 }
 
@@ -73,11 +76,21 @@ int main(int argc, char* argv[])
   double cutCellAngle = -1.0; // < 0: the options' default
   double maxNotForced = -1.0; // < 0: no limit
   bool haveMin = false;
+  int repeat = 1;
   for (int a = 1; a < argc; ++a)
   {
     const bool angle = std::strcmp(argv[a], "--cut-cell-angle") == 0;
     const bool limit = std::strcmp(argv[a], "--max-not-forced") == 0;
-    if (angle || limit)
+    if (std::strcmp(argv[a], "--repeat") == 0)
+    {
+      double r = 0.0;
+      if (a + 1 >= argc || !ReadNumber(argv[a + 1], r) || r < 1.0 || r > 1000.0 ||
+        r != std::floor(r))
+        return Usage();
+      repeat = static_cast<int>(r);
+      ++a;
+    }
+    else if (angle || limit)
     {
       if (a + 1 >= argc || !ReadNumber(argv[a + 1], angle ? cutCellAngle : maxNotForced) ||
         (angle ? cutCellAngle : maxNotForced) < 0.0)
@@ -111,6 +124,7 @@ int main(int argc, char* argv[])
   lattice::QualityOptions quality;
   quality.KeepAngles = true;
   int cases = 0, exact = 0;
+  std::ostringstream overLimit; // inputs above --max-not-forced
   for (const earcut::Fixture& f : fixtures)
   {
     const double area = meshchecks::EvenOddArea(f.Loops);
@@ -125,10 +139,18 @@ int main(int argc, char* argv[])
         options.CutCellMinimumAngle = cutCellAngle;
       lattice::PlanarMesh mesh;
       lattice::Diagnostics d;
-      const auto start = std::chrono::steady_clock::now();
-      lattice::TriangulateDomain(options, f.Loops, mesh, d);
-      rows[r].Seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      double fastest = 0.0;
+      for (int k = 0; k < repeat; ++k)
+      {
+        mesh = lattice::PlanarMesh();
+        d = lattice::Diagnostics();
+        const auto start = std::chrono::steady_clock::now();
+        lattice::TriangulateDomain(options, f.Loops, mesh, d);
+        const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        fastest = k == 0 ? seconds : std::min(fastest, seconds);
+      }
+      rows[r].Seconds += fastest;
       ++cases;
       const std::string at =
         f.Name + " at " + std::to_string(res.NU) + "x" + std::to_string(res.NV);
@@ -147,6 +169,10 @@ int main(int argc, char* argv[])
       {
         const lattice::Lattice grid(options.Domain, res.NU, res.NV);
         const lattice::QualityReport q = lattice::MeasureQuality(mesh, grid, quality);
+        if (maxNotForced >= 0.0 && q.ShareSmallNotForced() > maxNotForced)
+          overLimit << "  " << at << ": " << std::fixed << std::setprecision(3)
+                    << q.ShareSmallNotForced() << " % not forced\n"
+                    << std::defaultfloat;
         if (q.ShareSmallNotForced() > rows[r].WorstShare)
         {
           rows[r].WorstShare = q.ShareSmallNotForced();
@@ -199,7 +225,8 @@ int main(int argc, char* argv[])
   }
   std::cout << "\n";
   if (!withinLimit)
-    std::cout << "some input has more than " << maxNotForced
-              << " % of its triangles under 10 degrees and not forced\n";
+    std::cout << "inputs with more than " << maxNotForced
+              << " % of their triangles under 10 degrees and not forced:\n"
+              << overLimit.str();
   return exact >= minExact && withinLimit ? 0 : 1;
 }

@@ -4,7 +4,10 @@
 // (issue 8), so a refactor that changes any mesh, attribute or field value fails here. A change
 // of a mesh on purpose updates its hash here, in the same commit, with the reason. Issue 10:
 // the 14 cases with GenerateMinimumAngle changed for the new field array SmallAngleReport only
-// (their meshes did not), and the refined variants were added.
+// (their meshes did not), and the refined variants were added; later the refined variants were
+// re-recorded when single-ring cut cells started from an ear clipping flipped to Delaunay
+// instead of the super-triangle (the same constrained Delaunay triangulation: the meshes differ
+// only where cocircular points break ties otherwise, and in triangle order).
 //
 // The table is MeshFingerprints.txt beside this file (name, hash per line);
 // LT_PRINT_FINGERPRINTS=1 prints the table of the current code instead of checking it.

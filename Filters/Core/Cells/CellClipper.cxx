@@ -69,7 +69,9 @@ void CellClipper::InsertEdgePoints(int i, int j, const std::int64_t (&corner)[4]
     }
     return v.P;
   };
-  Ring out;
+  // The ring with its edge points, built in a buffer kept between calls (no allocation per ring).
+  Ring& out = this->Inserted;
+  out.clear();
   out.reserve(ring.size() + 4);
   for (std::size_t k = 0; k < ring.size(); ++k)
   {

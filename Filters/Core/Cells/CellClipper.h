@@ -66,6 +66,7 @@ private:
   const SidePoints* Sides = nullptr;
   std::vector<BoundaryEvent> Events;
   std::vector<char> Used;
+  mutable Ring Inserted; // InsertEdgePoints' buffer
 };
 
 /// Each hole goes to the smallest outer boundary that contains it, probed at a hole vertex

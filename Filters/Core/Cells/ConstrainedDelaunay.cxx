@@ -3,6 +3,7 @@
 #include "Predicates.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -188,7 +189,8 @@ bool ConstrainedDelaunay::Triangulate(const std::vector<const Ring*>& rings, con
   bool ok = false;
   try
   {
-    ok = this->Run(rings, box, options);
+    ok =
+      this->EarClipRing(rings) ? this->RunFromRing(box, options) : this->Run(rings, box, options);
   }
   catch (...)
   {
@@ -284,8 +286,7 @@ bool ConstrainedDelaunay::TriangulateSmall(const std::vector<const Ring*>& rings
   return true;
 }
 
-bool ConstrainedDelaunay::Run(
-  const std::vector<const Ring*>& rings, const CellBox& box, const RefinementOptions& options)
+void ConstrainedDelaunay::SetUp(const CellBox& box, const RefinementOptions& options)
 {
   this->Box = box;
   this->SplitTrim = options.SplitTrimSegments;
@@ -303,6 +304,192 @@ bool ConstrainedDelaunay::Run(
   this->InCav.clear();
   this->FreeTris.clear();
   this->Stamp = 0;
+}
+
+void ConstrainedDelaunay::RefineWithin(const CellBox& box, const RefinementOptions& options)
+{
+  if (options.MinimumAngle > 0.0)
+  {
+    const double cap =
+      std::max(0.0, options.PointsPerVertex) * static_cast<double>(this->RingVertexCount) + 8.0;
+    this->Refine(box, options, static_cast<std::size_t>(cap));
+  }
+}
+
+bool ConstrainedDelaunay::EarClipRing(const std::vector<const Ring*>& rings)
+{
+  // One simple counter-clockwise ring of a few vertices (most cut cells): ear clipping gives a
+  // triangulation of it in O(n^2) for tiny n, without the general path's super-triangle, whose
+  // huge circumcircles make every early insertion's cavity hold nearly every triangle.
+  constexpr std::size_t kMax = 24;
+  if (rings.size() != 1 || !rings[0] || rings[0]->size() > 2 * kMax)
+    return false;
+  const Ring& ring = *rings[0];
+  this->RingVertexCount = ring.size();
+  std::vector<const RingVertex*>& v = this->RingV;
+  v.clear();
+  for (const RingVertex& x : ring)
+  {
+    if (!Finite(x.P))
+      return false;
+    if (!v.empty() && x.P == v.back()->P)
+      continue;
+    if (v.size() == kMax)
+      return false;
+    v.push_back(&x);
+  }
+  while (!v.empty() && v.back()->P == v.front()->P)
+    v.pop_back();
+  const int n = static_cast<int>(v.size());
+  if (n < 3)
+    return false;
+  // Simple and counter-clockwise: no vertex repeated, no spike, no two edges meeting other
+  // than consecutive ones at their shared end, positive area.
+  double area2 = 0.0;
+  for (int k = 0; k < n; ++k)
+  {
+    const Vec2& a = v[k]->P;
+    const Vec2& b = v[(k + 1) % n]->P;
+    const Vec2& c = v[(k + 2) % n]->P;
+    area2 += (a.u - v[0]->P.u) * (b.v - v[0]->P.v) - (a.v - v[0]->P.v) * (b.u - v[0]->P.u);
+    if (RobustOrient(a, b, c) == 0.0 &&
+      (b.u - a.u) * (c.u - b.u) + (b.v - a.v) * (c.v - b.v) <= 0.0)
+      return false;
+    const double u0 = std::min(a.u, b.u), u1 = std::max(a.u, b.u);
+    const double v0 = std::min(a.v, b.v), v1 = std::max(a.v, b.v);
+    for (int m = k + 1; m < n; ++m)
+    {
+      const Vec2& c0 = v[m]->P;
+      if (c0 == a)
+        return false;
+      if (m == k + 1 || (k == 0 && m == n - 1))
+        continue; // consecutive edges
+      const Vec2& c1 = v[(m + 1) % n]->P;
+      if (std::max(c0.u, c1.u) < u0 || std::min(c0.u, c1.u) > u1 || std::max(c0.v, c1.v) < v0 ||
+        std::min(c0.v, c1.v) > v1)
+        continue;
+      if (SegmentsMeet(a, b, c0, c1))
+        return false;
+    }
+  }
+  if (!(area2 > 0.0))
+    return false;
+  // Ear clipping: the first vertex (in ring order) turning left with no other remaining
+  // vertex in or on its triangle.
+  std::vector<std::array<int, 3>>& tri = this->RingTri;
+  tri.clear();
+  int rest[kMax];
+  for (int k = 0; k < n; ++k)
+    rest[k] = k;
+  int m = n;
+  while (m > 3)
+  {
+    int ear = -1;
+    for (int k = 0; k < m && ear < 0; ++k)
+    {
+      const Vec2& a = v[rest[(k + m - 1) % m]]->P;
+      const Vec2& b = v[rest[k]]->P;
+      const Vec2& c = v[rest[(k + 1) % m]]->P;
+      if (RobustOrient(a, b, c) <= 0.0)
+        continue;
+      bool empty = true;
+      for (int r = 0; r < m && empty; ++r)
+      {
+        if (r == k || r == (k + m - 1) % m || r == (k + 1) % m)
+          continue;
+        const Vec2& q = v[rest[r]]->P;
+        empty = !(RobustOrient(a, b, q) >= 0.0 && RobustOrient(b, c, q) >= 0.0 &&
+          RobustOrient(c, a, q) >= 0.0);
+      }
+      if (empty)
+        ear = k;
+    }
+    if (ear < 0)
+      return false;
+    tri.push_back({ rest[(ear + m - 1) % m], rest[ear], rest[(ear + 1) % m] });
+    for (int r = ear; r + 1 < m; ++r)
+      rest[r] = rest[r + 1];
+    --m;
+  }
+  if (RobustOrient(v[rest[0]]->P, v[rest[1]]->P, v[rest[2]]->P) <= 0.0)
+    return false;
+  tri.push_back({ rest[0], rest[1], rest[2] });
+  return true;
+}
+
+bool ConstrainedDelaunay::RunFromRing(const CellBox& box, const RefinementOptions& options)
+{
+  // The ear clipping of EarClipRing as half-edges (ring segments constrained, with no triangle
+  // outside: refinement never crosses a constraint, and splits them without one), flipped to
+  // the constrained Delaunay triangulation, then refined like the general path's.
+  this->SetUp(box, options);
+  const std::vector<const RingVertex*>& v = this->RingV;
+  const int n = static_cast<int>(v.size());
+  this->P.assign(3, Vec2());
+  this->Ids.assign(3, -1);
+  for (const RingVertex* x : v)
+  {
+    this->P.push_back(x->P);
+    this->Ids.push_back(x->Id);
+  }
+  this->FirstSteiner = this->P.size();
+  this->VertEdge.assign(this->P.size(), -1);
+  this->Scratch.assign(this->P.size(), -1);
+  for (const std::array<int, 3>& t3 : this->RingTri)
+  {
+    const int t = this->NewTriangle();
+    for (int i = 0; i < 3; ++i)
+    {
+      this->V[3 * t + i] = 3 + t3[i];
+      this->VertEdge[3 + t3[i]] = 3 * t + i;
+    }
+    this->Alive[t] = 1;
+    this->Region[t] = 1;
+  }
+  // Twins: half-edges (a, b) and (b, a), found through a sorted list of keys.
+  const std::size_t nh = this->V.size();
+  this->Keys.resize(nh);
+  const std::uint64_t stride = static_cast<std::uint64_t>(n) + 3;
+  for (std::size_t h = 0; h < nh; ++h)
+    this->Keys[h] = (static_cast<std::uint64_t>(this->V[h]) * stride +
+                      static_cast<std::uint64_t>(this->V[Next(static_cast<int>(h))]))
+        << 16 |
+      h;
+  std::sort(this->Keys.begin(), this->Keys.end());
+  this->LawsonStack.clear();
+  for (std::size_t h = 0; h < nh; ++h)
+  {
+    const int a = this->V[h], b = this->V[Next(static_cast<int>(h))];
+    const std::uint64_t want =
+      static_cast<std::uint64_t>(b) * stride + static_cast<std::uint64_t>(a);
+    auto it = std::lower_bound(this->Keys.begin(), this->Keys.end(), want << 16);
+    if (it != this->Keys.end() && (*it >> 16) == want)
+    {
+      this->Twin[h] = static_cast<int>(*it & 0xffff);
+      if (a < b)
+      {
+        this->LawsonStack.push_back(a);
+        this->LawsonStack.push_back(b);
+      }
+    }
+    else
+    {
+      // A ring segment (it has no triangle on its other side).
+      this->Flag[h] = static_cast<std::uint8_t>(
+        kConstrained | kParity | (this->Splittable(a, b) ? kSplittable : 0));
+    }
+  }
+  this->LastTri = 0;
+  if (!this->RestoreDelaunay())
+    return false;
+  this->RefineWithin(box, options);
+  return true;
+}
+
+bool ConstrainedDelaunay::Run(
+  const std::vector<const Ring*>& rings, const CellBox& box, const RefinementOptions& options)
+{
+  this->SetUp(box, options);
   if (!this->CollectInput(rings))
   {
     return false;
@@ -317,12 +504,7 @@ bool ConstrainedDelaunay::Run(
   {
     return false;
   }
-  if (options.MinimumAngle > 0.0)
-  {
-    const double cap =
-      std::max(0.0, options.PointsPerVertex) * static_cast<double>(this->RingVertexCount) + 8.0;
-    this->Refine(box, options, static_cast<std::size_t>(cap));
-  }
+  this->RefineWithin(box, options);
   return true;
 }
 
@@ -427,9 +609,12 @@ int ConstrainedDelaunay::NewTriangle()
     return t;
   }
   const int t = static_cast<int>(this->Alive.size());
-  this->V.resize(this->V.size() + 3, 0);
-  this->Twin.resize(this->Twin.size() + 3, -1);
-  this->Flag.resize(this->Flag.size() + 3, 0);
+  for (int k = 0; k < 3; ++k)
+  {
+    this->V.push_back(0);
+    this->Twin.push_back(-1);
+    this->Flag.push_back(0);
+  }
   this->Alive.push_back(0);
   this->Region.push_back(0);
   this->Mark.push_back(0);
@@ -575,6 +760,8 @@ bool ConstrainedDelaunay::BuildCavity(
     {
       const int he = 3 * t + i;
       const int tw = this->Twin[he];
+      if (he == freeEdge && tw < 0)
+        continue; // a ring segment with nothing outside, being split: its halves replace it
       if (tw < 0 || ((this->Flag[he] & kConstrained) && he != freeEdge && he != freeTwin))
       {
         this->CavBoundary.push_back(he);
@@ -603,7 +790,10 @@ bool ConstrainedDelaunay::BuildCavity(
   {
     this->InCav[t] = 0;
   }
-  bool ok = this->CavBoundary.size() == this->CavTris.size() + 2;
+  // A disk's boundary has two edges more than its triangles; one fewer when the split
+  // segment, with no triangle outside, left it open.
+  const bool open = freeEdge >= 0 && freeTwin < 0;
+  bool ok = this->CavBoundary.size() == this->CavTris.size() + (open ? 1 : 2);
   for (std::size_t k = 0; ok && k < this->CavBoundary.size(); ++k)
   {
     const int he = this->CavBoundary[k];
@@ -685,6 +875,10 @@ void ConstrainedDelaunay::CommitCavity(int p, int splitA, int splitB, std::uint8
       this->Twin[ot] = 3 * t;
     }
     this->Flag[3 * t] = this->BoundaryFlag[k];
+    // The spoke back to x: linked below, unless x ends an open boundary (the split segment's
+    // half from p, on the hull).
+    this->Twin[3 * t + 2] = -1;
+    this->Flag[3 * t + 2] = (x == splitA || x == splitB) ? splitFlags : std::uint8_t(0);
     this->Region[t] = this->BoundaryRegion[k];
     this->Alive[t] = 1;
     this->Scratch[x] = t;
@@ -695,10 +889,15 @@ void ConstrainedDelaunay::CommitCavity(int p, int splitA, int splitB, std::uint8
     const int t = this->NewTris[k];
     const int y = this->V[3 * t + 1];
     const int t2 = this->Scratch[y];
-    this->Twin[3 * t + 1] = 3 * t2 + 2;
-    this->Twin[3 * t2 + 2] = 3 * t + 1;
     const std::uint8_t f = (y == splitA || y == splitB) ? splitFlags : std::uint8_t(0);
     this->Flag[3 * t + 1] = f;
+    if (t2 < 0)
+    {
+      this->Twin[3 * t + 1] = -1; // y ends an open boundary: the split segment's half to p
+      continue;
+    }
+    this->Twin[3 * t + 1] = 3 * t2 + 2;
+    this->Twin[3 * t2 + 2] = 3 * t + 1;
     this->Flag[3 * t2 + 2] = f;
   }
   for (std::size_t k = 0; k < nb; ++k)
@@ -1153,8 +1352,8 @@ bool ConstrainedDelaunay::SplitSegment(int he, const CellBox& box)
   const Vec2 m{ 0.5 * A.u + 0.5 * B.u, 0.5 * A.v + 0.5 * B.v };
   const double size = std::max(box.u1 - box.u0, box.v1 - box.v0);
   const double len2 = (B.u - A.u) * (B.u - A.u) + (B.v - A.v) * (B.v - A.v);
-  bool ok = tw >= 0 && m != A && m != B && m.u > box.u0 && m.u < box.u1 && m.v > box.v0 &&
-    m.v < box.v1 && len2 > 1e-20 * size * size;
+  bool ok = m != A && m != B && m.u > box.u0 && m.u < box.u1 && m.v > box.v0 && m.v < box.v1 &&
+    len2 > 1e-20 * size * size;
   if (ok)
   {
     const int p = static_cast<int>(this->P.size());
@@ -1163,7 +1362,7 @@ bool ConstrainedDelaunay::SplitSegment(int he, const CellBox& box)
     this->VertEdge.push_back(-1);
     this->Scratch.push_back(-1);
     int encroached = -1;
-    ok = this->BuildCavity(p, he / 3, tw / 3, he, false, encroached);
+    ok = this->BuildCavity(p, he / 3, tw >= 0 ? tw / 3 : -1, he, false, encroached);
     if (ok)
     {
       this->CommitCavity(p, a, b, this->Flag[he]);

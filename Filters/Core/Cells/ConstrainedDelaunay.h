@@ -2,14 +2,18 @@
 // trimmed region": the even-odd region of any number of weakly simple rings inside one lattice
 // cell. Incremental Bowyer-Watson insertion in Hilbert order inside a super-triangle, constraint
 // segments by flips (Sloan), region by parity flood fill, then Ruppert/Chew refinement with
-// Üngör off-centres. Exact-sign orientation and incircle predicates throughout; any
-// inconsistency returns false so that the caller can fall back to the ear clipper.
+// Üngör off-centres. One simple ring of a few vertices (most cut cells) starts instead from an
+// ear clipping flipped to Delaunay, as half-edges with nothing outside the ring (its segments
+// bound every walk and cavity, and are split without a triangle beyond them). Exact-sign
+// orientation and incircle predicates throughout; any inconsistency returns false so that the
+// caller can fall back to the ear clipper.
 #ifndef LatticeTriangulation_ConstrainedDelaunay_h
 #define LatticeTriangulation_ConstrainedDelaunay_h
 
 #include "Buffer.h"
 #include "Geometry.h"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -79,6 +83,10 @@ private:
     Buffer<std::int64_t>& triangles);
   bool Run(
     const std::vector<const Ring*>& rings, const CellBox& box, const RefinementOptions& options);
+  void SetUp(const CellBox& box, const RefinementOptions& options);
+  bool EarClipRing(const std::vector<const Ring*>& rings);
+  bool RunFromRing(const CellBox& box, const RefinementOptions& options);
+  void RefineWithin(const CellBox& box, const RefinementOptions& options);
   bool CollectInput(const std::vector<const Ring*>& rings);
   bool BuildDelaunay();
   bool InsertSegments(const CellBox& box, bool splitTrim);
@@ -117,6 +125,9 @@ private:
   std::vector<Vec2> FlatP;
   std::vector<std::int64_t> FlatId;
   std::vector<std::uint64_t> Keys;
+  // EarClipRing's ring (deduplicated) and its triangles (indices into RingV).
+  std::vector<const RingVertex*> RingV;
+  std::vector<std::array<int, 3>> RingTri;
   // Cavity scratch.
   std::vector<int> CavTris, CavBoundary, Stack, NewTris;
   std::vector<int> BoundaryTwin, BoundaryX, BoundaryY;

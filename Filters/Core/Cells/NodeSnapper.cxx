@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace lattice
 {
@@ -101,12 +102,27 @@ std::vector<Candidate> Candidates(const TracedLoops& traced, double fraction)
   return candidates;
 }
 
+// What CellStaysSimple found for a cell (cached per cell between the moves of its corners).
+struct CellState
+{
+  bool Simple = true;
+  double Area = 0.0;
+  std::vector<std::int64_t> Points; // loop points held by rings with area
+};
+
+// Buffers kept between CellStaysSimple calls.
+struct SimpleScratch
+{
+  CellPolygons Polygons;
+  std::vector<std::pair<Vec2, Vec2>> Edges;
+};
+
 // Whether the polygons of cell (i, j), clipped with the current node moves, are simple (no two
 // edges meet except at shared end points) with outer rings of positive area; `area` is their
 // area. A cell no loop passes through is inside or outside as a whole, like its lower left
 // node; an outside one stays empty.
 bool CellStaysSimple(const TracedLoops& traced, CellClipper& clipper, int i, int j, double& area,
-  std::vector<std::int64_t>& loopPoints)
+  std::vector<std::int64_t>& loopPoints, SimpleScratch& scratch)
 {
   area = 0.0;
   const Span<const Chain> chains = traced.ChainsInCell(traced.Grid().CellIndex(i, j));
@@ -115,9 +131,10 @@ bool CellStaysSimple(const TracedLoops& traced, CellClipper& clipper, int i, int
   {
     return true;
   }
-  CellPolygons polygons;
+  CellPolygons& polygons = scratch.Polygons;
   clipper.Clip(i, j, chains, inside, polygons);
-  std::vector<std::pair<Vec2, Vec2>> edges;
+  std::vector<std::pair<Vec2, Vec2>>& edges = scratch.Edges;
+  edges.clear();
   const std::int64_t nodes = traced.Grid().NumberOfNodes();
   auto addEdges = [&edges, &loopPoints, nodes](const Ring& ring, bool holdsArea)
   {
@@ -150,9 +167,21 @@ bool CellStaysSimple(const TracedLoops& traced, CellClipper& clipper, int i, int
     }
   }
   for (std::size_t x = 0; x < edges.size(); ++x)
+  {
+    const Vec2 &a = edges[x].first, &b = edges[x].second;
+    const double u0 = std::min(a.u, b.u), u1 = std::max(a.u, b.u);
+    const double v0 = std::min(a.v, b.v), v1 = std::max(a.v, b.v);
     for (std::size_t y = x + 1; y < edges.size(); ++y)
-      if (SegmentsMeet(edges[x].first, edges[x].second, edges[y].first, edges[y].second))
+    {
+      const Vec2 &c = edges[y].first, &d = edges[y].second;
+      // Boxes apart: the segments cannot meet (SegmentsMeet is exact but costlier).
+      if (std::max(c.u, d.u) < u0 || std::min(c.u, d.u) > u1 || std::max(c.v, d.v) < v0 ||
+        std::min(c.v, d.v) > v1)
+        continue;
+      if (SegmentsMeet(a, b, c, d))
         return false;
+    }
+  }
   return true;
 }
 
@@ -179,6 +208,10 @@ NodeAliases SnapNodes(const TracedLoops& traced, double fraction)
   CellClipper clipper(traced, aliases); // sees the moves as they are tried
   const int stride = grid.NU() + 1;
   const double cellArea = grid.CellWidth() * grid.CellHeight();
+  std::unordered_map<std::int64_t, CellState> cache;
+  CellState afterStates[4];
+  SimpleScratch scratch;
+  std::vector<std::int64_t> pointsBefore, pointsAfter;
   for (std::size_t k = 0; k < candidates.size(); ++k)
   {
     const Candidate& c = candidates[k];
@@ -193,36 +226,65 @@ NodeAliases SnapNodes(const TracedLoops& traced, double fraction)
     const int nj = static_cast<int>(c.Node / stride);
     // The loop points the four cells' polygons hold: a move must keep every one of them (a
     // node moved onto a trim point next to a loop running along its lattice line would
-    // drop the loop's vertices between them from both cells).
-    std::vector<std::int64_t> pointsBefore, pointsAfter;
-    auto fourCells = [&](double& total, std::vector<std::int64_t>& points)
+    // drop the loop's vertices between them from both cells). A cell's state before a move is
+    // the one it had after the last move of one of its corners (cached), or its first one.
+    std::int64_t cells[4];
+    int ncells = 0;
+    for (int cj = nj - 1; cj <= nj; ++cj)
+      for (int ci = ni - 1; ci <= ni; ++ci)
+        if (ci >= 0 && cj >= 0 && ci < grid.NU() && cj < grid.NV())
+          cells[ncells++] = grid.CellIndex(ci, cj);
+    auto evaluate = [&](std::int64_t cell, CellState& state)
     {
-      total = 0.0;
-      points.clear();
-      for (int cj = nj - 1; cj <= nj; ++cj)
-        for (int ci = ni - 1; ci <= ni; ++ci)
-          if (ci >= 0 && cj >= 0 && ci < grid.NU() && cj < grid.NV())
-          {
-            double a = 0.0;
-            if (!CellStaysSimple(traced, clipper, ci, cj, a, points))
-              return false;
-            total += a;
-          }
+      state.Points.clear();
+      state.Simple = CellStaysSimple(traced, clipper, static_cast<int>(cell % grid.NU()),
+        static_cast<int>(cell / grid.NU()), state.Area, state.Points, scratch);
+    };
+    bool wasSimple = true;
+    double before = 0.0;
+    pointsBefore.clear();
+    for (int k4 = 0; k4 < ncells; ++k4)
+    {
+      auto it = cache.find(cells[k4]);
+      if (it == cache.end())
+      {
+        it = cache.emplace(cells[k4], CellState()).first;
+        evaluate(cells[k4], it->second);
+      }
+      wasSimple = wasSimple && it->second.Simple;
+      before += it->second.Area;
+      pointsBefore.insert(pointsBefore.end(), it->second.Points.begin(), it->second.Points.end());
+    }
+    if (!wasSimple)
+      continue;
+    aliases.Move(c.Node, c.Id);
+    bool isSimple = true;
+    double after = 0.0;
+    pointsAfter.clear();
+    for (int k4 = 0; k4 < ncells && isSimple; ++k4)
+    {
+      evaluate(cells[k4], afterStates[k4]);
+      isSimple = afterStates[k4].Simple;
+      after += afterStates[k4].Area;
+      pointsAfter.insert(
+        pointsAfter.end(), afterStates[k4].Points.begin(), afterStates[k4].Points.end());
+    }
+    auto sortUnique = [](std::vector<std::int64_t>& points)
+    {
       std::sort(points.begin(), points.end());
       points.erase(std::unique(points.begin(), points.end()), points.end());
-      return true;
     };
-    double before = 0.0, after = 0.0;
-    const bool wasSimple = fourCells(before, pointsBefore);
-    aliases.Move(c.Node, c.Id);
-    if (!(wasSimple && fourCells(after, pointsAfter) &&
-          std::abs(after - before) <= tolerance::SnapAreaCheck * cellArea &&
+    sortUnique(pointsBefore);
+    sortUnique(pointsAfter);
+    if (!(isSimple && std::abs(after - before) <= tolerance::SnapAreaCheck * cellArea &&
           std::includes(
             pointsAfter.begin(), pointsAfter.end(), pointsBefore.begin(), pointsBefore.end())))
     {
       aliases.Undo(c.Node);
       continue;
     }
+    for (int k4 = 0; k4 < ncells; ++k4)
+      std::swap(cache[cells[k4]], afterStates[k4]);
     aliases.MarkCellsAround(grid, ni, nj);
   }
   aliases.FinishCells();

@@ -36,7 +36,10 @@ std::vector<Segment> Segments(Span<const Loop> loops)
 }
 
 // Pairs of segments whose bounding boxes share a cell of a uniform grid over all segments:
-// every intersecting pair is among them.
+// every intersecting pair is among them. The grid's cells are about the median segment's box
+// (a loop's segments then share cells only with their neighbours: O(n) pairs, where a grid of
+// sqrt(n) x sqrt(n) cells over a curve holds sqrt(n) segments per cell and O(n^1.5) pairs),
+// coarsened while long segments would enter more than a few cells each on average.
 std::vector<std::pair<std::size_t, std::size_t>> CandidatePairs(
   const std::vector<Segment>& s, double tolerance)
 {
@@ -46,6 +49,8 @@ std::vector<std::pair<std::size_t, std::size_t>> CandidatePairs(
     return pairs;
   }
   double u0 = s[0].A.u, u1 = u0, v0 = s[0].A.v, v1 = v0;
+  std::vector<double> sizes;
+  sizes.reserve(s.size());
   for (const Segment& g : s)
   {
     for (const Vec2& p : { g.A, g.B })
@@ -55,24 +60,50 @@ std::vector<std::pair<std::size_t, std::size_t>> CandidatePairs(
       v0 = std::min(v0, p.v);
       v1 = std::max(v1, p.v);
     }
+    sizes.push_back(std::max(std::abs(g.B.u - g.A.u), std::abs(g.B.v - g.A.v)) + 2.0 * tolerance);
   }
-  const int n =
-    std::max(1, std::min(512, static_cast<int>(std::sqrt(static_cast<double>(s.size())))));
+  const double extent = std::max(u1 - u0, v1 - v0);
+  std::nth_element(
+    sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(sizes.size() / 2), sizes.end());
+  const double median = sizes[sizes.size() / 2];
+  constexpr int kMaxCells = 1 << 20; // per side; keys stay within 64 bits
+  int n = median > 0.0 && extent > 0.0
+    ? static_cast<int>(std::min<double>(kMaxCells, std::max(1.0, 0.5 * extent / median)))
+    : 1;
+  n = std::max(
+    n, std::max(1, std::min(512, static_cast<int>(std::sqrt(static_cast<double>(s.size()))))));
+  auto cellOf = [](double x, double origin, double scale, int cells)
+  {
+    const double c = (x - origin) * scale;
+    return c < 0.0 ? 0 : (c >= cells ? cells - 1 : static_cast<int>(c));
+  };
+  for (;;)
+  {
+    const double su = u1 > u0 ? n / (u1 - u0) : 0.0;
+    const double sv = v1 > v0 ? n / (v1 - v0) : 0.0;
+    double entries = 0.0;
+    for (const Segment& g : s)
+    {
+      const int ia = cellOf(std::min(g.A.u, g.B.u) - tolerance, u0, su, n);
+      const int ib = cellOf(std::max(g.A.u, g.B.u) + tolerance, u0, su, n);
+      const int ja = cellOf(std::min(g.A.v, g.B.v) - tolerance, v0, sv, n);
+      const int jb = cellOf(std::max(g.A.v, g.B.v) + tolerance, v0, sv, n);
+      entries += static_cast<double>(ib - ia + 1) * static_cast<double>(jb - ja + 1);
+    }
+    if (n == 1 || entries <= 8.0 * static_cast<double>(s.size()))
+      break;
+    n = std::max(1, n / 2);
+  }
   const double su = u1 > u0 ? n / (u1 - u0) : 0.0;
   const double sv = v1 > v0 ? n / (v1 - v0) : 0.0;
-  auto cellOf = [n](double x, double origin, double scale)
-  {
-    const int c = static_cast<int>((x - origin) * scale);
-    return c < 0 ? 0 : (c >= n ? n - 1 : c);
-  };
   std::vector<std::pair<std::int64_t, std::size_t>> entries; // (grid cell, segment)
   for (std::size_t k = 0; k < s.size(); ++k)
   {
     // Boxes grown by the tolerance: segments that only come within it of each other meet too.
-    const int ia = cellOf(std::min(s[k].A.u, s[k].B.u) - tolerance, u0, su);
-    const int ib = cellOf(std::max(s[k].A.u, s[k].B.u) + tolerance, u0, su);
-    const int ja = cellOf(std::min(s[k].A.v, s[k].B.v) - tolerance, v0, sv);
-    const int jb = cellOf(std::max(s[k].A.v, s[k].B.v) + tolerance, v0, sv);
+    const int ia = cellOf(std::min(s[k].A.u, s[k].B.u) - tolerance, u0, su, n);
+    const int ib = cellOf(std::max(s[k].A.u, s[k].B.u) + tolerance, u0, su, n);
+    const int ja = cellOf(std::min(s[k].A.v, s[k].B.v) - tolerance, v0, sv, n);
+    const int jb = cellOf(std::max(s[k].A.v, s[k].B.v) + tolerance, v0, sv, n);
     for (int j = ja; j <= jb; ++j)
       for (int i = ia; i <= ib; ++i)
         entries.emplace_back(static_cast<std::int64_t>(j) * n + i, k);

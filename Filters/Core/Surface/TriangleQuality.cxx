@@ -548,7 +548,20 @@ private:
         if (cross > 0.0 && dot > 0.0 && dot < l2 && cross < slope * std::min(dot, l2 - dot))
           hovering.push_back(q);
       }
-      if (hovering.empty())
+      // Or the polygon is flat over a cell side piece e: every vertex lower than the apex h
+      // over e's line (the height is linear along the other axis: its extremes are at the
+      // vertices of lowest and highest u, or v).
+      bool flat = false;
+      if (hovering.empty() && onSide(a, b))
+      {
+        auto height = [&](const Vec2& w)
+        { return sign * (du * (w.v - a.v) - dv * (w.u - a.u)) / l; };
+        const double highest = du == 0.0
+          ? std::max(height(at[byU.front()]), height(at[byU.back()]))
+          : std::max(height(at[byV.front()]), height(at[byV.back()]));
+        flat = highest < h;
+      }
+      if (hovering.empty() && !flat)
         continue;
 
       mark(edge.Triangle);

@@ -24,10 +24,15 @@
 //      rhombus over e, of height tan(SmallAngle) * L / 2). Proof that this forces: any
 //      triangulation adding no point on e has a triangle (a, b, q) on e that leaves p outside
 //      (or q = p), so its angle at a is at most atan(d / x) or its angle at b at most
-//      atan(d / (L - x)), both under SmallAngle. Forced, per hovered e: the cell's triangle on
-//      e, and, as refinement may move the bad angle, every small triangle of the cell with a
-//      corner at a, at b or at a vertex hovering over e whose three corners are all within
-//      distance L (<=) of e's midpoint;
+//      atan(d / (L - x)), both under SmallAngle. A cell side piece e is also forced when the
+//      polygon is FLAT over it: every polygon vertex strictly lower than tan(SmallAngle) * L / 2
+//      over e's line on the region's side (a strip between a lattice line and a trim running
+//      beside it). Proof: a triangle on e with both base angles at least SmallAngle has its
+//      apex at least L / (cot + cot) >= tan(SmallAngle) * L / 2 over e, and every point of the
+//      polygon, Steiner points included, lies in the hull of its vertices, lower. Forced, per
+//      hovered (or flat) e: the cell's triangle on e, and, as refinement may move the bad
+//      angle, every small triangle of the cell with a corner at a, at b or at a vertex
+//      hovering over e whose three corners are all within distance L (<=) of e's midpoint;
 //  (c) the lattice cell's own two triangles (split along its lower-left to upper-right
 //      diagonal) have a smallest angle under SmallAngle (cell aspect).
 // Angles are measured in (u,v), or, given 3D positions per mesh point, in 3D: then (a) uses 3D
