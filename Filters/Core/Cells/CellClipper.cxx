@@ -174,7 +174,11 @@ void CellClipper::WalkBoundary(
   // After a chain's exit, follow the cell boundary counter-clockwise (the region is on the
   // left, so that stretch is inside) to the next entry, taking the corners passed.
   const std::size_t ne = this->Events.size();
-  std::vector<std::size_t> exitPos(chains.size(), 0);
+  std::vector<std::size_t>& exitPos = this->ExitPos;
+  exitPos.assign(chains.size(), 0);
+  std::size_t points = 4; // every chain's points and the corners: one allocation per ring
+  for (const Chain& chain : chains)
+    points += this->Traced.PointsOf(chain).size();
   for (std::size_t e = 0; e < ne; ++e)
   {
     if (!this->Events[e].Entry)
@@ -190,6 +194,7 @@ void CellClipper::WalkBoundary(
       continue;
     }
     Ring ring;
+    ring.reserve(points);
     std::size_t cur = c;
     // Bounded by the number of chains: inconsistent input cannot make this loop forever.
     for (std::size_t guard = 0; guard <= chains.size(); ++guard)

@@ -66,7 +66,8 @@ private:
   const SidePoints* Sides = nullptr;
   std::vector<BoundaryEvent> Events;
   std::vector<char> Used;
-  mutable Ring Inserted; // InsertEdgePoints' buffer
+  std::vector<std::size_t> ExitPos; // WalkBoundary's
+  mutable Ring Inserted;            // InsertEdgePoints' buffer
 };
 
 /// Each hole goes to the smallest outer boundary that contains it, probed at a hole vertex
