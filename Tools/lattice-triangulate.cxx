@@ -17,7 +17,6 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkOBJWriter.h"
-#include "vtkPLYWriter.h"
 #include "vtkPNGWriter.h"
 #include "vtkParametricFunction.h"
 #include "vtkParametricFunctionSource.h"
@@ -27,13 +26,14 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSTLWriter.h"
 #include "vtkSmartPointer.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLMultiBlockDataReader.h"
 #include "vtkXMLMultiBlockDataWriter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
+
+#include "MeshFiles.h"
 #ifdef LT_WITH_CAD
 #include "vtkCADReader.h"
 #endif
@@ -41,6 +41,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -132,26 +133,31 @@ int WriteWith(WriterT* writer, vtkPolyData* mesh, const std::string& path, Error
   return 0;
 }
 
-int WriteMesh(vtkPolyData* mesh, const std::string& path, ErrorCollector& errors)
+int WriteMesh(vtkPolyData* mesh, const std::string& path, const std::string& compression,
+  ErrorCollector& errors)
 {
   const std::string ext = Extension(path);
   if (ext == "vtp")
   {
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetDataModeToAppended();
+    if (compression == "none")
+      w->SetCompressorTypeToNone();
+    else if (compression == "zlib")
+      w->SetCompressorTypeToZLib();
+    else if (compression == "lzma")
+      w->SetCompressorTypeToLZMA();
+    else
+      w->SetCompressorTypeToLZ4();
     return WriteWith(w.Get(), mesh, path, errors);
   }
-  if (ext == "stl")
+  if (ext == "stl" || ext == "ply")
   {
-    vtkNew<vtkSTLWriter> w;
-    w->SetFileTypeToBinary();
-    return WriteWith(w.Get(), mesh, path, errors);
-  }
-  if (ext == "ply")
-  {
-    vtkNew<vtkPLYWriter> w;
-    w->SetFileTypeToBinary();
-    return WriteWith(w.Get(), mesh, path, errors);
+    // Our block writers (MeshFiles.h): no call per triangle.
+    std::string error;
+    const bool ok = ext == "stl" ? latticefiles::WriteBinaryStl(mesh, path, error)
+                                 : latticefiles::WriteBinaryPly(mesh, path, error);
+    return ok ? 0 : Fail(error);
   }
   if (ext == "obj")
   {
@@ -214,6 +220,7 @@ struct Settings
   std::string InputPath;
   std::string OutputPath;
   std::string ScreenshotPath;
+  std::string Compression = "lz4"; // .vtp output
   bool Normalized = false;
   bool HaveDomain = false;
   double Domain[4] = { 0, 1, 0, 1 };
@@ -441,6 +448,16 @@ const std::vector<Option>& Options()
       Flag(&Settings::SinglePrecision) },
     { { "-o", "--output" }, "FILE", "write the mesh: .vtp, .stl, .ply or .obj (by extension)",
       Text(&Settings::OutputPath) },
+    { { "--compression" }, "NAME",
+      "compressor of .vtp output: lz4 (default: fast, read by ParaView 5.11 and VTK 9.1), zlib "
+      "(vtkXMLPolyDataWriter's default: about 15 % smaller, many times slower), lzma or none",
+      [](Settings& s, const Values& v)
+      {
+        if (v[0] != "lz4" && v[0] != "zlib" && v[0] != "lzma" && v[0] != "none")
+          return Fail("--compression must be lz4, zlib, lzma or none, got '" + v[0] + "'");
+        s.Compression = v[0];
+        return 0;
+      } },
     { { "--screenshot" }, "FILE", "render the mesh to a PNG (needs an X display: use xvfb-run -a)",
       Text(&Settings::ScreenshotPath) },
     { { "--stats" }, "",
@@ -712,7 +729,7 @@ void PrintStats(vtkTrimmedSurfaceTriangulator* t, const Settings& s, double seco
 }
 
 void CompareWithVtk(vtkParametricFunction* surface, vtkTrimmedSurfaceTriangulator* t,
-  const Settings& s, double seconds)
+  const Settings& s, double seconds, vtkSmartPointer<vtkPolyData>& mesh, double& meshSeconds)
 {
   // Same surface, same number of cells; normals on, points in the same precision.
   vtkNew<vtkParametricFunctionSource> reference;
@@ -733,6 +750,30 @@ void CompareWithVtk(vtkParametricFunction* surface, vtkTrimmedSurfaceTriangulato
             << "vtkParametricFunctionSource time (s)    " << refSeconds << "\n"
             << "vtkParametricFunctionSource triangles/s " << theirs << "\n"
             << "speed ratio (ours / VTK)                " << ours / theirs << "\n";
+  mesh = reference->GetOutput();
+  meshSeconds = refSeconds;
+}
+
+// End to end against VTK: vtkParametricFunctionSource's mesh written by vtkXMLPolyDataWriter
+// with its defaults (zlib, appended) to a scratch file beside ours, removed afterwards.
+int CompareWriting(vtkPolyData* reference, double referenceSeconds, double oursSeconds,
+  const std::string& path, ErrorCollector& errors)
+{
+  const std::string scratch = path + ".vtk-reference.vtp";
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = WriteWith(writer.Get(), reference, scratch, errors);
+  const double writeSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::remove(scratch.c_str());
+  if (rc)
+    return rc;
+  const double theirs = referenceSeconds + writeSeconds;
+  std::cout << "vtkXMLPolyDataWriter time (s)           " << writeSeconds << " (its defaults)\n"
+            << "end to end, mesh + .vtp (s)             " << oursSeconds << " ours, " << theirs
+            << " VTK\n"
+            << "end-to-end ratio (VTK / ours)           " << theirs / oursSeconds << "\n";
+  return 0;
 }
 
 // Meshing time without the deviation measurement, which only --stats and --deviation ask for.
@@ -813,11 +854,25 @@ int main(int argc, char* argv[])
     if (triangulator->GetNumberOfFaces() > 0)
       PrintModelStats(triangulator, input, readSeconds);
   }
+  vtkSmartPointer<vtkPolyData> reference;
+  double referenceSeconds = 0.0;
   if (settings.CompareVtk)
-    CompareWithVtk(surface, triangulator, settings, seconds);
+    CompareWithVtk(surface, triangulator, settings, seconds, reference, referenceSeconds);
   if (!settings.OutputPath.empty())
-    if (int rc = WriteMesh(triangulator->GetOutput(), settings.OutputPath, errors))
+  {
+    const auto writeStart = std::chrono::steady_clock::now();
+    if (int rc =
+          WriteMesh(triangulator->GetOutput(), settings.OutputPath, settings.Compression, errors))
       return rc;
+    const double writeSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - writeStart).count();
+    if (settings.Stats || settings.CompareVtk)
+      std::cout << "write time (s)     " << writeSeconds << " (" << settings.OutputPath << ")\n";
+    if (settings.CompareVtk && Extension(settings.OutputPath) == "vtp")
+      if (int rc = CompareWriting(
+            reference, referenceSeconds, seconds + writeSeconds, settings.OutputPath, errors))
+        return rc;
+  }
   if (!settings.ScreenshotPath.empty())
     if (int rc = Screenshot(triangulator->GetOutput(), settings.ScreenshotPath))
       return rc;

@@ -68,6 +68,109 @@ except ValueError:
     share = -1.0
 check(r.returncode == 0 and 0.0 <= share <= 100.0, "--stats not forced, trimmed torus: " + r.stdout)
 
+# Our binary STL and PLY writers (Tools/MeshFiles.h): the same triangles as the OBJ written by
+# VTK, STL normals of unit length along each triangle's orientation, PLY with the points' normals
+# and texture coordinates.
+def obj_triangles(path):
+    points, tris = [], []
+    with open(path) as f:
+        for line in f:
+            w = line.split()
+            if w and w[0] == "v":
+                points.append(tuple(float(x) for x in w[1:4]))
+            elif w and w[0] == "f":
+                tris.append(tuple(int(x.split("/")[0]) - 1 for x in w[1:]))
+    return points, tris
+
+
+def rounded(p):
+    return tuple(round(x, 4) for x in p)
+
+
+def triangle_key(corners):
+    k = [rounded(c) for c in corners]
+    m = k.index(min(k))
+    return tuple(k[m:] + k[:m])  # rotation keeps the orientation
+
+
+objp, objt = obj_triangles(os.path.join(work, "mesh.obj"))
+expected = sorted(triangle_key([objp[i] for i in t]) for t in objt)
+with open(os.path.join(work, "mesh.stl"), "rb") as f:
+    f.seek(80)
+    (n,) = struct.unpack("<I", f.read(4))
+    stl, normals_ok = [], True
+    for _ in range(n):
+        rec = struct.unpack("<12fH", f.read(50))
+        nrm, a, b, c = rec[0:3], rec[3:6], rec[6:9], rec[9:12]
+        e1 = [b[k] - a[k] for k in range(3)]
+        e2 = [c[k] - a[k] for k in range(3)]
+        cr = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]]
+        length = sum(x * x for x in nrm) ** 0.5
+        if not (abs(length - 1.0) < 1e-5 and sum(nrm[k] * cr[k] for k in range(3)) > 0.0) or rec[12] != 0:
+            normals_ok = False
+        stl.append(triangle_key([a, b, c]))
+check(sorted(stl) == expected, "binary STL: the OBJ's triangles, same orientation")
+check(normals_ok, "binary STL: unit normals along each triangle's orientation, zero attributes")
+with open(os.path.join(work, "mesh.ply"), "rb") as f:
+    head = b""
+    while not head.endswith(b"end_header\n"):
+        head += f.read(1)
+    lines = head.decode().split("\n")
+    nv = int([l for l in lines if l.startswith("element vertex")][0].split()[2])
+    nf = int([l for l in lines if l.startswith("element face")][0].split()[2])
+    props = [l.split()[1:] for l in lines if l.startswith("property") and "list" not in l]
+    check([p[1] for p in props] == ["x", "y", "z", "nx", "ny", "nz", "u", "v"],
+          "PLY vertex properties: %s" % props)
+    check(lines[1] == "format binary_little_endian 1.0", "PLY format line")
+    fmt = "<" + "".join("d" if p[0] == "double" else "f" for p in props)
+    size = struct.calcsize(fmt)
+    verts = [struct.unpack(fmt, f.read(size)) for _ in range(nv)]
+    ply = []
+    for _ in range(nf):
+        (count,) = struct.unpack("<B", f.read(1))
+        ids = struct.unpack("<3i", f.read(12))
+        check(count == 3, "PLY faces are triangles")
+        ply.append(triangle_key([verts[i][0:3] for i in ids]))
+    check(f.read() == b"", "PLY ends after its faces")
+    unit = all(abs(sum(x * x for x in v[3:6]) - 1.0) < 1e-4 for v in verts)
+check(sorted(ply) == expected, "binary PLY: the OBJ's triangles, same orientation")
+check(unit, "PLY normals of unit length")
+
+# .vtp compression: LZ4 by default, --compression none / zlib / lzma, read back by VTK.
+sizes = {}
+for comp in (None, "none", "zlib", "lzma", "lz4"):
+    out = os.path.join(work, "mesh-%s.vtp" % (comp or "default"))
+    args = ["--surface", "torus", "--trims", trims, "--normalized-trims", "--resolution", "40",
+            "30", "-o", out, "--stats"]
+    if comp:
+        args += ["--compression", comp]
+    r = run(*args)
+    check(r.returncode == 0 and re.search(r"write time \(s\)", r.stdout) is not None,
+          "write .vtp (%s): %s" % (comp, r.stderr))
+    with open(out, "rb") as f:
+        head = f.read(300).decode("latin-1")
+    name = {None: "vtkLZ4DataCompressor", "lz4": "vtkLZ4DataCompressor",
+            "zlib": "vtkZLibDataCompressor", "lzma": "vtkLZMADataCompressor"}.get(comp)
+    check(('compressor="%s"' % name) in head if name else "compressor=" not in head,
+          ".vtp compressor %s: %s" % (comp, head[:200]))
+    sizes[comp] = os.path.getsize(out)
+check(sizes["none"] > sizes["lz4"] > sizes["zlib"], "compressed sizes: %s" % sizes)
+if shutil.which("pvpython"):
+    script = ("from vtkmodules.vtkIOXML import vtkXMLPolyDataReader\n"
+              "from vtkmodules.vtkIOPLY import vtkPLYReader\n"
+              "import sys\n"
+              "for p in sys.argv[1:]:\n"
+              "    r = vtkXMLPolyDataReader() if p.endswith('.vtp') else vtkPLYReader()\n"
+              "    r.SetFileName(p)\n"
+              "    r.Update()\n"
+              "    print(r.GetOutput().GetNumberOfCells())\n")
+    paths = [os.path.join(work, "mesh-%s.vtp" % c) for c in ("default", "none", "zlib", "lzma")]
+    paths.append(os.path.join(work, "mesh.ply"))
+    r = subprocess.run(["pvpython", "-c", script, *paths], capture_output=True, text=True,
+                       timeout=240)
+    read = [int(x) for x in r.stdout.split()] if r.returncode == 0 else []
+    check(read == [counts["vtp"]] * 5, "VTK reads every .vtp and the PLY back: %s %s" % (read, r.stderr[-300:]))
+
 # Screenshot under Xvfb (skipped where xvfb-run is missing), and a clear error without X.
 if shutil.which("xvfb-run"):
     png = os.path.join(work, "shot.png")
@@ -95,6 +198,7 @@ bad = [
     (("--resolution", "1000000", "1000000"), "MiB"),
     (("--domain", "1", "0", "0", "1", "--surface", "plane"), "domain must be finite"),
     (("--bogus",), "unknown option"),
+    (("--compression", "gzip", "-o", os.path.join(work, "c.vtp")), "--compression must be lz4, zlib, lzma or none, got 'gzip'"),
     (("--max-resolution", "0"), "--max-resolution needs an integer in [1, 1048576]"),
     (("--max-resolution",), "--max-resolution needs 1 value"),
     (("--threads", "-1"), "--threads needs an integer in [0, 256]"),
