@@ -189,8 +189,13 @@ bool ConstrainedDelaunay::Triangulate(const std::vector<const Ring*>& rings, con
   bool ok = false;
   try
   {
-    ok =
-      this->EarClipRing(rings) ? this->RunFromRing(box, options) : this->Run(rings, box, options);
+    // The general path also takes a ring whose ear-clipped start fails.
+    ok = this->EarClipRing(rings) && this->RunFromRing(box, options);
+    if (!ok)
+    {
+      this->Stats = CdtStats();
+      ok = this->Run(rings, box, options);
+    }
   }
   catch (...)
   {
@@ -893,7 +898,10 @@ void ConstrainedDelaunay::CommitCavity(int p, int splitA, int splitB, std::uint8
     this->Flag[3 * t + 1] = f;
     if (t2 < 0)
     {
-      this->Twin[3 * t + 1] = -1; // y ends an open boundary: the split segment's half to p
+      // y ends an open boundary: its edge to p is the split segment's half (and y starts no
+      // boundary edge, so its VertEdge is set here).
+      this->Twin[3 * t + 1] = -1;
+      this->VertEdge[y] = 3 * t + 1;
       continue;
     }
     this->Twin[3 * t + 1] = 3 * t2 + 2;
