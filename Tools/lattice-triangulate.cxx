@@ -776,12 +776,16 @@ int CompareWriting(vtkPolyData* reference, double referenceSeconds, double oursS
   return 0;
 }
 
-// Meshing time without the deviation measurement, which only --stats and --deviation ask for.
+// Meshing time without the measuring stages (chordal deviation; the angles and their quality
+// report), which only --stats and --deviation ask for.
 double MeshingSeconds(vtkTrimmedSurfaceTriangulator* t, double updateSeconds)
 {
   for (int k = 0; k < t->GetNumberOfStages(); ++k)
-    if (std::string(t->GetStageName(k)) == "measure chordal deviation")
+  {
+    const std::string stage = t->GetStageName(k);
+    if (stage == "measure chordal deviation" || stage == "measure angles")
       updateSeconds -= t->GetStageSeconds(k);
+  }
   return updateSeconds;
 }
 
