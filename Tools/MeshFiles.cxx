@@ -134,17 +134,24 @@ bool Close(File f, const std::string& path, std::string& error)
   return true;
 }
 
+// The checks both writers make first, and the triangles' corner ids.
+bool Prepare(
+  vtkPolyData* mesh, const char* format, std::vector<std::int64_t>& ids, std::string& error)
+{
+  if (!LittleEndian())
+  {
+    error = std::string("binary ") + format + " is written on little-endian machines only";
+    return false;
+  }
+  return Triangles(mesh, ids, error);
+}
+
 } // namespace
 
 bool WriteBinaryStl(vtkPolyData* mesh, const std::string& path, std::string& error)
 {
-  if (!LittleEndian())
-  {
-    error = "binary STL is written on little-endian machines only";
-    return false;
-  }
   std::vector<std::int64_t> ids;
-  if (!Triangles(mesh, ids, error))
+  if (!Prepare(mesh, "STL", ids, error))
     return false;
   const std::size_t n = ids.size() / 3;
   if (n > std::numeric_limits<std::uint32_t>::max())
@@ -221,13 +228,8 @@ bool WriteBinaryStl(vtkPolyData* mesh, const std::string& path, std::string& err
 
 bool WriteBinaryPly(vtkPolyData* mesh, const std::string& path, std::string& error)
 {
-  if (!LittleEndian())
-  {
-    error = "binary PLY is written on little-endian machines only";
-    return false;
-  }
   std::vector<std::int64_t> ids;
-  if (!Triangles(mesh, ids, error))
+  if (!Prepare(mesh, "PLY", ids, error))
     return false;
   vtkPoints* points = mesh->GetPoints();
   const vtkIdType np = points ? points->GetNumberOfPoints() : 0;
