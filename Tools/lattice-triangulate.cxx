@@ -38,6 +38,8 @@
 #include "vtkCADReader.h"
 #endif
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -698,6 +700,15 @@ void PrintModelStats(vtkTrimmedSurfaceTriangulator* t, vtkDataObject* input, dou
             << "read time (s)      " << readSeconds << "\n";
 }
 
+// Peak resident set size of this process, MiB (Linux reports ru_maxrss in KiB).
+double PeakResidentMiB()
+{
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0)
+    return 0.0;
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
 void PrintStats(vtkTrimmedSurfaceTriangulator* t, const Settings& s, double seconds)
 {
   vtkPolyData* mesh = t->GetOutput();
@@ -710,7 +721,10 @@ void PrintStats(vtkTrimmedSurfaceTriangulator* t, const Settings& s, double seco
             << "triangles          " << mesh->GetNumberOfPolys() << "\n"
             << "points             " << mesh->GetNumberOfPoints() << "\n"
             << "time (s)           " << seconds << "\n"
-            << "triangles/s        " << (seconds > 0 ? triangles / seconds : 0.0) << "\n";
+            << "triangles/s        " << (seconds > 0 ? triangles / seconds : 0.0) << "\n"
+            << "output memory (MiB) " << static_cast<double>(mesh->GetActualMemorySize()) / 1024.0
+            << "\n"
+            << "peak memory (MiB)  " << PeakResidentMiB() << " (the process so far)\n";
   for (int k = 0; k < t->GetNumberOfStages(); ++k)
     std::cout << "  stage            " << t->GetStageName(k) << ": " << t->GetStageSeconds(k)
               << " s\n";
@@ -731,6 +745,13 @@ void PrintStats(vtkTrimmedSurfaceTriangulator* t, const Settings& s, double seco
 void CompareWithVtk(vtkParametricFunction* surface, vtkTrimmedSurfaceTriangulator* t,
   const Settings& s, double seconds, vtkSmartPointer<vtkPolyData>& mesh, double& meshSeconds)
 {
+  // Ours first, before VTK's mesh takes memory too.
+  std::cout << "ours triangles                          " << t->GetOutput()->GetNumberOfPolys()
+            << "\n"
+            << "ours time (s)                           " << seconds << "\n"
+            << "ours output memory (MiB)                "
+            << static_cast<double>(t->GetOutput()->GetActualMemorySize()) / 1024.0 << "\n"
+            << "ours peak memory (MiB)                  " << PeakResidentMiB() << "\n";
   // Same surface, same number of cells; normals on, points in the same precision.
   vtkNew<vtkParametricFunctionSource> reference;
   reference->SetParametricFunction(surface);
