@@ -45,10 +45,24 @@ bool LittleEndian()
   return first == 1;
 }
 
-// The triangles' corner ids, whatever the cell array's storage; false if a poly is not a
-// triangle (or there are none to read).
-template<typename Array>
-bool Corners(vtkCellArray* polys, std::vector<std::int64_t>& ids)
+// The triangles' corner ids, read in place from the cell array's connectivity (32- or 64-bit
+// storage): no copy of it.
+struct CornerIds
+{
+  const vtkTypeInt32* I32 = nullptr;
+  const vtkTypeInt64* I64 = nullptr;
+  std::size_t Count = 0;
+  std::size_t size() const { return this->Count; }
+  std::int64_t operator[](std::size_t k) const
+  {
+    return this->I32 ? static_cast<std::int64_t>(this->I32[k])
+                     : static_cast<std::int64_t>(this->I64[k]);
+  }
+};
+
+// False if a poly is not a triangle.
+template<typename Array, typename Value>
+bool Corners(vtkCellArray* polys, const Value*& ids, std::size_t& count)
 {
   auto* offsets = Array::SafeDownCast(polys->GetOffsetsArray());
   auto* connectivity = Array::SafeDownCast(polys->GetConnectivityArray());
@@ -59,26 +73,24 @@ bool Corners(vtkCellArray* polys, std::vector<std::int64_t>& ids)
   for (vtkIdType c = 0; c < n; ++c)
     if (o[c + 1] - o[c] != 3)
       return false;
-  const vtkIdType m = connectivity->GetNumberOfValues();
-  const auto* p = connectivity->GetPointer(0);
-  ids.resize(static_cast<std::size_t>(m));
-  for (vtkIdType k = 0; k < m; ++k)
-    ids[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(p[k]);
+  count = static_cast<std::size_t>(connectivity->GetNumberOfValues());
+  ids = connectivity->GetPointer(0);
   return true;
 }
 
-bool Triangles(vtkPolyData* mesh, std::vector<std::int64_t>& ids, std::string& error)
+bool Triangles(vtkPolyData* mesh, CornerIds& ids, std::string& error)
 {
+  ids = CornerIds();
   vtkCellArray* polys = mesh->GetPolys();
   if (!polys || polys->GetNumberOfCells() == 0)
-  {
-    ids.clear();
     return true;
-  }
-  const bool ok = polys->IsStorage64Bit() ? Corners<vtkTypeInt64Array>(polys, ids)
-                                          : Corners<vtkTypeInt32Array>(polys, ids);
+  const bool ok = polys->IsStorage64Bit() ? Corners<vtkTypeInt64Array>(polys, ids.I64, ids.Count)
+                                          : Corners<vtkTypeInt32Array>(polys, ids.I32, ids.Count);
   if (!ok)
+  {
+    ids = CornerIds();
     error = "only triangle meshes can be written as binary STL or PLY";
+  }
   return ok;
 }
 
@@ -134,23 +146,32 @@ bool Close(File f, const std::string& path, std::string& error)
   return true;
 }
 
-// The checks both writers make first, and the triangles' corner ids.
-bool Prepare(
-  vtkPolyData* mesh, const char* format, std::vector<std::int64_t>& ids, std::string& error)
+// The checks both writers make first, and the triangles' corner ids (each one a point of the
+// mesh).
+bool Prepare(vtkPolyData* mesh, const char* format, CornerIds& ids, std::string& error)
 {
   if (!LittleEndian())
   {
     error = std::string("binary ") + format + " is written on little-endian machines only";
     return false;
   }
-  return Triangles(mesh, ids, error);
+  if (!Triangles(mesh, ids, error))
+    return false;
+  const std::int64_t np = mesh->GetPoints() ? mesh->GetPoints()->GetNumberOfPoints() : 0;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (ids[k] < 0 || ids[k] >= np)
+    {
+      error = "a triangle refers to a point that does not exist";
+      return false;
+    }
+  return true;
 }
 
 } // namespace
 
 bool WriteBinaryStl(vtkPolyData* mesh, const std::string& path, std::string& error)
 {
-  std::vector<std::int64_t> ids;
+  CornerIds ids;
   if (!Prepare(mesh, "STL", ids, error))
     return false;
   const std::size_t n = ids.size() / 3;
@@ -161,12 +182,6 @@ bool WriteBinaryStl(vtkPolyData* mesh, const std::string& path, std::string& err
   }
   vtkPoints* points = mesh->GetPoints();
   const std::size_t np = points ? static_cast<std::size_t>(points->GetNumberOfPoints()) : 0;
-  for (std::int64_t id : ids)
-    if (id < 0 || static_cast<std::size_t>(id) >= np)
-    {
-      error = "a triangle refers to a point that does not exist";
-      return false;
-    }
   std::vector<double> copy;
   const bool floats = points && points->GetDataType() == VTK_FLOAT;
   std::vector<float> floatCopy;
@@ -228,7 +243,7 @@ bool WriteBinaryStl(vtkPolyData* mesh, const std::string& path, std::string& err
 
 bool WriteBinaryPly(vtkPolyData* mesh, const std::string& path, std::string& error)
 {
-  std::vector<std::int64_t> ids;
+  CornerIds ids;
   if (!Prepare(mesh, "PLY", ids, error))
     return false;
   vtkPoints* points = mesh->GetPoints();
@@ -238,12 +253,6 @@ bool WriteBinaryPly(vtkPolyData* mesh, const std::string& path, std::string& err
     error = "binary PLY (int indices) holds at most 2^31 - 1 points";
     return false;
   }
-  for (std::int64_t id : ids)
-    if (id < 0 || id >= np)
-    {
-      error = "a triangle refers to a point that does not exist";
-      return false;
-    }
   const bool doubles = points && points->GetDataType() == VTK_DOUBLE;
   vtkDataArray* normals = mesh->GetPointData()->GetArray("Normals");
   vtkDataArray* tcoords = mesh->GetPointData()->GetArray("TCoords");
