@@ -700,6 +700,12 @@ void PrintModelStats(vtkTrimmedSurfaceTriangulator* t, vtkDataObject* input, dou
             << "read time (s)      " << readSeconds << "\n";
 }
 
+// The memory of the mesh's arrays, MiB.
+double OutputMiB(vtkPolyData* mesh)
+{
+  return static_cast<double>(mesh->GetActualMemorySize()) / 1024.0;
+}
+
 // Peak resident set size of this process, MiB (Linux reports ru_maxrss in KiB).
 double PeakResidentMiB()
 {
@@ -722,8 +728,7 @@ void PrintStats(vtkTrimmedSurfaceTriangulator* t, const Settings& s, double seco
             << "points             " << mesh->GetNumberOfPoints() << "\n"
             << "time (s)           " << seconds << "\n"
             << "triangles/s        " << (seconds > 0 ? triangles / seconds : 0.0) << "\n"
-            << "output memory (MiB) " << static_cast<double>(mesh->GetActualMemorySize()) / 1024.0
-            << "\n"
+            << "output memory (MiB) " << OutputMiB(mesh) << "\n"
             << "peak memory (MiB)  " << PeakResidentMiB() << " (the process so far)\n";
   for (int k = 0; k < t->GetNumberOfStages(); ++k)
     std::cout << "  stage            " << t->GetStageName(k) << ": " << t->GetStageSeconds(k)
@@ -749,8 +754,7 @@ void CompareWithVtk(vtkParametricFunction* surface, vtkTrimmedSurfaceTriangulato
   std::cout << "ours triangles                          " << t->GetOutput()->GetNumberOfPolys()
             << "\n"
             << "ours time (s)                           " << seconds << "\n"
-            << "ours output memory (MiB)                "
-            << static_cast<double>(t->GetOutput()->GetActualMemorySize()) / 1024.0 << "\n"
+            << "ours output memory (MiB)                " << OutputMiB(t->GetOutput()) << "\n"
             << "ours peak memory (MiB)                  " << PeakResidentMiB() << "\n";
   // Same surface, same number of cells; normals on, points in the same precision.
   vtkNew<vtkParametricFunctionSource> reference;

@@ -153,6 +153,26 @@ inline bool Finite(const Vec2& p)
 {
   return std::isfinite(p.u) && std::isfinite(p.v);
 }
+
+// The ring's vertices without consecutive repeats (nor a last one repeating the first) into
+// `v`; false when there are more than `max` of them or a coordinate is not finite.
+bool DistinctRingVertices(const Ring& ring, std::size_t max, std::vector<const RingVertex*>& v)
+{
+  v.clear();
+  for (const RingVertex& x : ring)
+  {
+    if (!Finite(x.P))
+      return false;
+    if (!v.empty() && x.P == v.back()->P)
+      continue;
+    if (v.size() == max)
+      return false;
+    v.push_back(&x);
+  }
+  while (!v.empty() && v.back()->P == v.front()->P)
+    v.pop_back();
+  return true;
+}
 } // namespace
 
 double RobustInCircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)
@@ -252,21 +272,10 @@ bool ConstrainedDelaunay::TriangulateSmall(const std::vector<const Ring*>& rings
   // already good: written directly, it is the result the general path would give.
   if (rings.size() != 1)
     return false;
-  const Ring& ring = *rings[0];
-  const RingVertex* v[4];
-  int n = 0;
-  for (const RingVertex& x : ring)
-  {
-    if (n > 0 && x.P == v[n - 1]->P)
-      continue;
-    if (n == 4)
-      return false;
-    v[n++] = &x;
-  }
-  while (n > 0 && v[n - 1]->P == v[0]->P)
-    --n;
-  if (n < 3)
+  std::vector<const RingVertex*>& v = this->RingV;
+  if (!DistinctRingVertices(*rings[0], 4, v) || v.size() < 3)
     return false;
+  const int n = static_cast<int>(v.size());
   for (int k = 0; k < n; ++k)
     if (RobustOrient(v[k]->P, v[(k + 1) % n]->P, v[(k + 2) % n]->P) <= 0.0)
       return false; // not strictly convex
@@ -329,22 +338,10 @@ bool ConstrainedDelaunay::EarClipRing(const std::vector<const Ring*>& rings)
   constexpr std::size_t kMax = 24;
   if (rings.size() != 1 || !rings[0] || rings[0]->size() > 2 * kMax)
     return false;
-  const Ring& ring = *rings[0];
-  this->RingVertexCount = ring.size();
+  this->RingVertexCount = rings[0]->size();
   std::vector<const RingVertex*>& v = this->RingV;
-  v.clear();
-  for (const RingVertex& x : ring)
-  {
-    if (!Finite(x.P))
-      return false;
-    if (!v.empty() && x.P == v.back()->P)
-      continue;
-    if (v.size() == kMax)
-      return false;
-    v.push_back(&x);
-  }
-  while (!v.empty() && v.back()->P == v.front()->P)
-    v.pop_back();
+  if (!DistinctRingVertices(*rings[0], kMax, v))
+    return false;
   const int n = static_cast<int>(v.size());
   if (n < 3)
     return false;

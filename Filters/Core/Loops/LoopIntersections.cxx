@@ -77,33 +77,35 @@ std::vector<std::pair<std::size_t, std::size_t>> CandidatePairs(
     const double c = (x - origin) * scale;
     return c < 0.0 ? 0 : (c >= cells ? cells - 1 : static_cast<int>(c));
   };
-  for (;;)
+  // The grid cells [ia, ib] x [ja, jb] of a segment's box grown by the tolerance (segments that
+  // only come within it of each other meet too), on the grid of n x n cells.
+  auto cells = [&](const Segment& g, int& ia, int& ib, int& ja, int& jb)
   {
     const double su = u1 > u0 ? n / (u1 - u0) : 0.0;
     const double sv = v1 > v0 ? n / (v1 - v0) : 0.0;
+    ia = cellOf(std::min(g.A.u, g.B.u) - tolerance, u0, su, n);
+    ib = cellOf(std::max(g.A.u, g.B.u) + tolerance, u0, su, n);
+    ja = cellOf(std::min(g.A.v, g.B.v) - tolerance, v0, sv, n);
+    jb = cellOf(std::max(g.A.v, g.B.v) + tolerance, v0, sv, n);
+  };
+  for (;;)
+  {
     double entries = 0.0;
     for (const Segment& g : s)
     {
-      const int ia = cellOf(std::min(g.A.u, g.B.u) - tolerance, u0, su, n);
-      const int ib = cellOf(std::max(g.A.u, g.B.u) + tolerance, u0, su, n);
-      const int ja = cellOf(std::min(g.A.v, g.B.v) - tolerance, v0, sv, n);
-      const int jb = cellOf(std::max(g.A.v, g.B.v) + tolerance, v0, sv, n);
+      int ia, ib, ja, jb;
+      cells(g, ia, ib, ja, jb);
       entries += static_cast<double>(ib - ia + 1) * static_cast<double>(jb - ja + 1);
     }
     if (n == 1 || entries <= 8.0 * static_cast<double>(s.size()))
       break;
     n = std::max(1, n / 2);
   }
-  const double su = u1 > u0 ? n / (u1 - u0) : 0.0;
-  const double sv = v1 > v0 ? n / (v1 - v0) : 0.0;
   std::vector<std::pair<std::int64_t, std::size_t>> entries; // (grid cell, segment)
   for (std::size_t k = 0; k < s.size(); ++k)
   {
-    // Boxes grown by the tolerance: segments that only come within it of each other meet too.
-    const int ia = cellOf(std::min(s[k].A.u, s[k].B.u) - tolerance, u0, su, n);
-    const int ib = cellOf(std::max(s[k].A.u, s[k].B.u) + tolerance, u0, su, n);
-    const int ja = cellOf(std::min(s[k].A.v, s[k].B.v) - tolerance, v0, sv, n);
-    const int jb = cellOf(std::max(s[k].A.v, s[k].B.v) + tolerance, v0, sv, n);
+    int ia, ib, ja, jb;
+    cells(s[k], ia, ib, ja, jb);
     for (int j = ja; j <= jb; ++j)
       for (int i = ia; i <= ib; ++i)
         entries.emplace_back(static_cast<std::int64_t>(j) * n + i, k);
