@@ -9,6 +9,7 @@
 #   Model/    B-rep models (faces sharing edges) and their watertight meshing
 set(_lt_core_folders Common Loops Lattice Cells Surface Pipeline Model)
 add_library(LatticeTriangulationCore STATIC
+  Common/Memory.cxx
   Common/Parallel.cxx
   Common/Predicates.cxx
   Loops/LoopIntersections.cxx
@@ -25,6 +26,7 @@ add_library(LatticeTriangulationCore STATIC
   Surface/MeshMeasures.cxx
   Surface/Nurbs.cxx
   Surface/NurbsShapes.cxx
+  Surface/RevolutionSurface.cxx
   Surface/Surface.cxx
   Surface/TriangleQuality.cxx
   Pipeline/MeshOptions.cxx

@@ -439,3 +439,47 @@ TEST(Pipeline, SidePointsLieBetweenCutCellsAndBothCellsUseThem)
   const auto onMiddleEdge = split.Sides.OnEdge(lattice::EdgeKey(false, 1, 0));
   EXPECT_GE(onMiddleEdge.size(), 1u);
 }
+
+// Buffers past Memory.h's large-block size take the huge-page path and are faulted in a chunk at
+// a time: every way of growing (push_back, Append, resize, reserve then Append) must keep the
+// values, across the small-to-large switch and across chunk boundaries, and the memory must be
+// releasable with std::free (as VTK does).
+TEST(Pipeline, LargeBuffersKeepTheirValuesAcrossGrowth)
+{
+  const std::size_t large = 3 * lattice::memory::LargeBlockBytes / sizeof(std::int32_t);
+  lattice::Buffer<std::int32_t> pushed;
+  for (std::size_t k = 0; k < large; ++k)
+    pushed.push_back(static_cast<std::int32_t>(k * 2654435761u));
+  lattice::Buffer<std::int32_t> appended;
+  std::vector<std::int32_t> block(12345);
+  while (appended.size() < large)
+  {
+    for (std::size_t k = 0; k < block.size(); ++k)
+      block[k] = static_cast<std::int32_t>((appended.size() + k) * 2654435761u);
+    appended.Append(block.data(), block.size());
+  }
+  lattice::Buffer<std::int32_t> sized;
+  sized.resize(large);
+  for (std::size_t k = 0; k < large; ++k)
+    sized[k] = static_cast<std::int32_t>(k * 2654435761u);
+  lattice::Buffer<std::int32_t> reserved;
+  reserved.reserve(large);
+  reserved.Append(large, 0);
+  for (std::size_t k = 0; k < large; ++k)
+    reserved[k] = static_cast<std::int32_t>(k * 2654435761u);
+  for (const lattice::Buffer<std::int32_t>* b : { &pushed, &appended, &sized, &reserved })
+  {
+    ASSERT_GE(b->size(), large);
+    for (std::size_t k = 0; k < b->size(); ++k)
+      ASSERT_EQ((*b)[k], static_cast<std::int32_t>(k * 2654435761u)) << k;
+  }
+  // Copies and moves keep them too; released memory is std::free'd.
+  lattice::Buffer<std::int32_t> copy = pushed;
+  EXPECT_TRUE(copy == pushed);
+  lattice::Buffer<std::int32_t> moved = std::move(copy);
+  EXPECT_TRUE(moved == pushed);
+  std::free(moved.Release());
+  EXPECT_TRUE(moved.empty());
+  moved.push_back(5);
+  EXPECT_EQ(moved[0], 5);
+}

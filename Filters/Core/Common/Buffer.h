@@ -1,8 +1,10 @@
-// A growable array of trivially copyable values in malloc'd memory, so that the VTK adapter
-// can hand finished buffers to vtkDataArray without copying (VTK frees them with free()).
+// A growable array of trivially copyable values in memory for std::free, so that the VTK
+// adapter can hand finished buffers to vtkDataArray without copying (VTK frees them with
+// free()). Large buffers live in huge pages faulted in ahead of the writes (Memory.h).
 #ifndef LatticeTriangulation_Buffer_h
 #define LatticeTriangulation_Buffer_h
 
+#include "Memory.h"
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
@@ -35,6 +37,7 @@ public:
     std::swap(this->Data, other.Data);
     std::swap(this->Size, other.Size);
     std::swap(this->Capacity, other.Capacity);
+    std::swap(this->Populated, other.Populated);
   }
 
   void reserve(std::size_t n)
@@ -43,25 +46,45 @@ public:
     {
       return;
     }
-    void* p = std::realloc(static_cast<void*>(this->Data), n * sizeof(T));
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < memory::LargeBlockBytes)
+    {
+      void* p = std::realloc(static_cast<void*>(this->Data), bytes);
+      if (!p)
+      {
+        throw std::bad_alloc();
+      }
+      this->Data = static_cast<T*>(p);
+      this->Capacity = this->Populated = n;
+      return;
+    }
+    T* p = static_cast<T*>(memory::Allocate(bytes));
     if (!p)
     {
       throw std::bad_alloc();
     }
-    this->Data = static_cast<T*>(p);
+    memory::Populate(p, this->Size * sizeof(T));
+    if (this->Size)
+    {
+      std::memcpy(static_cast<void*>(p), this->Data, this->Size * sizeof(T));
+    }
+    std::free(this->Data);
+    this->Data = p;
     this->Capacity = n;
+    this->Populated = this->Size;
   }
   /// Grows or shrinks; new elements are left uninitialised.
   void resize(std::size_t n)
   {
     this->reserve(n);
+    this->Populate(n);
     this->Size = n;
   }
   void push_back(const T& value)
   {
-    if (this->Size == this->Capacity)
+    if (this->Size == this->Populated)
     {
-      this->reserve(this->Capacity ? 2 * this->Capacity : 16);
+      this->Grow(1);
     }
     this->Data[this->Size++] = value;
   }
@@ -88,7 +111,7 @@ public:
   {
     T* p = this->Data;
     this->Data = nullptr;
-    this->Size = this->Capacity = 0;
+    this->Size = this->Capacity = this->Populated = 0;
     return p;
   }
 
@@ -110,19 +133,34 @@ public:
   }
 
 private:
-  // Room for n more elements, growing geometrically.
+  // Room for n more elements, growing geometrically, faulted in.
   void Grow(std::size_t n)
   {
     if (this->Size + n > this->Capacity)
     {
-      const std::size_t doubled = 2 * this->Capacity;
+      const std::size_t doubled = this->Capacity ? 2 * this->Capacity : 16;
       this->reserve(this->Size + n > doubled ? this->Size + n : doubled);
     }
+    this->Populate(this->Size + n);
+  }
+  // Faults in at least the first n elements (n <= Capacity) of a large block, a chunk at a time.
+  void Populate(std::size_t n)
+  {
+    if (n <= this->Populated)
+    {
+      return;
+    }
+    const std::size_t chunk = memory::PopulateChunkBytes / sizeof(T);
+    std::size_t target = n > this->Populated + chunk ? n : this->Populated + chunk;
+    target = target < this->Capacity ? target : this->Capacity;
+    memory::Populate(this->Data + this->Populated, (target - this->Populated) * sizeof(T));
+    this->Populated = target;
   }
 
   T* Data = nullptr;
   std::size_t Size = 0;
   std::size_t Capacity = 0;
+  std::size_t Populated = 0; // elements faulted in (all of a small block)
 };
 
 } // namespace lattice
