@@ -4,6 +4,7 @@
 #include "MeshTrimmedSurface.h"
 #include "ModelBlocks.h"
 #include "Nurbs.h"
+#include "RevolutionSurface.h"
 #include "TrimInput.h"
 
 #include "vtkCellArray.h"
@@ -17,8 +18,10 @@
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkObjectFactory.h"
+#include "vtkParametricEllipsoid.h"
 #include "vtkParametricFunction.h"
 #include "vtkParametricNURBSSurface.h"
+#include "vtkParametricTorus.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -31,6 +34,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -68,6 +72,24 @@ private:
   vtkParametricFunction* Function;
 };
 
+// The core's separable form of VTK's torus and ellipsoid; null for any other function.
+std::unique_ptr<lattice::RevolutionSurface> RevolutionFor(vtkParametricFunction* f)
+{
+  if (std::strcmp(f->GetClassName(), "vtkParametricTorus") == 0)
+  {
+    auto* torus = static_cast<vtkParametricTorus*>(f);
+    return std::make_unique<lattice::RevolutionSurface>(
+      lattice::RevolutionSurface::Torus(torus->GetRingRadius(), torus->GetCrossSectionRadius()));
+  }
+  if (std::strcmp(f->GetClassName(), "vtkParametricEllipsoid") == 0)
+  {
+    auto* e = static_cast<vtkParametricEllipsoid*>(f);
+    return std::make_unique<lattice::RevolutionSurface>(
+      lattice::RevolutionSurface::Ellipsoid(e->GetXRadius(), e->GetYRadius(), e->GetZRadius()));
+  }
+  return nullptr;
+}
+
 // Hands a core buffer to a VTK array without copying; VTK releases it with free().
 template<typename ArrayT, typename T>
 void Adopt(ArrayT* array, lattice::Buffer<T>& buffer, int components)
@@ -84,29 +106,35 @@ void Adopt(ArrayT* array, lattice::Buffer<T>& buffer, int components)
     reinterpret_cast<Value*>(buffer.Release()), values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
 }
 
-// Connectivity straight from the core's buffers (offsets 0, 3, 6, ...) and LatticeCell.
+// Connectivity straight from the core's buffers (offsets 0, 3, 6, ... built in a core buffer,
+// for its huge pages) and, when asked, LatticeCell.
 template<typename IdArray, typename CellIndexArray, typename Mesh>
-void FillTriangles(Mesh& mesh, vtkPolyData* output)
+void FillTriangles(Mesh& mesh, bool latticeCells, vtkPolyData* output)
 {
   using Id = typename IdArray::ValueType;
-  const vtkIdType numTriangles = static_cast<vtkIdType>(mesh.NumberOfTriangles());
-  vtkNew<IdArray> offsets;
-  offsets->SetNumberOfTuples(numTriangles + 1);
-  Id* o = offsets->GetPointer(0);
-  for (vtkIdType t = 0; t <= numTriangles; ++t)
+  const std::size_t numTriangles = mesh.NumberOfTriangles();
+  lattice::Buffer<Id> offsetValues;
+  offsetValues.resize(numTriangles + 1);
+  Id* o = offsetValues.data();
+  for (std::size_t t = 0; t <= numTriangles; ++t)
   {
     o[t] = static_cast<Id>(3 * t);
   }
+  vtkNew<IdArray> offsets;
+  Adopt(offsets.Get(), offsetValues, 1);
   vtkNew<IdArray> connectivity;
   Adopt(connectivity.Get(), mesh.Triangles, 1);
   vtkNew<vtkCellArray> polys;
   polys->SetData(offsets, connectivity);
   output->SetPolys(polys);
 
-  vtkNew<CellIndexArray> cells;
-  cells->SetName("LatticeCell");
-  Adopt(cells.Get(), mesh.TriangleCells, 1);
-  output->GetCellData()->AddArray(cells);
+  if (latticeCells)
+  {
+    vtkNew<CellIndexArray> cells;
+    cells->SetName("LatticeCell");
+    Adopt(cells.Get(), mesh.TriangleCells, 1);
+    output->GetCellData()->AddArray(cells);
+  }
 }
 
 // The core's parallel loop backed by vtkSMPTools, so that VTK's and ParaView's SMP settings
@@ -183,7 +211,7 @@ void AddSmallAngleReport(const lattice::QualityReport& q, vtkFieldData* fields)
 
 // The core's mesh into `output`, every array adopted without copying.
 void MoveToPolyData(lattice::SurfaceMesh& mesh, const lattice::MeshReport& report,
-  const lattice::MeshOptions& options, vtkPolyData* output)
+  const lattice::MeshOptions& options, bool uv, bool latticeCells, vtkPolyData* output)
 {
   vtkNew<vtkPoints> points;
   std::visit(
@@ -203,7 +231,8 @@ void MoveToPolyData(lattice::SurfaceMesh& mesh, const lattice::MeshReport& repor
     {
       // The (u,v) points themselves become the UV array.
       static_assert(sizeof(lattice::Vec2) == 2 * sizeof(double), "Vec2 must be two doubles");
-      output->GetPointData()->AddArray(AdoptNamed<vtkDoubleArray>("UV", planar.Points, 2));
+      if (uv)
+        output->GetPointData()->AddArray(AdoptNamed<vtkDoubleArray>("UV", planar.Points, 2));
       if (options.Normals)
         output->GetPointData()->SetNormals(AdoptNamed<vtkFloatArray>("Normals", mesh.Normals, 3));
       if (options.TextureCoordinates)
@@ -213,9 +242,9 @@ void MoveToPolyData(lattice::SurfaceMesh& mesh, const lattice::MeshReport& repor
           AdoptNamed<vtkFloatArray>("MinimumAngle", mesh.MinimumAngle, 1));
       using Index = typename std::decay_t<decltype(planar.Triangles)>::value_type;
       if constexpr (std::is_same<Index, std::int32_t>::value)
-        FillTriangles<vtkTypeInt32Array, vtkIntArray>(planar, output);
+        FillTriangles<vtkTypeInt32Array, vtkIntArray>(planar, latticeCells, output);
       else
-        FillTriangles<vtkTypeInt64Array, vtkIdTypeArray>(planar, output);
+        FillTriangles<vtkTypeInt64Array, vtkIdTypeArray>(planar, latticeCells, output);
     },
     mesh.Planar);
   if (options.ChordalDeviation)
@@ -457,7 +486,12 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
       return 0;
     }
   }
-  const lattice::Surface& surface = nurbs ? static_cast<const lattice::Surface&>(*nurbs) : generic;
+  // VTK's torus and ellipsoid as the core's surfaces of revolution: bitwise the same values,
+  // evaluated row by row (exact class only: a subclass may override Evaluate).
+  std::unique_ptr<lattice::RevolutionSurface> revolution = RevolutionFor(function);
+  const lattice::Surface& surface = nurbs ? static_cast<const lattice::Surface&>(*nurbs)
+    : revolution                          ? static_cast<const lattice::Surface&>(*revolution)
+                                          : generic;
 
   lattice::SurfaceMesh mesh;
   lattice::MeshReport report;
@@ -467,7 +501,8 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
   {
     return 0;
   }
-  MoveToPolyData(mesh, report, options, output);
+  MoveToPolyData(mesh, report, options, this->GenerateParametricCoordinates != 0,
+    this->GenerateLatticeCells != 0, output);
   return 1;
 }
 
@@ -552,6 +587,7 @@ lattice::MeshOptions vtkTrimmedSurfaceTriangulator::MakeOptions(vtkParametricFun
   options.TextureCoordinates = this->GenerateTextureCoordinates != 0;
   options.ChordalDeviation = this->GenerateChordalDeviation != 0;
   options.MinimumAngle = this->GenerateMinimumAngle != 0;
+  options.TriangleCells = this->GenerateLatticeCells != 0;
   options.ParallelFor = SMPParallelFor(this->NumberOfThreads);
   options.Progress = [this](double f)
   {
@@ -630,6 +666,10 @@ void vtkTrimmedSurfaceTriangulator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "GenerateTextureCoordinates: " << (this->GenerateTextureCoordinates ? "On" : "Off") << "\n";
   os << indent << "GenerateMinimumAngle: " << (this->GenerateMinimumAngle ? "On" : "Off") << "\n";
+  os << indent
+     << "GenerateParametricCoordinates: " << (this->GenerateParametricCoordinates ? "On" : "Off")
+     << "\n";
+  os << indent << "GenerateLatticeCells: " << (this->GenerateLatticeCells ? "On" : "Off") << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ChordalTolerance: " << this->ChordalTolerance << "\n";

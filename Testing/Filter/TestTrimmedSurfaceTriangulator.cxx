@@ -3,6 +3,8 @@
 #include "vtkParametricPlane.h"
 #include "vtkTrimmedSurfaceTriangulator.h"
 
+#include "RevolutionSurface.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -26,6 +28,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -95,6 +98,8 @@ TEST(TrimmedSurfaceTriangulator, TorusOutputArraysAreSane)
   f->SetTrimCoordinatesToNormalized();
   f->SetInputData(Loops({ Circle(0.5, 0.5, 0.4, 64), Circle(0.5, 0.5, 0.1, 16) }));
   f->SetResolution(40, 30);
+  f->GenerateParametricCoordinatesOn();
+  f->GenerateLatticeCellsOn();
   f->Update();
   vtkPolyData* out = f->GetOutput();
   ASSERT_GT(out->GetNumberOfCells(), 0);
@@ -239,7 +244,20 @@ TEST(TrimmedSurfaceTriangulator, PrecisionAndOptionalArrays)
   EXPECT_EQ(f->GetOutput()->GetPoints()->GetDataType(), VTK_FLOAT);
   EXPECT_EQ(f->GetOutput()->GetPointData()->GetNormals(), nullptr);
   EXPECT_EQ(f->GetOutput()->GetPointData()->GetTCoords(), nullptr);
-  EXPECT_NE(f->GetOutput()->GetPointData()->GetArray("UV"), nullptr);
+  // UV and LatticeCell only when asked for; asked, UV is the plane's own (u,v) grid.
+  EXPECT_EQ(f->GetOutput()->GetPointData()->GetArray("UV"), nullptr);
+  EXPECT_EQ(f->GetOutput()->GetCellData()->GetArray("LatticeCell"), nullptr);
+  f->GenerateParametricCoordinatesOn();
+  f->GenerateLatticeCellsOn();
+  f->Update();
+  ASSERT_NE(f->GetOutput()->GetPointData()->GetArray("UV"), nullptr);
+  ASSERT_NE(f->GetOutput()->GetCellData()->GetArray("LatticeCell"), nullptr);
+  EXPECT_EQ(f->GetOutput()->GetCellData()->GetArray("LatticeCell")->GetNumberOfTuples(),
+    f->GetOutput()->GetNumberOfCells());
+  EXPECT_EQ(f->GetOutput()->GetPointData()->GetArray("UV")->GetNumberOfTuples(),
+    f->GetOutput()->GetNumberOfPoints());
+  f->GenerateParametricCoordinatesOff();
+  f->GenerateLatticeCellsOff();
 
   // Normals at the poles (where S_u vanishes) are still unit length.
   f->GenerateNormalsOn();
@@ -455,4 +473,51 @@ TEST(TrimmedSurfaceTriangulator, ReportsTheRunItMade)
   f->Update();
   EXPECT_EQ(f->GetMeasuredDeviation()[0], 0.0);
   EXPECT_EQ(f->GetNumberOfStages(), 4);
+}
+
+// The filter evaluates VTK's torus and ellipsoid through the core's separable form
+// (RevolutionSurface): it must give VTK's own values, bit for bit, point by point and by rows.
+TEST(TrimmedSurfaceTriangulator, RevolutionSurfacesAreBitwiseVTK)
+{
+  vtkNew<vtkParametricTorus> torus;
+  torus->SetRingRadius(1.3);
+  torus->SetCrossSectionRadius(0.45);
+  vtkNew<vtkParametricEllipsoid> ellipsoid;
+  ellipsoid->SetXRadius(2.0);
+  ellipsoid->SetYRadius(0.7);
+  ellipsoid->SetZRadius(1.1);
+  const lattice::RevolutionSurface ours[2] = { lattice::RevolutionSurface::Torus(1.3, 0.45),
+    lattice::RevolutionSurface::Ellipsoid(2.0, 0.7, 1.1) };
+  vtkParametricFunction* theirs[2] = { torus.Get(), ellipsoid.Get() };
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> angle(-7.0, 7.0);
+  for (int s = 0; s < 2; ++s)
+  {
+    for (int row = 0; row < 50; ++row)
+    {
+      const double v = angle(random);
+      std::vector<double> us(40);
+      for (double& u : us)
+        u = angle(random);
+      std::vector<double> p(3 * us.size()), du(3 * us.size()), dv(3 * us.size());
+      ours[s].EvaluateRow(
+        v, lattice::Span<const double>(us.data(), us.size()), p.data(), du.data(), dv.data());
+      for (std::size_t i = 0; i < us.size(); ++i)
+      {
+        double uvw[3] = { us[i], v, 0.0 }, q[3], d[9];
+        theirs[s]->Evaluate(uvw, q, d);
+        double q2[3], du2[3], dv2[3];
+        ours[s].Evaluate(us[i], v, q2, du2, dv2);
+        for (int c = 0; c < 3; ++c)
+        {
+          ASSERT_EQ(p[3 * i + c], q[c]) << "surface " << s << " u " << us[i] << " v " << v;
+          ASSERT_EQ(du[3 * i + c], d[c]);
+          ASSERT_EQ(dv[3 * i + c], d[3 + c]);
+          ASSERT_EQ(q2[c], q[c]);
+          ASSERT_EQ(du2[c], d[c]);
+          ASSERT_EQ(dv2[c], d[3 + c]);
+        }
+      }
+    }
+  }
 }

@@ -103,86 +103,87 @@ bool UnitNormal(const double du[3], const double dv[3], double n[3])
   return true;
 }
 
+// Points, normals, texture coordinates and (u,v) of point k from its position and derivatives.
+template<typename Real>
+void AssemblePoint(const Surface& surface, Span<const Vec2> points, const Domain& d,
+  const SurfacePointBuffers<Real>& out, std::size_t k, const double p[3], double du[3],
+  double dv[3])
+{
+  const Vec2 uv = points[k];
+  if (out.Points)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      out.Points[3 * k + c] = static_cast<Real>(p[c]);
+    }
+  }
+  if (out.Normals)
+  {
+    // At a pole the normal is the limit from inside the domain: step towards the centre.
+    const double cu = 0.5 * (d.u0 + d.u1);
+    const double cv = 0.5 * (d.v0 + d.v1);
+    double n[3];
+    for (double t = 1e-7; !UnitNormal(du, dv, n); t *= 10.0)
+    {
+      if (t > 1e-2)
+      {
+        n[0] = 0.0;
+        n[1] = 0.0;
+        n[2] = 1.0;
+        break;
+      }
+      double q[3];
+      SurfaceDerivatives(surface, d, uv.u + t * (cu - uv.u), uv.v + t * (cv - uv.v), q, du, dv);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      out.Normals[3 * k + c] = static_cast<float>(n[c]);
+    }
+  }
+  if (out.TCoords)
+  {
+    const double su = 1.0 / (d.u1 - d.u0), sv = 1.0 / (d.v1 - d.v0);
+    out.TCoords[2 * k] = static_cast<float>((uv.u - d.u0) * su);
+    out.TCoords[2 * k + 1] = static_cast<float>((uv.v - d.v0) * sv);
+  }
+  if (out.UV)
+  {
+    out.UV[2 * k] = uv.u;
+    out.UV[2 * k + 1] = uv.v;
+  }
+}
+
 template<typename Real>
 void AssembleRange(const Surface& surface, Span<const Vec2> points, const Domain& d,
   const SurfacePointBuffers<Real>& out, std::size_t begin, std::size_t end)
 {
-  const double su = 1.0 / (d.u1 - d.u0);
-  const double sv = 1.0 / (d.v1 - d.v0);
-  const double cu = 0.5 * (d.u0 + d.u1);
-  const double cv = 0.5 * (d.v0 + d.v1);
-  // Runs of points on one lattice row (same v) go through EvaluateRow when that is faster.
-  const bool rows = surface.HasFastRows();
-  std::vector<double> us, rowP, rowDu, rowDv;
-  std::size_t runBegin = begin, runEnd = begin;
-  for (std::size_t k = begin; k < end; ++k)
+  if (!surface.HasFastRows())
   {
-    const Vec2 uv = points[k];
-    double p[3], du[3], dv[3], n[3];
-    if (rows)
+    for (std::size_t k = begin; k < end; ++k)
     {
-      if (k >= runEnd)
-      {
-        runBegin = k;
-        runEnd = k + 1;
-        while (runEnd < end && runEnd - runBegin < 4096 && points[runEnd].v == uv.v)
-          ++runEnd;
-        us.resize(runEnd - runBegin);
-        for (std::size_t r = runBegin; r < runEnd; ++r)
-          us[r - runBegin] = points[r].u;
-        rowP.resize(3 * us.size());
-        rowDu.resize(3 * us.size());
-        rowDv.resize(3 * us.size());
-        surface.EvaluateRow(uv.v, us, rowP.data(), rowDu.data(), rowDv.data());
-      }
-      for (int c = 0; c < 3; ++c)
-      {
-        p[c] = rowP[3 * (k - runBegin) + c];
-        du[c] = rowDu[3 * (k - runBegin) + c];
-        dv[c] = rowDv[3 * (k - runBegin) + c];
-      }
+      double p[3], du[3], dv[3];
+      SurfaceDerivatives(surface, d, points[k].u, points[k].v, p, du, dv);
+      AssemblePoint(surface, points, d, out, k, p, du, dv);
     }
-    else
+    return;
+  }
+  // Runs of points on one lattice row (same v) go through EvaluateRow, up to Run at a time,
+  // in scratch on the stack (no allocation in the workers).
+  constexpr std::size_t Run = 256;
+  double us[Run], rowP[3 * Run], rowDu[3 * Run], rowDv[3 * Run];
+  for (std::size_t k = begin; k < end;)
+  {
+    const double v = points[k].v;
+    std::size_t n = 0;
+    while (k + n < end && n < Run && points[k + n].v == v)
     {
-      SurfaceDerivatives(surface, d, uv.u, uv.v, p, du, dv);
+      us[n] = points[k + n].u;
+      ++n;
     }
-    if (out.Points)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        out.Points[3 * k + c] = static_cast<Real>(p[c]);
-      }
-    }
-    if (out.Normals)
-    {
-      // At a pole the normal is the limit from inside the domain: step towards the centre.
-      for (double t = 1e-7; !UnitNormal(du, dv, n); t *= 10.0)
-      {
-        if (t > 1e-2)
-        {
-          n[0] = 0.0;
-          n[1] = 0.0;
-          n[2] = 1.0;
-          break;
-        }
-        double q[3];
-        SurfaceDerivatives(surface, d, uv.u + t * (cu - uv.u), uv.v + t * (cv - uv.v), q, du, dv);
-      }
-      for (int c = 0; c < 3; ++c)
-      {
-        out.Normals[3 * k + c] = static_cast<float>(n[c]);
-      }
-    }
-    if (out.TCoords)
-    {
-      out.TCoords[2 * k] = static_cast<float>((uv.u - d.u0) * su);
-      out.TCoords[2 * k + 1] = static_cast<float>((uv.v - d.v0) * sv);
-    }
-    if (out.UV)
-    {
-      out.UV[2 * k] = uv.u;
-      out.UV[2 * k + 1] = uv.v;
-    }
+    surface.EvaluateRow(v, Span<const double>(us, n), rowP, rowDu, rowDv);
+    for (std::size_t r = 0; r < n; ++r)
+      AssemblePoint(surface, points, d, out, k + r, rowP + 3 * r, rowDu + 3 * r, rowDv + 3 * r);
+    k += n;
   }
 }
 
@@ -213,7 +214,7 @@ void AssembleSurfacePoints(const Surface& surface, Span<const Vec2> points, cons
   const SurfacePointBuffers<Real>& out, const ParallelFor& parallel)
 {
   const ParallelFor serial;
-  RunParallel(surface.IsThreadSafe() ? parallel : serial, points.size(), 4096,
+  RunParallel(surface.IsThreadSafe() ? parallel : serial, points.size(), 16384,
     [&](std::size_t begin, std::size_t end)
     { AssembleRange(surface, points, domain, out, begin, end); });
 }
