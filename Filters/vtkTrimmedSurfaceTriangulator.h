@@ -20,9 +20,9 @@
  * tolerance; see the README).
  *
  * Output: triangles; points S(u,v) (precision: OutputPointsPrecision); point data `Normals`
- * (unit S_u x S_v), `TCoords` ((u,v) normalised to [0,1] over the domain) and `UV` (raw
- * (u,v), double); cell data `LatticeCell` (index j * NU + i of the lattice cell holding each
- * triangle), and optionally `MinimumAngle` and `ChordalDeviation`; field data
+ * (unit S_u x S_v), `TCoords` ((u,v) normalised to [0,1] over the domain) and, when asked,
+ * `UV` (raw (u,v), double); cell data, when asked, `LatticeCell` (index j * NU + i of the
+ * lattice cell holding each triangle), `MinimumAngle` and `ChordalDeviation`; field data
  * `LatticeResolution` (NU, NV). Points shared by neighbouring triangles are stored
  * once.
  *
@@ -213,13 +213,25 @@ public:
   ///@}
 
   ///@{
-  /// Generate the `Normals` and `TCoords` point arrays (default on). `UV` is always written.
+  /// Generate the `Normals` and `TCoords` point arrays (default on).
   vtkSetMacro(GenerateNormals, vtkTypeBool);
   vtkGetMacro(GenerateNormals, vtkTypeBool);
   vtkBooleanMacro(GenerateNormals, vtkTypeBool);
   vtkSetMacro(GenerateTextureCoordinates, vtkTypeBool);
   vtkGetMacro(GenerateTextureCoordinates, vtkTypeBool);
   vtkBooleanMacro(GenerateTextureCoordinates, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Add the point array `UV` (each point's raw (u,v), 2 doubles) and the cell array
+  /// `LatticeCell` (index j * NU + i of the lattice cell holding each triangle), both off by
+  /// default: a quarter of the output's bytes that viewing and export do not need.
+  vtkSetMacro(GenerateParametricCoordinates, vtkTypeBool);
+  vtkGetMacro(GenerateParametricCoordinates, vtkTypeBool);
+  vtkBooleanMacro(GenerateParametricCoordinates, vtkTypeBool);
+  vtkSetMacro(GenerateLatticeCells, vtkTypeBool);
+  vtkGetMacro(GenerateLatticeCells, vtkTypeBool);
+  vtkBooleanMacro(GenerateLatticeCells, vtkTypeBool);
   ///@}
 
   ///@{
@@ -238,7 +250,8 @@ public:
   ///@}
 
   ///@{
-  /// Threads of the parallel stages (surface evaluation, deviation), through vtkSMPTools:
+  /// Threads of the parallel stages (the lattice, cut cells row by row, point compaction,
+  /// surface evaluation, deviation), through vtkSMPTools:
   /// default 0 = VTK's SMP settings as they are (STDThread where the backend is Sequential, as
   /// on Debian); N > 1 caps the threads for this filter's run; 1 runs serially, which a
   /// vtkParametricFunction subclass that is not safe to evaluate concurrently needs. The mesh
@@ -317,6 +330,8 @@ protected:
   vtkTypeBool GenerateNormals = 1;
   vtkTypeBool GenerateTextureCoordinates = 1;
   vtkTypeBool GenerateMinimumAngle = 0;
+  vtkTypeBool GenerateParametricCoordinates = 0;
+  vtkTypeBool GenerateLatticeCells = 0;
   int OutputPointsPrecision = DEFAULT_PRECISION;
   int NumberOfThreads = lattice::parameters::NumberOfThreads.Default;
 

@@ -441,7 +441,8 @@
         The input's polylines and polygons are the trimming loops, with (x, y) = (u, v)
         (or normalised [0,1] coordinates). Cells wholly inside the region become two
         triangles; cells cut by the loops become the polygons cell ∩ region, triangulated.
-        Output arrays: Normals, TCoords, UV (point data) and LatticeCell (cell data).
+        Output arrays: Normals and TCoords (point data); UV (point data) and LatticeCell (cell
+        data) when GenerateParametricCoordinates and GenerateLatticeCells are on.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -591,6 +592,18 @@
       <IntVectorProperty name="GenerateTextureCoordinates" command="SetGenerateTextureCoordinates"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateParametricCoordinates"
+                         command="SetGenerateParametricCoordinates"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add the point array UV: each point's raw (u,v).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateLatticeCells" command="SetGenerateLatticeCells"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add the cell array LatticeCell: the lattice cell j * NU + i of each
+        triangle.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="GenerateMinimumAngle" command="SetGenerateMinimumAngle"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">

@@ -241,8 +241,11 @@ struct Settings
   std::string SaveGeometryPath;
   int MaxResolution = parameters::MaximumResolution.Default;
   bool SinglePrecision = false;
+  bool UV = false;
+  bool LatticeCells = false;
   bool Stats = false;
   bool CompareVtk = false;
+  int Repeat = 1;
   bool Deviation = false;
   bool Help = false;
   bool AccuracyDriven() const
@@ -448,6 +451,11 @@ const std::vector<Option>& Options()
       } },
     { { "--single-precision" }, "", "write float points (default double)",
       Flag(&Settings::SinglePrecision) },
+    { { "--uv" }, "", "add the point array UV: each point's raw (u,v) (.vtp only)",
+      Flag(&Settings::UV) },
+    { { "--lattice-cells" }, "",
+      "add the cell array LatticeCell: the lattice cell j * NU + i of each triangle (.vtp only)",
+      Flag(&Settings::LatticeCells) },
     { { "-o", "--output" }, "FILE", "write the mesh: .vtp, .stl, .ply or .obj (by extension)",
       Text(&Settings::OutputPath) },
     { { "--compression" }, "NAME",
@@ -472,6 +480,16 @@ const std::vector<Option>& Options()
       "also time vtkParametricFunctionSource (untrimmed, same surface and resolution) and print "
       "both rates, for side-by-side benchmarks",
       Flag(&Settings::CompareVtk) },
+    { { "--repeat" }, "N",
+      "mesh N times (and, with --compare-vtk, run vtkParametricFunctionSource N times) and report "
+      "the fastest run of each: memory freed by one run is quicker to touch in the next (default "
+      "1, at most 100)",
+      [](Settings& s, const Values& v)
+      {
+        if (!ParseInt(v[0].c_str(), s.Repeat) || s.Repeat < 1 || s.Repeat > 100)
+          return Fail("--repeat needs an integer in [1, 100], got '" + v[0] + "'");
+        return 0;
+      } },
     { { "-h", "--help" }, "", "this text", Flag(&Settings::Help) },
   };
   return options;
@@ -579,6 +597,8 @@ void Configure(vtkTrimmedSurfaceTriangulator* t, vtkParametricFunction* surface,
   if (s.Normalized)
     t->SetTrimCoordinatesToNormalized();
   t->SetGenerateMinimumAngle(s.Stats);
+  t->SetGenerateParametricCoordinates(s.UV);
+  t->SetGenerateLatticeCells(s.LatticeCells);
   t->SetChordalTolerance(s.Tolerance);
   t->SetMaximumEdgeLength(s.MaxEdge);
   t->SetMaximumResolution(s.MaxResolution);
@@ -763,10 +783,16 @@ void CompareWithVtk(vtkParametricFunction* surface, vtkTrimmedSurfaceTriangulato
   reference->SetVResolution(t->GetResolutionUsed()[1]);
   reference->SetOutputPointsPrecision(
     s.SinglePrecision ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
-  const auto start = std::chrono::steady_clock::now();
-  reference->Update();
-  const double refSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double refSeconds = 0.0;
+  for (int r = 0; r < s.Repeat; ++r)
+  {
+    reference->Modified();
+    const auto start = std::chrono::steady_clock::now();
+    reference->Update();
+    const double run =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    refSeconds = r == 0 ? run : std::min(refSeconds, run);
+  }
   const double refTriangles = static_cast<double>(reference->GetOutput()->GetNumberOfCells());
   const double ours = static_cast<double>(t->GetOutput()->GetNumberOfCells()) / seconds;
   const double theirs = refTriangles / refSeconds;
@@ -870,12 +896,18 @@ int main(int argc, char* argv[])
     if (int rc = SaveGeometry(input, settings.SaveGeometryPath, errors))
       return rc;
 
-  const auto start = std::chrono::steady_clock::now();
-  triangulator->Update();
-  if (errors.Count > 0)
-    return 1;
-  const double seconds = MeshingSeconds(
-    triangulator, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  double seconds = 0.0;
+  for (int r = 0; r < settings.Repeat; ++r)
+  {
+    triangulator->Modified();
+    const auto start = std::chrono::steady_clock::now();
+    triangulator->Update();
+    if (errors.Count > 0)
+      return 1;
+    const double run = MeshingSeconds(triangulator,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    seconds = r == 0 ? run : std::min(seconds, run);
+  }
 
   if (settings.Stats)
   {

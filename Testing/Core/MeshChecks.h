@@ -434,7 +434,7 @@ inline Report CheckMesh(const lattice::PlanarMesh& mesh, const lattice::Domain& 
   double snapFraction = 0.1)
 {
   Report r;
-  if (mesh.Triangles.size() != 3 * mesh.NumberOfTriangles())
+  if (mesh.Triangles.size() % 3 != 0 || mesh.TriangleCells.size() != mesh.NumberOfTriangles())
   {
     r.Fail("Triangles and TriangleCells sizes disagree");
     return r;

@@ -158,9 +158,12 @@ void Run(const std::string& name, Setup setup)
   for (const bool refined : { false, true })
   {
     std::string first;
-    for (int threads : { 1, 2 })
+    for (int threads : { 1, 2, 5 })
     {
       vtkNew<vtkTrimmedSurfaceTriangulator> f;
+      // The recorded fingerprints cover every array the filter can write.
+      f->GenerateParametricCoordinatesOn();
+      f->GenerateLatticeCellsOn();
       setup(f.Get());
       if (!refined)
         f->SetCutCellMinimumAngle(0.0);
@@ -170,7 +173,7 @@ void Run(const std::string& name, Setup setup)
       if (threads == 1)
         first = fp;
       else
-        EXPECT_EQ(fp, first) << name << ": 2 threads differ from 1";
+        EXPECT_EQ(fp, first) << name << ": " << threads << " threads differ from 1";
     }
     Results().push_back({ refined ? name + "/refined" : name, first });
   }

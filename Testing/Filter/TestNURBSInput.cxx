@@ -170,6 +170,7 @@ TEST(NURBSInput, TrimmedNurbsFileMeshesItsRegion)
   m.Watch(f);
   f->SetInputConnection(reader->GetOutputPort());
   f->SetChordalTolerance(1e-4);
+  f->GenerateParametricCoordinatesOn();
   f->Update();
   EXPECT_EQ(m.Errors, 0) << m.All;
   vtkPolyData* out = f->GetOutput();

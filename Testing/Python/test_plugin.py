@@ -19,6 +19,16 @@ mesh = servermanager.Fetch(f)
 failures = []
 if mesh.GetNumberOfCells() == 0:
     failures.append("empty mesh")
+# UV and LatticeCell only when asked for.
+for name in ("UV",):
+    if mesh.GetPointData().GetArray(name) is not None:
+        failures.append("point array %s present with its option off" % name)
+if mesh.GetCellData().GetArray("LatticeCell") is not None:
+    failures.append("cell array LatticeCell present with its option off")
+f.GenerateParametricCoordinates = 1
+f.GenerateLatticeCells = 1
+f.UpdatePipeline()
+mesh = servermanager.Fetch(f)
 for name in ("Normals", "TCoords", "UV"):
     if mesh.GetPointData().GetArray(name) is None:
         failures.append("missing point array " + name)

@@ -91,6 +91,11 @@ public:
   Span<const EdgePoint> AllEdgePoints() const { return this->EdgePoints; }
   Span<const EdgePoint> PointsOnEdge(std::int64_t edgeKey) const;
   bool HasEdgePoints(std::int64_t cell) const;
+  /// Every such cell, in increasing order (for walking a row instead of searching per cell).
+  Span<const std::int64_t> CellsWithEdgePointsSorted() const
+  {
+    return { this->CellsWithEdgePoints.data(), this->CellsWithEdgePoints.size() };
+  }
 
 private:
   friend class LoopTracer;

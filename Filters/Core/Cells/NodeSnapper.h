@@ -25,6 +25,11 @@ public:
   /// Whether a corner of `cell` was moved (its polygons must then be clipped even when no
   /// loop passes through it).
   bool MovedCorner(std::int64_t cell) const;
+  /// Every such cell, in increasing order (after FinishCells).
+  Span<const std::int64_t> CellsWithMovedCornersSorted() const
+  {
+    return { this->CellsWithMovedCorners.data(), this->CellsWithMovedCorners.size() };
+  }
   bool Empty() const { return this->Moves.empty(); }
   std::size_t NumberOfMoves() const { return this->Moves.size(); }
 

@@ -18,8 +18,8 @@ struct BasicPlanarMesh
 {
   Buffer<Vec2> Points;
   Buffer<Index> Triangles;     // 3 point ids per triangle
-  Buffer<Index> TriangleCells; // lattice cell index (j * NU + i) per triangle
-  std::size_t NumberOfTriangles() const { return this->TriangleCells.size(); }
+  Buffer<Index> TriangleCells; // lattice cell index (j * NU + i) per triangle, or empty
+  std::size_t NumberOfTriangles() const { return this->Triangles.size() / 3; }
   void Clear()
   {
     this->Points.clear();

@@ -56,6 +56,9 @@ struct MeshOptions
   bool TextureCoordinates = true;
   bool ChordalDeviation = false; // per-triangle measured deviation, and its summary
   bool MinimumAngle = false;     // per-triangle smallest angle in 3D, degrees
+  /// Keep the lattice cell of each triangle (PlanarMesh::TriangleCells); off, it is neither
+  /// computed nor stored (the quality measure of MinimumAngle still keeps it).
+  bool TriangleCells = true;
 
   /// The parallel loop of the parallel stages (empty = serial).
   lattice::ParallelFor ParallelFor;

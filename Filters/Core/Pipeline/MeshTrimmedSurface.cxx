@@ -77,6 +77,11 @@ bool MeshWithIndex(const Surface& surface, const std::vector<Loop>& loops,
   lattice.NU = report.NU;
   lattice.NV = report.NV;
   lattice.Progress = ProgressBetween(options, 0.0, 0.7);
+  // The quality measure of the angles needs each triangle's cell.
+  lattice.TriangleCells = options.TriangleCells || options.MinimumAngle;
+  // Cut cells ask the surface for their stretch, from every thread.
+  if (!surface.IsThreadSafe())
+    lattice.ParallelFor = ParallelFor();
   lattice.Stretch = [&surface, &options](const Vec2& uv)
   {
     double p[3], du[3], dv[3];

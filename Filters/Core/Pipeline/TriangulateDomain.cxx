@@ -49,6 +49,11 @@ public:
     }
     return this->Callback(static_cast<double>(j) / this->Rows);
   }
+  // A report at row j whatever the step; false when it asks to abort.
+  bool At(int j) const
+  {
+    return !this->Callback || this->Callback(static_cast<double>(j) / this->Rows);
+  }
   // The last report; false when it asks to abort.
   bool Done() const { return !this->Callback || this->Callback(1.0); }
 
@@ -143,75 +148,116 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
 {
   const int nu = grid.NU();
   const int nv = grid.NV();
-  const std::size_t cells = static_cast<std::size_t>(grid.NumberOfCells());
   const RowProgress progress(options.Progress, nv);
   mesh.Points.resize(static_cast<std::size_t>(grid.NumberOfNodes()));
-  for (int j = 0; j <= nv; ++j)
+  mesh.Triangles.resize(6 * static_cast<std::size_t>(grid.NumberOfCells()));
+  const bool withCells = options.TriangleCells;
+  mesh.TriangleCells.resize(withCells ? 2 * static_cast<std::size_t>(grid.NumberOfCells()) : 0);
+  // Rows in parallel, in waves so that progress is reported from the calling thread; every row
+  // writes its own ranges.
+  const int wave = std::max(16, nv / 20);
+  for (int j0 = 0; j0 <= nv; j0 += wave)
   {
-    Vec2* row = mesh.Points.data() + grid.NodeIndex(0, j);
-    for (int i = 0; i <= nu; ++i)
-    {
-      row[i] = grid.Node(i, j);
-    }
-  }
-  mesh.Triangles.resize(6 * cells);
-  mesh.TriangleCells.resize(2 * cells);
-  Index* t = mesh.Triangles.data();
-  Index* c = mesh.TriangleCells.data();
-  for (int j = 0; j < nv; ++j)
-  {
-    if (!progress.Row(j))
+    if (!progress.At(j0))
     {
       return false;
     }
-    for (int i = 0; i < nu; ++i, t += 6, c += 2)
-    {
-      FullCell(grid, i, j, t);
-      c[0] = c[1] = static_cast<Index>(grid.CellIndex(i, j));
-    }
+    const int rows = std::min(wave, nv + 1 - j0);
+    RunParallel(options.ParallelFor, static_cast<std::size_t>(rows), 16,
+      [&](std::size_t begin, std::size_t end)
+      {
+        for (int j = j0 + static_cast<int>(begin); j < j0 + static_cast<int>(end); ++j)
+        {
+          Vec2* row = mesh.Points.data() + grid.NodeIndex(0, j);
+          for (int i = 0; i <= nu; ++i)
+          {
+            row[i] = grid.Node(i, j);
+          }
+          if (j == nv)
+          {
+            continue; // the top line of nodes has no cells above it
+          }
+          Index* t = mesh.Triangles.data() + 6 * grid.CellIndex(0, j);
+          for (int i = 0; i < nu; ++i, t += 6)
+          {
+            FullCell(grid, i, j, t);
+          }
+          if (withCells)
+          {
+            Index* c = mesh.TriangleCells.data() + 2 * grid.CellIndex(0, j);
+            for (int i = 0; i < nu; ++i, c += 2)
+            {
+              c[0] = c[1] = static_cast<Index>(grid.CellIndex(i, j));
+            }
+          }
+        }
+      });
   }
   return progress.Done();
 }
 
-template<typename Index>
-bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes,
-  const MeshOptions& options, CellTriangles<Index>& out, const SidePoints* sides)
+namespace
 {
-  const Lattice& grid = traced.Grid();
-  const RowProgress progress(options.Progress, grid.NV());
-  CellClipper clipper(traced, nodes, sides);
-  if (sides)
-    out.SteinerPoints = sides->Positions; // their ids follow the traced ones
-  PolygonTriangulator triangulator;
-  ConstrainedDelaunay cdt;
-  RefinementOptions refinement;
-  refinement.MinimumAngle = options.CutCellMinimumAngle;
-  refinement.PointsPerVertex = options.CutCellPointsPerVertex;
-  refinement.SplitTrimSegments = options.SplitTrimSegments;
-  // A snapped node leaves its lattice lines by up to the snap distance: the cell sides at it
-  // are bent, and must still not be split (the neighbouring cell shares them).
-  refinement.SideTolerance =
-    options.NodeSnapFraction * std::max(grid.CellWidth(), grid.CellHeight());
-  const bool useCdt = options.CutCellMinimumAngle > 0.0;
-  RefinementOptions plain = refinement;
-  plain.MinimumAngle = 0.0;
-  const std::int64_t firstSteinerId = traced.NumberOfIds();
-  std::vector<const Ring*> rings;
-  std::vector<Ring> stretched;
-  CellPolygons polygons;
-  out.Triangles.reserve(6 * static_cast<std::size_t>(grid.NumberOfCells()));
-  out.Cells.reserve(2 * static_cast<std::size_t>(grid.NumberOfCells()));
-  for (int j = 0; j < grid.NV(); ++j)
+// Membership of increasing cell indices in a sorted list, by walking it once.
+class SortedCursor
+{
+public:
+  SortedCursor(Span<const std::int64_t> sorted, std::int64_t first)
+    : At(std::lower_bound(sorted.begin(), sorted.end(), first))
+    , End(sorted.end())
   {
-    if (!progress.Row(j))
-    {
-      return false;
-    }
+  }
+  // For cell indices given in increasing order.
+  bool Contains(std::int64_t cell)
+  {
+    while (this->At != this->End && *this->At < cell)
+      ++this->At;
+    return this->At != this->End && *this->At == cell;
+  }
+
+private:
+  const std::int64_t* At;
+  const std::int64_t* End;
+};
+
+// One thread's tools for the cells of a row: the clipper, both triangulators and their buffers.
+class RowMesher
+{
+public:
+  RowMesher(const TracedLoops& traced, const NodeAliases& nodes, const MeshOptions& options,
+    const SidePoints* sides)
+    : Traced(traced)
+    , Nodes(nodes)
+    , Options(options)
+    , Clipper(traced, nodes, sides)
+    , UseCdt(options.CutCellMinimumAngle > 0.0)
+  {
+    const Lattice& grid = traced.Grid();
+    this->Refinement.MinimumAngle = options.CutCellMinimumAngle;
+    this->Refinement.PointsPerVertex = options.CutCellPointsPerVertex;
+    this->Refinement.SplitTrimSegments = options.SplitTrimSegments;
+    // A snapped node leaves its lattice lines by up to the snap distance: the cell sides at it
+    // are bent, and must still not be split (the neighbouring cell shares them).
+    this->Refinement.SideTolerance =
+      options.NodeSnapFraction * std::max(grid.CellWidth(), grid.CellHeight());
+    this->Plain = this->Refinement;
+    this->Plain.MinimumAngle = 0.0;
+  }
+
+  // The triangles of row j, cells in order, into `out` (appended); Steiner points new to the row
+  // are appended to out.SteinerPoints and numbered from firstRowSteinerId + their index there.
+  template<typename Index>
+  void Row(int j, std::int64_t firstRowSteinerId, CellTriangles<Index>& out)
+  {
+    const Lattice& grid = this->Traced.Grid();
     // Even-odd status of node (i, j): parity of the crossings on line j in columns < i.
-    const Span<const int> crossings = traced.CrossingColumns(j);
+    const Span<const int> crossings = this->Traced.CrossingColumns(j);
     std::size_t crossed = 0;
-    const Span<const Chain> rowChains = traced.ChainsInRow(j);
+    const Span<const Chain> rowChains = this->Traced.ChainsInRow(j);
     const Chain* chain = rowChains.begin();
+    // Cells with points on their sides or moved corners, walked along the row.
+    SortedCursor edgePoints(this->Traced.CellsWithEdgePointsSorted(), grid.CellIndex(0, j));
+    SortedCursor movedCorners(this->Nodes.CellsWithMovedCornersSorted(), grid.CellIndex(0, j));
     for (int i = 0; i < grid.NU(); ++i)
     {
       while (crossed < crossings.size() && crossings[crossed] < i)
@@ -227,105 +273,208 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
       }
       const Span<const Chain> chains(chain, static_cast<std::size_t>(chainEnd - chain));
       chain = chainEnd;
-      if (chains.empty() && (!inside || !(traced.HasEdgePoints(cell) || nodes.MovedCorner(cell))))
+      const bool clipped = edgePoints.Contains(cell) | movedCorners.Contains(cell);
+      if (chains.empty() && (!inside || !clipped))
       {
         if (inside)
         {
           std::int64_t quad[6];
           FullCell(grid, i, j, quad);
           out.Triangles.Append(quad, 6);
-          out.Cells.Append(2, static_cast<Index>(cell));
+          if (this->Options.TriangleCells)
+            out.Cells.Append(2, static_cast<Index>(cell));
         }
         continue;
       }
-      clipper.Clip(i, j, chains, inside, polygons);
-      const Vec2 low = grid.Node(i, j);
-      const Vec2 high = grid.Node(i + 1, j + 1);
-      // Angles measured as on the surface: v scaled by a power of two (exactly).
-      double stretch = 1.0;
-      if (useCdt && options.Stretch)
+      this->CutCell(i, j, chains, inside, firstRowSteinerId, out);
+    }
+  }
+
+private:
+  template<typename Index>
+  void CutCell(int i, int j, Span<const Chain> chains, bool inside, std::int64_t firstRowSteinerId,
+    CellTriangles<Index>& out)
+  {
+    const Lattice& grid = this->Traced.Grid();
+    const std::int64_t cell = grid.CellIndex(i, j);
+    this->Clipper.Clip(i, j, chains, inside, this->Polygons);
+    const Vec2 low = grid.Node(i, j);
+    const Vec2 high = grid.Node(i + 1, j + 1);
+    // Angles measured as on the surface: v scaled by a power of two (exactly).
+    double stretch = 1.0;
+    if (this->UseCdt && this->Options.Stretch)
+    {
+      const double s = this->Options.Stretch({ 0.5 * (low.u + high.u), 0.5 * (low.v + high.v) });
+      if (s > 0.0 && std::isfinite(s))
+        stretch =
+          std::ldexp(1.0, std::max(-30, std::min(30, static_cast<int>(std::lround(std::log2(s))))));
+    }
+    const CellBox box{ low.u, low.v * stretch, high.u, high.v * stretch };
+    // A cell no loop passes through (clipped only for a point on a side or a moved corner)
+    // is not refined: it keeps its fewest triangles, two for a square.
+    RefinementOptions cellRefinement = chains.empty() ? this->Plain : this->Refinement;
+    cellRefinement.SideTolerance *= std::max(1.0, stretch);
+    const CellPolygons& polygons = this->Polygons;
+    for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
+    {
+      const std::size_t before = out.Triangles.size();
+      bool done = false;
+      if (this->UseCdt)
       {
-        const double s = options.Stretch({ 0.5 * (low.u + high.u), 0.5 * (low.v + high.v) });
-        if (s > 0.0 && std::isfinite(s))
-          stretch = std::ldexp(
-            1.0, std::max(-30, std::min(30, static_cast<int>(std::lround(std::log2(s))))));
-      }
-      const CellBox box{ low.u, low.v * stretch, high.u, high.v * stretch };
-      // A cell no loop passes through (clipped only for a point on a side or a moved corner)
-      // is not refined: it keeps its fewest triangles, two for a square.
-      RefinementOptions cellRefinement = chains.empty() ? plain : refinement;
-      cellRefinement.SideTolerance *= std::max(1.0, stretch);
-      for (std::size_t o = 0; o < polygons.Outers.size(); ++o)
-      {
-        const std::size_t before = out.Triangles.size();
-        bool done = false;
-        if (useCdt)
+        this->Rings.assign(1, &polygons.Outers[o]);
+        for (const Ring& hole : polygons.Holes[o])
+          this->Rings.push_back(&hole);
+        if (stretch != 1.0)
         {
-          rings.assign(1, &polygons.Outers[o]);
-          for (const Ring& hole : polygons.Holes[o])
-            rings.push_back(&hole);
-          if (stretch != 1.0)
+          // Stretched copies of the rings (the clipper's stay as they are for the fallback).
+          this->Stretched.assign(this->Rings.size(), Ring());
+          for (std::size_t r = 0; r < this->Rings.size(); ++r)
           {
-            // Stretched copies of the rings (the clipper's stay as they are for the fallback).
-            stretched.assign(rings.size(), Ring());
-            for (std::size_t r = 0; r < rings.size(); ++r)
-            {
-              stretched[r] = *rings[r];
-              for (RingVertex& x : stretched[r])
-                x.P.v *= stretch;
-              rings[r] = &stretched[r];
-            }
+            this->Stretched[r] = *this->Rings[r];
+            for (RingVertex& x : this->Stretched[r])
+              x.P.v *= stretch;
+            this->Rings[r] = &this->Stretched[r];
           }
-          const std::size_t first = out.SteinerPoints.size();
-          done = cdt.Triangulate(rings, box, cellRefinement,
-            firstSteinerId + static_cast<std::int64_t>(first), out.Triangles, out.SteinerPoints);
-          for (std::size_t k = first; k < out.SteinerPoints.size(); ++k)
-            out.SteinerPoints[k].v /= stretch;
         }
-        if (!done)
-          triangulator.Triangulate(polygons.Outers[o], polygons.Holes[o], out.Triangles);
-        out.Cells.Append((out.Triangles.size() - before) / 3, static_cast<Index>(cell));
+        const std::size_t first = out.SteinerPoints.size();
+        done = this->Cdt.Triangulate(this->Rings, box, cellRefinement,
+          firstRowSteinerId + static_cast<std::int64_t>(first), out.Triangles, out.SteinerPoints);
+        for (std::size_t k = first; k < out.SteinerPoints.size(); ++k)
+          out.SteinerPoints[k].v /= stretch;
       }
+      if (!done)
+        this->Triangulator.Triangulate(polygons.Outers[o], polygons.Holes[o], out.Triangles);
+      if (this->Options.TriangleCells)
+        out.Cells.Append((out.Triangles.size() - before) / 3, static_cast<Index>(cell));
+    }
+  }
+
+  const TracedLoops& Traced;
+  const NodeAliases& Nodes;
+  const MeshOptions& Options;
+  CellClipper Clipper;
+  PolygonTriangulator Triangulator;
+  ConstrainedDelaunay Cdt;
+  RefinementOptions Refinement, Plain;
+  bool UseCdt;
+  std::vector<const Ring*> Rings;
+  std::vector<Ring> Stretched;
+  CellPolygons Polygons;
+};
+
+// Rows are meshed in waves (about 50 per run), each wave in parallel; between waves the calling
+// thread reports progress and appends the rows' results in order.
+int RowsPerWave(int rows)
+{
+  return std::max(8, rows / 50);
+}
+} // namespace
+
+template<typename Index>
+bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes,
+  const MeshOptions& options, CellTriangles<Index>& out, const SidePoints* sides)
+{
+  const Lattice& grid = traced.Grid();
+  const RowProgress progress(options.Progress, grid.NV());
+  if (sides)
+    out.SteinerPoints = sides->Positions; // their ids follow the traced ones
+  // Ids of Steiner points refinement adds: after the traced points and the side points. Each
+  // row numbers its own from there; appending a row shifts them past the rows before it, so the
+  // result is the serial one whatever the thread count.
+  const std::int64_t firstRowSteinerId =
+    traced.NumberOfIds() + static_cast<std::int64_t>(out.SteinerPoints.size());
+  out.Triangles.reserve(6 * static_cast<std::size_t>(grid.NumberOfCells()));
+  if (options.TriangleCells)
+    out.Cells.reserve(2 * static_cast<std::size_t>(grid.NumberOfCells()));
+  const int perWave = RowsPerWave(grid.NV());
+  std::vector<CellTriangles<Index>> rows(static_cast<std::size_t>(std::min(perWave, grid.NV())));
+  for (int wave = 0; wave < grid.NV(); wave += perWave)
+  {
+    if (!progress.At(wave))
+    {
+      return false;
+    }
+    const int count = std::min(perWave, grid.NV() - wave);
+    RunParallel(options.ParallelFor, static_cast<std::size_t>(count), 2,
+      [&](std::size_t begin, std::size_t end)
+      {
+        RowMesher mesher(traced, nodes, options, sides);
+        for (std::size_t r = begin; r < end; ++r)
+        {
+          CellTriangles<Index>& row = rows[r];
+          row.Triangles.clear();
+          row.Cells.clear();
+          row.SteinerPoints.clear();
+          mesher.Row(wave + static_cast<int>(r), firstRowSteinerId, row);
+        }
+      });
+    for (int r = 0; r < count; ++r)
+    {
+      CellTriangles<Index>& row = rows[static_cast<std::size_t>(r)];
+      const std::size_t first = out.Triangles.size();
+      out.Triangles.Append(row.Triangles.data(), row.Triangles.size());
+      const std::int64_t shift = traced.NumberOfIds() +
+        static_cast<std::int64_t>(out.SteinerPoints.size()) - firstRowSteinerId;
+      if (shift != 0 && !row.SteinerPoints.empty())
+        for (std::size_t k = first; k < out.Triangles.size(); ++k)
+          if (out.Triangles[k] >= firstRowSteinerId)
+            out.Triangles[k] += shift;
+      out.Cells.Append(row.Cells.data(), row.Cells.size());
+      out.SteinerPoints.insert(
+        out.SteinerPoints.end(), row.SteinerPoints.begin(), row.SteinerPoints.end());
     }
   }
   return progress.Done();
 }
 
 template<typename Index>
-void CompactPoints(
-  const TracedLoops& traced, CellTriangles<Index>& cells, BasicPlanarMesh<Index>& mesh)
+void CompactPoints(const TracedLoops& traced, CellTriangles<Index>& cells,
+  BasicPlanarMesh<Index>& mesh, const ParallelFor& parallel)
 {
   const std::int64_t tracedIds = traced.NumberOfIds();
-  const std::int64_t totalIds = tracedIds + static_cast<std::int64_t>(cells.SteinerPoints.size());
-  std::vector<std::int64_t> remap(static_cast<std::size_t>(totalIds), -1);
+  const std::size_t totalIds = static_cast<std::size_t>(tracedIds) + cells.SteinerPoints.size();
+  // remap[id]: 1 + the new id of a used point, 0 for an unused one.
+  Buffer<Index> remap;
+  remap.resize(totalIds);
+  RunParallel(parallel, totalIds, 1 << 16,
+    [&](std::size_t begin, std::size_t end)
+    { std::fill(remap.data() + begin, remap.data() + end, Index(0)); });
   for (std::int64_t id : cells.Triangles)
   {
-    remap[static_cast<std::size_t>(id)] = 0;
+    remap[static_cast<std::size_t>(id)] = 1;
   }
-  std::int64_t next = 0;
-  for (std::int64_t& r : remap)
+  Index next = 0;
+  for (Index& r : remap)
   {
-    if (r == 0)
+    if (r != 0)
     {
-      r = next++;
+      r = ++next;
     }
   }
   mesh.Points.resize(static_cast<std::size_t>(next));
-  for (std::int64_t id = 0; id < totalIds; ++id)
-  {
-    const std::int64_t r = remap[static_cast<std::size_t>(id)];
-    if (r >= 0)
+  RunParallel(parallel, totalIds, 1 << 16,
+    [&](std::size_t begin, std::size_t end)
     {
-      mesh.Points[static_cast<std::size_t>(r)] = id < tracedIds
-        ? traced.Point(id)
-        : cells.SteinerPoints[static_cast<std::size_t>(id - tracedIds)];
-    }
-  }
+      for (std::size_t id = begin; id < end; ++id)
+      {
+        const Index r = remap[id];
+        if (r != 0)
+        {
+          mesh.Points[static_cast<std::size_t>(r - 1)] = static_cast<std::int64_t>(id) < tracedIds
+            ? traced.Point(static_cast<std::int64_t>(id))
+            : cells.SteinerPoints[id - static_cast<std::size_t>(tracedIds)];
+        }
+      }
+    });
   mesh.Triangles.resize(cells.Triangles.size());
-  for (std::size_t k = 0; k < cells.Triangles.size(); ++k)
-  {
-    mesh.Triangles[k] = static_cast<Index>(remap[static_cast<std::size_t>(cells.Triangles[k])]);
-  }
+  RunParallel(parallel, cells.Triangles.size(), 1 << 16,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        mesh.Triangles[k] = remap[static_cast<std::size_t>(cells.Triangles[k])] - 1;
+      }
+    });
   mesh.TriangleCells.Swap(cells.Cells);
 }
 
@@ -378,7 +527,7 @@ void Triangulate(const MeshOptions& options, Span<const Loop> loops, BasicPlanar
     finished = ClipAndTriangulateCells(traced, nodes, options, cells, &sides);
     if (finished)
     {
-      CompactPoints(traced, cells, mesh);
+      CompactPoints(traced, cells, mesh, options.ParallelFor);
     }
   }
   if (!finished)
@@ -407,7 +556,9 @@ template bool ClipAndTriangulateCells(const TracedLoops&, const NodeAliases&, co
   CellTriangles<std::int64_t>&, const SidePoints*);
 template bool ClipAndTriangulateCells(const TracedLoops&, const NodeAliases&, const MeshOptions&,
   CellTriangles<std::int32_t>&, const SidePoints*);
-template void CompactPoints(const TracedLoops&, CellTriangles<std::int64_t>&, PlanarMesh&);
-template void CompactPoints(const TracedLoops&, CellTriangles<std::int32_t>&, PlanarMesh32&);
+template void CompactPoints(
+  const TracedLoops&, CellTriangles<std::int64_t>&, PlanarMesh&, const ParallelFor&);
+template void CompactPoints(
+  const TracedLoops&, CellTriangles<std::int32_t>&, PlanarMesh32&, const ParallelFor&);
 
 } // namespace lattice

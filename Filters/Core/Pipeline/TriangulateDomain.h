@@ -66,8 +66,8 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
 /// Stage "compact points": keeps the points the triangles use, numbered in id order (lattice
 /// nodes row-major first), and renumbers the triangles.
 template<typename Index>
-void CompactPoints(
-  const TracedLoops& traced, CellTriangles<Index>& cells, BasicPlanarMesh<Index>& mesh);
+void CompactPoints(const TracedLoops& traced, CellTriangles<Index>& cells,
+  BasicPlanarMesh<Index>& mesh, const ParallelFor& parallel = ParallelFor());
 
 /// The whole lattice, no trims: every node in row-major order, two triangles per cell.
 /// Returns false when progress asked to abort.
