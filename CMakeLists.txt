@@ -38,7 +38,7 @@ add_subdirectory(Filters/Core)
 # VTK, either ParaView's (9.2, with the plugin) or a standalone one (9.1: module only).
 set(LT_VTK_COMPONENTS CommonComputationalGeometry CommonCore CommonDataModel
   CommonExecutionModel CommonMisc)
-set(LT_VTK_APP_COMPONENTS FiltersSources IOXML IOGeometry IOPLY IOImage
+set(LT_VTK_APP_COMPONENTS FiltersSources IOXML IOParallelXML IOGeometry IOPLY IOImage
   RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType)
 if (LT_WITH_PARAVIEW)
   find_package(ParaView 5.10 REQUIRED)

@@ -27,6 +27,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
@@ -424,10 +425,42 @@ vtkMTimeType vtkTrimmedSurfaceTriangulator::GetMTime()
   return t;
 }
 
+int vtkTrimmedSurfaceTriangulator::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // Piece k of n is a band of lattice rows (MeshOptions::Piece): pvbatch under MPI meshes a
+  // surface in parallel, a streaming writer piece by piece.
+  outputVector->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
+int vtkTrimmedSurfaceTriangulator::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Every piece needs every trimming loop (or the whole model): ask for the whole input.
+  if (inputVector[0]->GetNumberOfInformationObjects() > 0)
+  {
+    vtkInformation* in = inputVector[0]->GetInformationObject(0);
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
+  return 1;
+}
+
 int vtkTrimmedSurfaceTriangulator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+    : 0;
+  this->Piece = std::max(0, piece);
+  this->NumberOfPieces = std::max(1, pieces);
   output->Initialize();
   this->NumberOfFaces = this->NumberOfFacesMeshed = this->NumberOfPlacedCopies = 0;
   this->NumberOfBoundaryEdges = this->NumberOfNonManifoldEdges = 0;
@@ -445,7 +478,8 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
   {
     if (lattice::input::IsModel(blocks))
     {
-      return this->RequestModel(blocks, output);
+      // A model is not split into pieces yet: piece 0 holds all of it, the others are empty.
+      return this->Piece == 0 ? this->RequestModel(blocks, output) : 1;
     }
     std::string error;
     if (!lattice::input::ReadTrimmedSurfaceBlocks(
@@ -589,6 +623,8 @@ lattice::MeshOptions vtkTrimmedSurfaceTriangulator::MakeOptions(vtkParametricFun
   options.MinimumAngle = this->GenerateMinimumAngle != 0;
   options.TriangleCells = this->GenerateLatticeCells != 0;
   options.ParallelFor = SMPParallelFor(this->NumberOfThreads);
+  options.Piece = std::min(this->Piece, this->NumberOfPieces - 1);
+  options.NumberOfPieces = this->NumberOfPieces;
   options.Progress = [this](double f)
   {
     this->UpdateProgress(f);

@@ -290,6 +290,8 @@ protected:
   ~vtkTrimmedSurfaceTriangulator() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// The core's options from this filter's properties, for `function`.
   lattice::MeshOptions MakeOptions(vtkParametricFunction* function);
@@ -330,6 +332,9 @@ protected:
   vtkTypeBool GenerateNormals = 1;
   vtkTypeBool GenerateTextureCoordinates = 1;
   vtkTypeBool GenerateMinimumAngle = 0;
+  // The piece the pipeline asked for in this RequestData (MakeOptions reads it).
+  int Piece = 0;
+  int NumberOfPieces = 1;
   vtkTypeBool GenerateParametricCoordinates = 0;
   vtkTypeBool GenerateLatticeCells = 0;
   int OutputPointsPrecision = DEFAULT_PRECISION;

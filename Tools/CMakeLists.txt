@@ -3,7 +3,7 @@ add_executable(lattice-triangulate lattice-triangulate.cxx MeshFiles.cxx)
 target_link_libraries(lattice-triangulate PRIVATE
   LatticeTriangulation::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonComputationalGeometry VTK::FiltersSources
-  VTK::IOXML VTK::IOGeometry VTK::IOImage VTK::IOLegacy
+  VTK::IOXML VTK::IOParallelXML VTK::IOGeometry VTK::IOImage VTK::IOLegacy
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 target_compile_options(lattice-triangulate PRIVATE ${LT_WARNING_FLAGS})
 # CAD files (.step, .iges, .brep) through the CAD reader module, when it is built.

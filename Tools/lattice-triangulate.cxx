@@ -30,6 +30,7 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLMultiBlockDataReader.h"
 #include "vtkXMLMultiBlockDataWriter.h"
+#include "vtkXMLPPolyDataWriter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -246,6 +247,7 @@ struct Settings
   bool Stats = false;
   bool CompareVtk = false;
   int Repeat = 1;
+  int Pieces = 1;
   bool Deviation = false;
   bool Help = false;
   bool AccuracyDriven() const
@@ -456,7 +458,8 @@ const std::vector<Option>& Options()
     { { "--lattice-cells" }, "",
       "add the cell array LatticeCell: the lattice cell j * NU + i of each triangle (.vtp only)",
       Flag(&Settings::LatticeCells) },
-    { { "-o", "--output" }, "FILE", "write the mesh: .vtp, .stl, .ply or .obj (by extension)",
+    { { "-o", "--output" }, "FILE",
+      "write the mesh: .vtp, .stl, .ply or .obj (by extension); .pvtp with --pieces",
       Text(&Settings::OutputPath) },
     { { "--compression" }, "NAME",
       "compressor of .vtp output: lz4 (default: fast, read by ParaView 5.11 and VTK 9.1), zlib "
@@ -480,6 +483,16 @@ const std::vector<Option>& Options()
       "also time vtkParametricFunctionSource (untrimmed, same surface and resolution) and print "
       "both rates, for side-by-side benchmarks",
       Flag(&Settings::CompareVtk) },
+    { { "--pieces" }, "N",
+      "mesh and write N bands of lattice rows one after another (a mesh larger than memory): "
+      "needs -o FILE.pvtp, which lists the pieces FILE_k.vtp written beside it (default 1, at "
+      "most 65536)",
+      [](Settings& s, const Values& v)
+      {
+        if (!ParseInt(v[0].c_str(), s.Pieces) || s.Pieces < 1 || s.Pieces > 65536)
+          return Fail("--pieces needs an integer in [1, 65536], got '" + v[0] + "'");
+        return 0;
+      } },
     { { "--repeat" }, "N",
       "mesh N times (and, with --compare-vtk, run vtkParametricFunctionSource N times) and report "
       "the fastest run of each: memory freed by one run is quicker to touch in the next (default "
@@ -567,14 +580,21 @@ int ParseArguments(int argc, char* argv[], Settings& s)
   if (!s.OutputPath.empty())
   {
     const std::string ext = Extension(s.OutputPath);
-    if (ext != "vtp" && ext != "stl" && ext != "ply" && ext != "obj")
-      return Fail(
-        "cannot write '" + s.OutputPath + "': the extension must be .vtp, .stl, .ply or .obj");
+    if (ext != "vtp" && ext != "stl" && ext != "ply" && ext != "obj" && ext != "pvtp")
+      return Fail("cannot write '" + s.OutputPath +
+        "': the extension must be .vtp, .stl, .ply, .obj or (with --pieces) .pvtp");
   }
   if (!s.InputPath.empty() && !s.TrimsPath.empty())
     return Fail("--input and --trims exclude each other: the file holds its own trims");
   if (!s.InputPath.empty() && s.CompareVtk)
     return Fail("--compare-vtk times --surface, not the surface of --input");
+  if (s.Pieces > 1 && Extension(s.OutputPath) != "pvtp")
+    return Fail("--pieces writes the pieces into a .pvtp file: give -o FILE.pvtp");
+  if (s.Pieces > 1 && (s.CompareVtk || !s.ScreenshotPath.empty() || s.Repeat > 1))
+    return Fail("--pieces streams the mesh to its file: it does not go with --compare-vtk, "
+                "--screenshot or --repeat");
+  if (s.Pieces == 1 && Extension(s.OutputPath) == "pvtp")
+    return Fail("a .pvtp file is written piece by piece: give --pieces N (N > 1)");
   return 0;
 }
 
@@ -858,6 +878,39 @@ int SaveGeometry(vtkDataObject* input, const std::string& path, ErrorCollector& 
   return 0;
 }
 
+// --pieces: vtkXMLPPolyDataWriter asks the filter for each piece in turn (a band of lattice
+// rows) and writes it before the next, so only one piece is in memory at a time.
+int WritePieces(vtkTrimmedSurfaceTriangulator* t, const Settings& s, ErrorCollector& errors)
+{
+  vtkNew<vtkXMLPPolyDataWriter> w;
+  errors.Watch(w);
+  w->SetInputConnection(t->GetOutputPort());
+  w->SetFileName(s.OutputPath.c_str());
+  w->SetNumberOfPieces(s.Pieces);
+  w->SetStartPiece(0);
+  w->SetEndPiece(s.Pieces - 1);
+  w->SetDataModeToAppended();
+  if (s.Compression == "none")
+    w->SetCompressorTypeToNone();
+  else if (s.Compression == "zlib")
+    w->SetCompressorTypeToZLib();
+  else if (s.Compression == "lzma")
+    w->SetCompressorTypeToLZMA();
+  else
+    w->SetCompressorTypeToLZ4();
+  const int before = errors.Count;
+  const auto start = std::chrono::steady_clock::now();
+  if (!w->Write() || errors.Count != before)
+    return Fail("could not write '" + s.OutputPath + "'");
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (s.Stats)
+    std::cout << "pieces             " << s.Pieces << " (" << s.OutputPath << ")\n"
+              << "time (s)           " << seconds << " (meshing and writing, piece by piece)\n"
+              << "peak memory (MiB)  " << PeakResidentMiB() << " (the process so far)\n";
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -896,6 +949,8 @@ int main(int argc, char* argv[])
     if (int rc = SaveGeometry(input, settings.SaveGeometryPath, errors))
       return rc;
 
+  if (settings.Pieces > 1)
+    return WritePieces(triangulator, settings, errors);
   double seconds = 0.0;
   for (int r = 0; r < settings.Repeat; ++r)
   {

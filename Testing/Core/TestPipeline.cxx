@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -482,4 +483,104 @@ TEST(Pipeline, LargeBuffersKeepTheirValuesAcrossGrowth)
   EXPECT_TRUE(moved.empty());
   moved.push_back(5);
   EXPECT_EQ(moved[0], 5);
+}
+
+namespace
+{
+Loop PieceCircle(double cu, double cv, double r, int n, double phase = 0.0)
+{
+  Loop loop;
+  for (int k = 0; k < n; ++k)
+  {
+    const double a = phase + 2.0 * 3.14159265358979323846 * k / n;
+    loop.Points.push_back({ cu + r * std::cos(a), cv + r * std::sin(a) });
+  }
+  return loop;
+}
+
+// Each triangle as its three (u,v) points, rotated to start at the smallest (orientation kept).
+using UvTriangle = std::array<std::pair<double, double>, 3>;
+std::vector<UvTriangle> UvTriangles(const lattice::PlanarMesh& mesh)
+{
+  std::vector<UvTriangle> out;
+  for (std::size_t t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    UvTriangle tri;
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      const Vec2 p = mesh.Points[static_cast<std::size_t>(mesh.Triangles[3 * t + k])];
+      tri[k] = { p.u, p.v };
+    }
+    std::rotate(tri.begin(), std::min_element(tri.begin(), tri.end()), tri.end());
+    out.push_back(tri);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}
+
+// Pieces (MeshOptions::Piece of NumberOfPieces) are bands of lattice rows: together they are the
+// whole mesh, bitwise: the same triangles with the same (u,v) points, none twice; more pieces
+// than rows leave some empty. Untrimmed, trimmed, refined (Steiner and side points) or not.
+TEST(Pipeline, PiecesTogetherAreTheWholeMesh)
+{
+  const std::vector<Loop> trimmed = { PieceCircle(0.5, 0.5, 0.41, 97, 0.1),
+    PieceCircle(0.35, 0.55, 0.1, 31), Square(0.62, 0.3, 0.71, 0.38) };
+  int cases = 0;
+  for (const auto& loops : { std::vector<Loop>{}, trimmed })
+    for (const double angle : { 0.0, 20.0 })
+    {
+      lattice::MeshOptions options;
+      options.NU = 23;
+      options.NV = 19;
+      options.CutCellMinimumAngle = angle;
+      lattice::PlanarMesh whole;
+      lattice::Diagnostics d;
+      lattice::TriangulateDomain(options, loops, whole, d);
+      ASSERT_TRUE(d.Ok());
+      const std::vector<UvTriangle> expected = UvTriangles(whole);
+      ASSERT_GT(expected.size(), 100u);
+      for (const int pieces : { 1, 2, 3, 7, 19, 25 })
+      {
+        std::vector<UvTriangle> together;
+        int empty = 0;
+        for (int piece = 0; piece < pieces; ++piece)
+        {
+          options.Piece = piece;
+          options.NumberOfPieces = pieces;
+          options.ParallelFor = lattice::ThreadParallelFor(piece % 2 + 1);
+          lattice::PlanarMesh part;
+          lattice::TriangulateDomain(options, loops, part, d);
+          ASSERT_TRUE(d.Ok());
+          const std::vector<UvTriangle> mine = UvTriangles(part);
+          empty += mine.empty() ? 1 : 0;
+          // Only points its triangles use.
+          std::vector<bool> used(part.Points.size(), false);
+          for (auto id : part.Triangles)
+            used[static_cast<std::size_t>(id)] = true;
+          EXPECT_EQ(std::count(used.begin(), used.end(), false), 0);
+          together.insert(together.end(), mine.begin(), mine.end());
+        }
+        std::sort(together.begin(), together.end());
+        EXPECT_EQ(together, expected) << pieces << " pieces, angle " << angle;
+        // Bands of no rows are empty; trimmed, so are bands outside the region.
+        if (loops.empty())
+          EXPECT_EQ(empty, std::max(0, pieces - options.NV));
+        else
+          EXPECT_GE(empty, std::max(0, pieces - options.NV));
+        ++cases;
+      }
+      options.Piece = 0;
+      options.NumberOfPieces = 1;
+    }
+  EXPECT_EQ(cases, 24);
+  // A piece outside [0, pieces) is refused with a message.
+  lattice::MeshOptions bad;
+  bad.Piece = 3;
+  bad.NumberOfPieces = 3;
+  lattice::PlanarMesh mesh;
+  lattice::Diagnostics d;
+  lattice::TriangulateDomain(bad, {}, mesh, d);
+  ASSERT_FALSE(d.Ok());
+  EXPECT_NE(d.Errors[0].find("piece"), std::string::npos);
 }

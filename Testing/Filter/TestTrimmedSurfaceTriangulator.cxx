@@ -521,3 +521,70 @@ TEST(TrimmedSurfaceTriangulator, RevolutionSurfacesAreBitwiseVTK)
     }
   }
 }
+
+namespace
+{
+// Each triangle as its three 3D points, rotated to start at the smallest, sorted.
+std::vector<std::array<std::array<double, 3>, 3>> PointTriangles(vtkPolyData* mesh)
+{
+  std::vector<std::array<std::array<double, 3>, 3>> out;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, n, ids);
+    std::array<std::array<double, 3>, 3> t;
+    for (int k = 0; k < 3; ++k)
+      mesh->GetPoint(ids[k], t[static_cast<std::size_t>(k)].data());
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    out.push_back(t);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}
+
+// The filter honours piece requests: pieces are bands of lattice rows and together give the
+// serial mesh, triangle for triangle with bitwise-equal points, untrimmed and trimmed; the
+// trims are the whole input in every piece.
+TEST(TrimmedSurfaceTriangulator, PiecesTogetherAreTheSerialMesh)
+{
+  vtkNew<vtkParametricTorus> torus;
+  for (const bool trimmed : { false, true })
+  {
+    vtkNew<vtkTrimmedSurfaceTriangulator> serial;
+    serial->SetParametricFunction(torus);
+    serial->SetResolution(60, 45);
+    if (trimmed)
+    {
+      serial->SetTrimCoordinatesToNormalized();
+      serial->SetInputData(Loops({ Circle(0.5, 0.5, 0.4, 64), Circle(0.5, 0.5, 0.1, 16) }));
+    }
+    serial->Update();
+    const auto expected = PointTriangles(serial->GetOutput());
+    ASSERT_GT(expected.size(), 1000u);
+    for (const int pieces : { 2, 3, 8 })
+    {
+      std::vector<std::array<std::array<double, 3>, 3>> together;
+      for (int piece = 0; piece < pieces; ++piece)
+      {
+        vtkNew<vtkTrimmedSurfaceTriangulator> f;
+        f->SetParametricFunction(torus);
+        f->SetResolution(60, 45);
+        if (trimmed)
+        {
+          f->SetTrimCoordinatesToNormalized();
+          f->SetInputData(Loops({ Circle(0.5, 0.5, 0.4, 64), Circle(0.5, 0.5, 0.1, 16) }));
+        }
+        f->UpdatePiece(piece, pieces, 0);
+        const auto mine = PointTriangles(f->GetOutput());
+        EXPECT_LT(mine.size(), expected.size());
+        together.insert(together.end(), mine.begin(), mine.end());
+      }
+      std::sort(together.begin(), together.end());
+      EXPECT_TRUE(together == expected)
+        << pieces << " pieces, trimmed " << trimmed << ": " << together.size()
+        << " triangles, serial " << expected.size();
+    }
+  }
+}

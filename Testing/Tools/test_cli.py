@@ -171,6 +171,48 @@ if shutil.which("pvpython"):
     read = [int(x) for x in r.stdout.split()] if r.returncode == 0 else []
     check(read == [counts["vtp"]] * 5, "VTK reads every .vtp and the PLY back: %s %s" % (read, r.stderr[-300:]))
 
+# --pieces: a .pvtp of N bands of lattice rows, written one after another, that together are the
+# single-file mesh (triangle for triangle, points bitwise); misuse is a command-line error.
+whole = os.path.join(work, "whole.vtp")
+pieced = os.path.join(work, "pieced.pvtp")
+for p in [pieced] + [os.path.join(work, "pieced_%d.vtp" % k) for k in range(3)]:
+    if os.path.exists(p):
+        os.remove(p)
+r1 = run("--trims", trims, "--normalized-trims", "--resolution", "50", "40", "-o", whole)
+r2 = run("--trims", trims, "--normalized-trims", "--resolution", "50", "40", "--pieces", "3",
+         "-o", pieced, "--stats")
+check(r1.returncode == 0 and r2.returncode == 0 and "pieces             3" in r2.stdout,
+      "--pieces 3: " + r1.stderr + r2.stderr)
+check(all(os.path.exists(os.path.join(work, "pieced_%d.vtp" % k)) for k in range(3)),
+      "--pieces 3 writes pieced_0..2.vtp")
+if shutil.which("pvpython"):
+    script = ("from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPPolyDataReader\n"
+              "import sys\n"
+              "def tris(m):\n"
+              "    out = []\n"
+              "    for c in range(m.GetNumberOfCells()):\n"
+              "        ids = m.GetCell(c).GetPointIds()\n"
+              "        t = [m.GetPoint(ids.GetId(k)) for k in range(3)]\n"
+              "        i = t.index(min(t))\n"
+              "        out.append(tuple(t[i:] + t[:i]))\n"
+              "    return sorted(out)\n"
+              "a = vtkXMLPolyDataReader(); a.SetFileName(sys.argv[1]); a.Update()\n"
+              "b = vtkXMLPPolyDataReader(); b.SetFileName(sys.argv[2]); b.Update()\n"
+              "ta, tb = tris(a.GetOutput()), tris(b.GetOutput())\n"
+              "print(len(ta), len(tb), ta == tb)\n")
+    r = subprocess.run(["pvpython", "-c", script, whole, pieced], capture_output=True, text=True,
+                       timeout=240)
+    words = r.stdout.split()
+    check(r.returncode == 0 and len(words) == 3 and words[2] == "True" and int(words[0]) > 1000,
+          "the pieces together are the single-file mesh: %s %s" % (r.stdout, r.stderr[-300:]))
+for args, what in ((["--pieces", "3", "-o", os.path.join(work, "x.vtp")], ".pvtp"),
+                   (["--pieces", "3"], ".pvtp"),
+                   (["-o", os.path.join(work, "x.pvtp")], "--pieces"),
+                   (["--pieces", "3", "--compare-vtk", "-o", pieced], "--compare-vtk"),
+                   (["--pieces", "0"], "--pieces")):
+    r = run(*args)
+    check(r.returncode == 2 and what in r.stderr, "%s: %s" % (" ".join(args), r.stderr))
+
 # Screenshot under Xvfb (skipped where xvfb-run is missing), and a clear error without X.
 if shutil.which("xvfb-run"):
     png = os.path.join(work, "shot.png")

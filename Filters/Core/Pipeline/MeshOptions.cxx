@@ -45,6 +45,14 @@ bool MeshOptions::Validate(Diagnostics& diagnostics) const
     diagnostics.Errors.push_back(msg.str());
     return false;
   }
+  if (this->NumberOfPieces < 1 || this->Piece < 0 || this->Piece >= this->NumberOfPieces)
+  {
+    std::ostringstream msg;
+    msg << "piece must be in [0, number of pieces) with at least one piece, got piece "
+        << this->Piece << " of " << this->NumberOfPieces;
+    diagnostics.Errors.push_back(msg.str());
+    return false;
+  }
   return InRange(this->LoopTolerance, parameters::LoopTolerance,
            "loop tolerance (a fraction of the domain diagonal)", diagnostics) &&
     InRange(

@@ -60,6 +60,13 @@ struct MeshOptions
   /// computed nor stored (the quality measure of MinimumAngle still keeps it).
   bool TriangleCells = true;
 
+  /// Piece Piece of NumberOfPieces: only the cells of the piece's band of lattice rows
+  /// (PieceRows), with the points their triangles use. The pieces together are the whole mesh:
+  /// the same triangles, none twice, points on the bands' common lines at bitwise-equal
+  /// positions.
+  int Piece = 0;
+  int NumberOfPieces = 1;
+
   /// The parallel loop of the parallel stages (empty = serial).
   lattice::ParallelFor ParallelFor;
   /// Called with the fraction done in [0, 1]; returning false aborts the run.

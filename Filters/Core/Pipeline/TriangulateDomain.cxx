@@ -79,6 +79,13 @@ void FullCell(const Lattice& grid, int i, int j, Id* t)
 
 } // namespace
 
+RowBand PieceRows(int piece, int pieces, int nv)
+{
+  const auto at = [&](int k)
+  { return static_cast<int>(static_cast<std::int64_t>(nv) * k / pieces); };
+  return { at(piece), at(piece + 1) };
+}
+
 std::uint64_t EstimateMemoryBytes(int nu, int nv)
 {
   // Per cell: two triangles in the core (ids + cell index) and in the VTK output; per node:
@@ -147,12 +154,22 @@ template<typename Index>
 bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlanarMesh<Index>& mesh)
 {
   const int nu = grid.NU();
-  const int nv = grid.NV();
-  const RowProgress progress(options.Progress, nv);
-  mesh.Points.resize(static_cast<std::size_t>(grid.NumberOfNodes()));
-  mesh.Triangles.resize(6 * static_cast<std::size_t>(grid.NumberOfCells()));
+  const RowBand band = PieceRows(options.Piece, options.NumberOfPieces, grid.NV());
+  const RowProgress progress(options.Progress, grid.NV());
+  if (band.End == band.Begin)
+  {
+    mesh.Clear();
+    return progress.Done();
+  }
+  // Nodes of lines band.Begin .. band.End, cells of rows band.Begin .. band.End - 1; ids and
+  // offsets relative to the band's first node and cell.
+  const int nv = band.End - band.Begin;
+  const std::int64_t firstNode = grid.NodeIndex(0, band.Begin);
+  const std::size_t cells = static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv);
+  mesh.Points.resize(static_cast<std::size_t>(nu + 1) * static_cast<std::size_t>(nv + 1));
+  mesh.Triangles.resize(6 * cells);
   const bool withCells = options.TriangleCells;
-  mesh.TriangleCells.resize(withCells ? 2 * static_cast<std::size_t>(grid.NumberOfCells()) : 0);
+  mesh.TriangleCells.resize(withCells ? 2 * cells : 0);
   // Rows in parallel, in waves so that progress is reported from the calling thread; every row
   // writes its own ranges.
   const int wave = std::max(16, nv / 20);
@@ -166,25 +183,28 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
     RunParallel(options.ParallelFor, static_cast<std::size_t>(rows), 16,
       [&](std::size_t begin, std::size_t end)
       {
-        for (int j = j0 + static_cast<int>(begin); j < j0 + static_cast<int>(end); ++j)
+        for (int r = j0 + static_cast<int>(begin); r < j0 + static_cast<int>(end); ++r)
         {
-          Vec2* row = mesh.Points.data() + grid.NodeIndex(0, j);
+          const int j = band.Begin + r;
+          Vec2* row = mesh.Points.data() + (grid.NodeIndex(0, j) - firstNode);
           for (int i = 0; i <= nu; ++i)
           {
             row[i] = grid.Node(i, j);
           }
-          if (j == nv)
+          if (r == nv)
           {
             continue; // the top line of nodes has no cells above it
           }
-          Index* t = mesh.Triangles.data() + 6 * grid.CellIndex(0, j);
+          Index* t = mesh.Triangles.data() + 6 * static_cast<std::size_t>(r) * nu;
           for (int i = 0; i < nu; ++i, t += 6)
           {
             FullCell(grid, i, j, t);
+            for (int k = 0; k < 6; ++k)
+              t[k] = static_cast<Index>(t[k] - firstNode);
           }
           if (withCells)
           {
-            Index* c = mesh.TriangleCells.data() + 2 * grid.CellIndex(0, j);
+            Index* c = mesh.TriangleCells.data() + 2 * static_cast<std::size_t>(r) * nu;
             for (int i = 0; i < nu; ++i, c += 2)
             {
               c[0] = c[1] = static_cast<Index>(grid.CellIndex(i, j));
@@ -383,18 +403,22 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
   // result is the serial one whatever the thread count.
   const std::int64_t firstRowSteinerId =
     traced.NumberOfIds() + static_cast<std::int64_t>(out.SteinerPoints.size());
-  out.Triangles.reserve(6 * static_cast<std::size_t>(grid.NumberOfCells()));
+  const RowBand band = PieceRows(options.Piece, options.NumberOfPieces, grid.NV());
+  const std::size_t bandCells =
+    static_cast<std::size_t>(grid.NU()) * static_cast<std::size_t>(band.End - band.Begin);
+  out.Triangles.reserve(6 * bandCells);
   if (options.TriangleCells)
-    out.Cells.reserve(2 * static_cast<std::size_t>(grid.NumberOfCells()));
-  const int perWave = RowsPerWave(grid.NV());
-  std::vector<CellTriangles<Index>> rows(static_cast<std::size_t>(std::min(perWave, grid.NV())));
-  for (int wave = 0; wave < grid.NV(); wave += perWave)
+    out.Cells.reserve(2 * bandCells);
+  const int perWave = RowsPerWave(band.End - band.Begin);
+  std::vector<CellTriangles<Index>> rows(
+    static_cast<std::size_t>(std::max(0, std::min(perWave, band.End - band.Begin))));
+  for (int wave = band.Begin; wave < band.End; wave += perWave)
   {
     if (!progress.At(wave))
     {
       return false;
     }
-    const int count = std::min(perWave, grid.NV() - wave);
+    const int count = std::min(perWave, band.End - wave);
     RunParallel(options.ParallelFor, static_cast<std::size_t>(count), 2,
       [&](std::size_t begin, std::size_t end)
       {

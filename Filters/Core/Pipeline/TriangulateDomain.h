@@ -40,6 +40,17 @@ bool ValidateLattice(const MeshOptions& options, Diagnostics& diagnostics);
 bool FitsInt32(int nu, int nv, Span<const Loop> loops, double steinerPerVertex = 0.0,
   const Domain* domain = nullptr);
 
+/// Lattice rows [Begin, End) of cells.
+struct RowBand
+{
+  int Begin = 0;
+  int End = 0;
+};
+
+/// The rows of piece `piece` of `pieces` on a lattice of `nv` rows: equal bands in order
+/// (empty when there are more pieces than rows).
+RowBand PieceRows(int piece, int pieces, int nv);
+
 /// The triangles of every cell, before compaction: 64-bit ids (lattice nodes and traced
 /// points, numbered sparsely, then the Steiner points refinement added, from
 /// TracedLoops::NumberOfIds() on) and the cell of each triangle.
@@ -59,6 +70,7 @@ struct CellTriangles
 /// Returns false when progress asked to abort.
 /// `sides`: points on the cells' sides (SplitCellSides, ids from traced.NumberOfIds() on),
 /// which become the first Steiner points.
+/// Only the rows of the options' piece (PieceRows).
 template<typename Index>
 bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes,
   const MeshOptions& options, CellTriangles<Index>& out, const SidePoints* sides = nullptr);
@@ -69,8 +81,9 @@ template<typename Index>
 void CompactPoints(const TracedLoops& traced, CellTriangles<Index>& cells,
   BasicPlanarMesh<Index>& mesh, const ParallelFor& parallel = ParallelFor());
 
-/// The whole lattice, no trims: every node in row-major order, two triangles per cell.
-/// Returns false when progress asked to abort.
+/// The whole lattice, no trims: every node in row-major order, two triangles per cell; for a
+/// piece, its rows of cells and the node lines around them. Returns false when progress asked
+/// to abort.
 template<typename Index>
 bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlanarMesh<Index>& mesh);
 
