@@ -552,14 +552,18 @@ TEST(TrimmedSurfaceTriangulator, PiecesTogetherAreTheSerialMesh)
   vtkNew<vtkParametricTorus> torus;
   for (const bool trimmed : { false, true })
   {
-    vtkNew<vtkTrimmedSurfaceTriangulator> serial;
-    serial->SetParametricFunction(torus);
-    serial->SetResolution(60, 45);
-    if (trimmed)
+    auto configure = [&](vtkTrimmedSurfaceTriangulator* f)
     {
-      serial->SetTrimCoordinatesToNormalized();
-      serial->SetInputData(Loops({ Circle(0.5, 0.5, 0.4, 64), Circle(0.5, 0.5, 0.1, 16) }));
-    }
+      f->SetParametricFunction(torus);
+      f->SetResolution(60, 45);
+      if (trimmed)
+      {
+        f->SetTrimCoordinatesToNormalized();
+        f->SetInputData(Loops({ Circle(0.5, 0.5, 0.4, 64), Circle(0.5, 0.5, 0.1, 16) }));
+      }
+    };
+    vtkNew<vtkTrimmedSurfaceTriangulator> serial;
+    configure(serial);
     serial->Update();
     const auto expected = PointTriangles(serial->GetOutput());
     ASSERT_GT(expected.size(), 1000u);
@@ -569,13 +573,7 @@ TEST(TrimmedSurfaceTriangulator, PiecesTogetherAreTheSerialMesh)
       for (int piece = 0; piece < pieces; ++piece)
       {
         vtkNew<vtkTrimmedSurfaceTriangulator> f;
-        f->SetParametricFunction(torus);
-        f->SetResolution(60, 45);
-        if (trimmed)
-        {
-          f->SetTrimCoordinatesToNormalized();
-          f->SetInputData(Loops({ Circle(0.5, 0.5, 0.4, 64), Circle(0.5, 0.5, 0.1, 16) }));
-        }
+        configure(f);
         f->UpdatePiece(piece, pieces, 0);
         const auto mine = PointTriangles(f->GetOutput());
         EXPECT_LT(mine.size(), expected.size());
