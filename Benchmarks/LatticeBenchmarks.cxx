@@ -8,10 +8,13 @@
 #include "NurbsShapes.h"
 #include "vtkParametricNURBSSurface.h"
 
+#include "vtkCellArray.h"
 #include "vtkNew.h"
 #include "vtkParametricFunctionSource.h"
 #include "vtkParametricTorus.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 #include <benchmark/benchmark.h>
 
@@ -29,6 +32,55 @@ void TorusLattice(benchmark::State& state)
   f->SetParametricFunction(torus);
   f->SetResolution(n, n);
   f->SetNumberOfThreads(threads);
+  vtkIdType triangles = 0;
+  for (auto _ : state)
+  {
+    f->Modified();
+    f->Update();
+    triangles = f->GetOutput()->GetNumberOfCells();
+  }
+  state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["triangles/s"] = benchmark::Counter(
+    static_cast<double>(triangles) * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+// The torus trimmed by a disk with two holes (normalised coordinates), as in
+// Benchmarks/scaling.py's trimmed rows: cut cells, clipping and refinement on top of the lattice.
+vtkSmartPointer<vtkPolyData> DiskWithHoles()
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  auto circle = [&](double cu, double cv, double r, int n, bool clockwise)
+  {
+    const vtkIdType first = points->GetNumberOfPoints();
+    lines->InsertNextCell(n + 1);
+    for (int k = 0; k < n; ++k)
+    {
+      const double a = (clockwise ? -2.0 : 2.0) * 3.14159265358979323846 * k / n;
+      lines->InsertCellPoint(
+        points->InsertNextPoint(cu + r * std::cos(a), cv + r * std::sin(a), 0));
+    }
+    lines->InsertCellPoint(first);
+  };
+  circle(0.5, 0.5, 0.45, 400, false);
+  circle(0.35, 0.55, 0.12, 120, true);
+  circle(0.65, 0.4, 0.08, 90, true);
+  auto loops = vtkSmartPointer<vtkPolyData>::New();
+  loops->SetPoints(points);
+  loops->SetLines(lines);
+  return loops;
+}
+
+void TrimmedTorusLattice(benchmark::State& state)
+{
+  const int n = static_cast<int>(state.range(0));
+  vtkNew<vtkParametricTorus> torus;
+  vtkNew<vtkTrimmedSurfaceTriangulator> f;
+  f->SetParametricFunction(torus);
+  f->SetInputData(DiskWithHoles());
+  f->SetTrimCoordinatesToNormalized();
+  f->SetResolution(n, n);
+  f->SetNumberOfThreads(static_cast<int>(state.range(1)));
   vtkIdType triangles = 0;
   for (auto _ : state)
   {
@@ -171,12 +223,20 @@ BENCHMARK(NurbsPointEvaluation)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK(NurbsTorusLattice)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(NurbsTorusParametricFunctionSource)->Arg(1000)->Unit(benchmark::kMillisecond);
+// The scaling table's cases (Benchmarks/scaling.py runs them through the CLI with memory too):
+// 250^2 to 4000^2 cells, 1 and 2 threads, untrimmed and trimmed, against VTK's source.
 BENCHMARK(TorusLattice)
-  ->Args({ 500, 1 })
-  ->Args({ 2000, 1 })
-  ->Args({ 2000, 0 })
+  ->ArgsProduct({ { 250, 1000, 2000, 4000 }, { 1, 2 } })
   ->Unit(benchmark::kMillisecond);
-BENCHMARK(TorusParametricFunctionSource)->Arg(500)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(TrimmedTorusLattice)
+  ->ArgsProduct({ { 250, 1000, 2000, 4000 }, { 1, 2 } })
+  ->Unit(benchmark::kMillisecond);
+BENCHMARK(TorusParametricFunctionSource)
+  ->Arg(250)
+  ->Arg(1000)
+  ->Arg(2000)
+  ->Arg(4000)
+  ->Unit(benchmark::kMillisecond);
 BENCHMARK(PlanarTrimmedCore)->Arg(64)->Arg(1000)->Unit(benchmark::kMillisecond);
 // Constrained Delaunay triangulation of one cell with n vertices: n/10 rings of 10 vertices
 // (clockwise circles) inside a square whose bottom, left and right sides lie on the cell,

@@ -14,7 +14,7 @@ own footprint (the same command at 8 x 8 cells). Prints a Markdown table and wri
 (time and memory against triangles, log-log: straight lines of slope 1 mean linear cost).
 
   Benchmarks/scaling.py [--build-dir build] [--sizes 250 500 1000 2000 4000]
-      [--out docs/scaling.svg] [--markdown results.md]
+      [--out docs/scaling.svg] [--markdown results.md] [--repeat N]
 """
 import argparse
 import math
@@ -36,9 +36,9 @@ FIELDS = {
 }
 
 
-def run_case(exe, n, threads, trimmed):
+def run_case(exe, n, threads, trimmed, repeat=1):
     cmd = [exe, "--surface", "torus", "--resolution", str(n), str(n), "--threads", str(threads),
-           "--compare-vtk"]
+           "--compare-vtk", "--repeat", str(repeat)]
     if trimmed:
         cmd += ["--trims", os.path.join(REPO, "Data", "disk-with-holes.vtp"), "--normalized-trims"]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
@@ -136,6 +136,9 @@ def main():
     ap.add_argument("--sizes", type=int, nargs="+", default=[250, 500, 1000, 2000, 4000])
     ap.add_argument("--out", default=os.path.join(REPO, "docs", "scaling.svg"))
     ap.add_argument("--markdown", default="")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="runs per case, ours and VTK's each, fastest kept (CLI --repeat): 1 "
+                         "measures a first run, on memory the machine has not touched lately")
     a = ap.parse_args()
     exe = os.path.join(a.build_dir, "bin", "lattice-triangulate")
     if not os.path.exists(exe):
@@ -145,7 +148,7 @@ def main():
     for trimmed in (False, True):
         for n in a.sizes:
             for threads in (1, 2):
-                r = run_case(exe, n, threads, trimmed)
+                r = run_case(exe, n, threads, trimmed, a.repeat)
                 r.update(n=n, threads=threads, trimmed=trimmed,
                          peak_net=r["peak"] - base[trimmed])
                 rows.append(r)

@@ -110,17 +110,20 @@ void Adopt(ArrayT* array, lattice::Buffer<T>& buffer, int components)
 // Connectivity straight from the core's buffers (offsets 0, 3, 6, ... built in a core buffer,
 // for its huge pages) and, when asked, LatticeCell.
 template<typename IdArray, typename CellIndexArray, typename Mesh>
-void FillTriangles(Mesh& mesh, bool latticeCells, vtkPolyData* output)
+void FillTriangles(
+  Mesh& mesh, bool latticeCells, const lattice::ParallelFor& parallel, vtkPolyData* output)
 {
   using Id = typename IdArray::ValueType;
   const std::size_t numTriangles = mesh.NumberOfTriangles();
   lattice::Buffer<Id> offsetValues;
   offsetValues.resize(numTriangles + 1);
   Id* o = offsetValues.data();
-  for (std::size_t t = 0; t <= numTriangles; ++t)
-  {
-    o[t] = static_cast<Id>(3 * t);
-  }
+  lattice::RunParallel(parallel, numTriangles + 1, 1 << 18,
+    [o](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t t = begin; t < end; ++t)
+        o[t] = static_cast<Id>(3 * t);
+    });
   vtkNew<IdArray> offsets;
   Adopt(offsets.Get(), offsetValues, 1);
   vtkNew<IdArray> connectivity;
@@ -243,9 +246,11 @@ void MoveToPolyData(lattice::SurfaceMesh& mesh, const lattice::MeshReport& repor
           AdoptNamed<vtkFloatArray>("MinimumAngle", mesh.MinimumAngle, 1));
       using Index = typename std::decay_t<decltype(planar.Triangles)>::value_type;
       if constexpr (std::is_same<Index, std::int32_t>::value)
-        FillTriangles<vtkTypeInt32Array, vtkIntArray>(planar, latticeCells, output);
+        FillTriangles<vtkTypeInt32Array, vtkIntArray>(
+          planar, latticeCells, options.ParallelFor, output);
       else
-        FillTriangles<vtkTypeInt64Array, vtkIdTypeArray>(planar, latticeCells, output);
+        FillTriangles<vtkTypeInt64Array, vtkIdTypeArray>(
+          planar, latticeCells, options.ParallelFor, output);
     },
     mesh.Planar);
   if (options.ChordalDeviation)

@@ -73,11 +73,15 @@ public:
     this->Capacity = n;
     this->Populated = this->Size;
   }
-  /// Grows or shrinks; new elements are left uninitialised.
-  void resize(std::size_t n)
+  /// Grows or shrinks; new elements are left uninitialised. `populate` false leaves faulting
+  /// the new elements in to the writers (memory::Populate on their own ranges, in parallel).
+  void resize(std::size_t n, bool populate = true)
   {
     this->reserve(n);
-    this->Populate(n);
+    if (populate)
+    {
+      this->Populate(n);
+    }
     this->Size = n;
   }
   void push_back(const T& value)

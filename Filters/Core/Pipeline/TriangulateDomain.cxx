@@ -170,9 +170,9 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
   mesh.Triangles.resize(6 * cells);
   const bool withCells = options.TriangleCells;
   mesh.TriangleCells.resize(withCells ? 2 * cells : 0);
-  // Rows in parallel, in waves so that progress is reported from the calling thread; every row
-  // writes its own ranges.
-  const int wave = std::max(16, nv / 20);
+  // Rows in parallel, in about 10 waves so that progress is reported from the calling thread
+  // (each parallel loop costs a little to start); every row writes its own ranges.
+  const int wave = std::max(16, nv / 10);
   for (int j0 = 0; j0 <= nv; j0 += wave)
   {
     if (!progress.At(j0))
@@ -218,6 +218,71 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
 
 namespace
 {
+// One row's triangles, in cell order: runs of full cells [Begin, End) (two triangles each,
+// not expanded here) between the triangles of its cut cells.
+template<typename Index>
+struct RowTriangles
+{
+  struct FullRun
+  {
+    int Begin, End;
+    std::size_t CutIdsBefore;   // the cut cells' ids before the run
+    std::size_t CutCellsBefore; // and their Cells entries
+  };
+  CellTriangles<Index> CutCells;
+  std::vector<FullRun> Runs;
+  std::size_t FullCells = 0;
+  void Clear()
+  {
+    this->CutCells.Triangles.clear();
+    this->CutCells.Cells.clear();
+    this->CutCells.SteinerPoints.clear();
+    this->Runs.clear();
+    this->FullCells = 0;
+  }
+  std::size_t NumberOfIds() const { return this->CutCells.Triangles.size() + 6 * this->FullCells; }
+  std::size_t NumberOfCellEntries(bool withCells) const
+  {
+    return withCells ? this->CutCells.Cells.size() + 2 * this->FullCells : 0;
+  }
+};
+
+// Writes row j's triangles at t (and its cells at c when not null), in cell order, the cut
+// cells' Steiner ids (>= firstRowSteinerId) shifted by `shift`.
+template<typename Index>
+void WriteRow(const Lattice& grid, int j, const RowTriangles<Index>& row,
+  std::int64_t firstRowSteinerId, std::int64_t shift, std::int64_t* t, Index* c)
+{
+  const Buffer<std::int64_t>& cut = row.CutCells.Triangles;
+  const Buffer<Index>& cutCells = row.CutCells.Cells;
+  std::size_t id = 0, entry = 0;
+  auto copyCut = [&](std::size_t idEnd, std::size_t entryEnd)
+  {
+    for (; id < idEnd; ++id)
+    {
+      const std::int64_t v = cut[id];
+      *t++ = v >= firstRowSteinerId ? v + shift : v;
+    }
+    if (c)
+      for (; entry < entryEnd; ++entry)
+        *c++ = cutCells[entry];
+  };
+  for (const auto& run : row.Runs)
+  {
+    copyCut(run.CutIdsBefore, run.CutCellsBefore);
+    for (int i = run.Begin; i < run.End; ++i, t += 6)
+    {
+      FullCell(grid, i, j, t);
+      if (c)
+      {
+        c[0] = c[1] = static_cast<Index>(grid.CellIndex(i, j));
+        c += 2;
+      }
+    }
+  }
+  copyCut(cut.size(), cutCells.size());
+}
+
 // Membership of increasing cell indices in a sorted list, by walking it once.
 class SortedCursor
 {
@@ -267,8 +332,9 @@ public:
   // The triangles of row j, cells in order, into `out` (appended); Steiner points new to the row
   // are appended to out.SteinerPoints and numbered from firstRowSteinerId + their index there.
   template<typename Index>
-  void Row(int j, std::int64_t firstRowSteinerId, CellTriangles<Index>& out)
+  void Row(int j, std::int64_t firstRowSteinerId, RowTriangles<Index>& row)
   {
+    CellTriangles<Index>& out = row.CutCells;
     const Lattice& grid = this->Traced.Grid();
     // Even-odd status of node (i, j): parity of the crossings on line j in columns < i.
     const Span<const int> crossings = this->Traced.CrossingColumns(j);
@@ -298,11 +364,13 @@ public:
       {
         if (inside)
         {
-          std::int64_t quad[6];
-          FullCell(grid, i, j, quad);
-          out.Triangles.Append(quad, 6);
-          if (this->Options.TriangleCells)
-            out.Cells.Append(2, static_cast<Index>(cell));
+          // Full cells are written straight into the mesh later (WriteRow), by runs.
+          if (!row.Runs.empty() && row.Runs.back().End == i &&
+            row.Runs.back().CutIdsBefore == out.Triangles.size())
+            ++row.Runs.back().End;
+          else
+            row.Runs.push_back({ i, i + 1, out.Triangles.size(), out.Cells.size() });
+          row.FullCells += 1;
         }
         continue;
       }
@@ -382,11 +450,13 @@ private:
   CellPolygons Polygons;
 };
 
-// Rows are meshed in waves (about 50 per run), each wave in parallel; between waves the calling
-// thread reports progress and appends the rows' results in order.
+// Rows are meshed in waves (about 8 per run), each wave in parallel; between waves the calling
+// thread reports progress and places the rows' results in order. Few waves: a parallel loop
+// through vtkSMPTools (STDThread) costs 0.12-0.17 ms to start here, and full cells are kept as
+// runs until they are written, so a wave's results are small.
 int RowsPerWave(int rows)
 {
-  return std::max(8, rows / 50);
+  return std::max(8, (rows + 7) / 8);
 }
 } // namespace
 
@@ -410,8 +480,15 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
   if (options.TriangleCells)
     out.Cells.reserve(2 * bandCells);
   const int perWave = RowsPerWave(band.End - band.Begin);
-  std::vector<CellTriangles<Index>> rows(
+  std::vector<RowTriangles<Index>> rows(
     static_cast<std::size_t>(std::max(0, std::min(perWave, band.End - band.Begin))));
+  // Where a row's results go in `out`.
+  struct Placement
+  {
+    std::size_t Triangles, Cells;
+    std::int64_t SteinerShift;
+  };
+  std::vector<Placement> placed(rows.size());
   for (int wave = band.Begin; wave < band.End; wave += perWave)
   {
     if (!progress.At(wave))
@@ -425,27 +502,47 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
         RowMesher mesher(traced, nodes, options, sides);
         for (std::size_t r = begin; r < end; ++r)
         {
-          CellTriangles<Index>& row = rows[r];
-          row.Triangles.clear();
-          row.Cells.clear();
-          row.SteinerPoints.clear();
-          mesher.Row(wave + static_cast<int>(r), firstRowSteinerId, row);
+          rows[r].Clear();
+          mesher.Row(wave + static_cast<int>(r), firstRowSteinerId, rows[r]);
+        }
+      });
+    // Where each row goes (its Steiner ids shifted past the rows before it), then the rows
+    // written into place in parallel, each range faulted in by the thread that writes it.
+    std::size_t ids = out.Triangles.size(), entries = out.Cells.size();
+    std::size_t steiner = out.SteinerPoints.size();
+    for (int r = 0; r < count; ++r)
+    {
+      const RowTriangles<Index>& row = rows[static_cast<std::size_t>(r)];
+      placed[static_cast<std::size_t>(r)] = { ids, entries,
+        traced.NumberOfIds() + static_cast<std::int64_t>(steiner) - firstRowSteinerId };
+      ids += row.NumberOfIds();
+      entries += row.NumberOfCellEntries(options.TriangleCells);
+      steiner += row.CutCells.SteinerPoints.size();
+    }
+    out.Triangles.resize(ids, false);
+    out.Cells.resize(entries, false);
+    RunParallel(options.ParallelFor, static_cast<std::size_t>(count), 2,
+      [&](std::size_t begin, std::size_t end)
+      {
+        for (std::size_t r = begin; r < end; ++r)
+        {
+          const RowTriangles<Index>& row = rows[r];
+          std::int64_t* t = out.Triangles.data() + placed[r].Triangles;
+          memory::Populate(t, row.NumberOfIds() * sizeof(std::int64_t));
+          Index* c = nullptr;
+          if (options.TriangleCells)
+          {
+            c = out.Cells.data() + placed[r].Cells;
+            memory::Populate(c, row.NumberOfCellEntries(true) * sizeof(Index));
+          }
+          WriteRow(
+            grid, wave + static_cast<int>(r), row, firstRowSteinerId, placed[r].SteinerShift, t, c);
         }
       });
     for (int r = 0; r < count; ++r)
     {
-      CellTriangles<Index>& row = rows[static_cast<std::size_t>(r)];
-      const std::size_t first = out.Triangles.size();
-      out.Triangles.Append(row.Triangles.data(), row.Triangles.size());
-      const std::int64_t shift = traced.NumberOfIds() +
-        static_cast<std::int64_t>(out.SteinerPoints.size()) - firstRowSteinerId;
-      if (shift != 0 && !row.SteinerPoints.empty())
-        for (std::size_t k = first; k < out.Triangles.size(); ++k)
-          if (out.Triangles[k] >= firstRowSteinerId)
-            out.Triangles[k] += shift;
-      out.Cells.Append(row.Cells.data(), row.Cells.size());
-      out.SteinerPoints.insert(
-        out.SteinerPoints.end(), row.SteinerPoints.begin(), row.SteinerPoints.end());
+      const std::vector<Vec2>& points = rows[static_cast<std::size_t>(r)].CutCells.SteinerPoints;
+      out.SteinerPoints.insert(out.SteinerPoints.end(), points.begin(), points.end());
     }
   }
   return progress.Done();
