@@ -23,15 +23,20 @@
 
 namespace
 {
-void TorusLattice(benchmark::State& state)
+// The torus at state.range(0)^2 cells on state.range(1) threads, trimmed by `trims` when given.
+void MeshTorus(benchmark::State& state, vtkPolyData* trims)
 {
   const int n = static_cast<int>(state.range(0));
-  const int threads = static_cast<int>(state.range(1));
   vtkNew<vtkParametricTorus> torus;
   vtkNew<vtkTrimmedSurfaceTriangulator> f;
   f->SetParametricFunction(torus);
+  if (trims)
+  {
+    f->SetInputData(trims);
+    f->SetTrimCoordinatesToNormalized();
+  }
   f->SetResolution(n, n);
-  f->SetNumberOfThreads(threads);
+  f->SetNumberOfThreads(static_cast<int>(state.range(1)));
   vtkIdType triangles = 0;
   for (auto _ : state)
   {
@@ -42,6 +47,11 @@ void TorusLattice(benchmark::State& state)
   state.counters["triangles"] = static_cast<double>(triangles);
   state.counters["triangles/s"] = benchmark::Counter(
     static_cast<double>(triangles) * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+void TorusLattice(benchmark::State& state)
+{
+  MeshTorus(state, nullptr);
 }
 
 // The torus trimmed by a disk with two holes (normalised coordinates), as in
@@ -73,24 +83,7 @@ vtkSmartPointer<vtkPolyData> DiskWithHoles()
 
 void TrimmedTorusLattice(benchmark::State& state)
 {
-  const int n = static_cast<int>(state.range(0));
-  vtkNew<vtkParametricTorus> torus;
-  vtkNew<vtkTrimmedSurfaceTriangulator> f;
-  f->SetParametricFunction(torus);
-  f->SetInputData(DiskWithHoles());
-  f->SetTrimCoordinatesToNormalized();
-  f->SetResolution(n, n);
-  f->SetNumberOfThreads(static_cast<int>(state.range(1)));
-  vtkIdType triangles = 0;
-  for (auto _ : state)
-  {
-    f->Modified();
-    f->Update();
-    triangles = f->GetOutput()->GetNumberOfCells();
-  }
-  state.counters["triangles"] = static_cast<double>(triangles);
-  state.counters["triangles/s"] = benchmark::Counter(
-    static_cast<double>(triangles) * state.iterations(), benchmark::Counter::kIsRate);
+  MeshTorus(state, DiskWithHoles());
 }
 
 void TorusParametricFunctionSource(benchmark::State& state)

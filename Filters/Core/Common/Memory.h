@@ -3,7 +3,8 @@
 // 400 MB faulted in 4 KB pages took 1.2-1.6 s, the same advised as transparent huge pages and
 // populated by one madvise(MADV_POPULATE_WRITE) call 0.03 s (README, Performance). Large
 // blocks are therefore 2 MB aligned, advised as huge pages and populated ahead of the writes,
-// in chunks as they fill. Everything stays releasable with std::free, so VTK can adopt it.
+// in chunks as they fill (from 1 MB: the 250 x 250 torus, 4.5 MB of output, meshed 4.6x faster
+// than with 4 KB pages). Everything stays releasable with std::free, so VTK can adopt it.
 #ifndef LatticeTriangulation_Memory_h
 #define LatticeTriangulation_Memory_h
 
@@ -15,7 +16,7 @@ namespace memory
 {
 
 /// Blocks from this size on take the large path.
-constexpr std::size_t LargeBlockBytes = std::size_t(4) << 20;
+constexpr std::size_t LargeBlockBytes = std::size_t(1) << 20;
 /// The least a populate call covers (one huge page).
 constexpr std::size_t PopulateChunkBytes = std::size_t(2) << 20;
 
