@@ -627,6 +627,7 @@ lattice::MeshOptions vtkTrimmedSurfaceTriangulator::MakeOptions(vtkParametricFun
   options.ChordalDeviation = this->GenerateChordalDeviation != 0;
   options.MinimumAngle = this->GenerateMinimumAngle != 0;
   options.TriangleCells = this->GenerateLatticeCells != 0;
+  options.PlanarPoints = this->GenerateParametricCoordinates != 0;
   options.ParallelFor = SMPParallelFor(this->NumberOfThreads);
   options.Piece = std::min(this->Piece, this->NumberOfPieces - 1);
   options.NumberOfPieces = this->NumberOfPieces;

@@ -586,3 +586,59 @@ TEST(TrimmedSurfaceTriangulator, PiecesTogetherAreTheSerialMesh)
     }
   }
 }
+
+// Untrimmed, with UV off, the points are evaluated from the lattice itself (no (u,v) list):
+// the same points, normals and texture coordinates, bit for bit, as through the (u,v) points,
+// for a separable surface (torus), a NURBS (rows through its basis) and a generic function;
+// also for a piece.
+TEST(TrimmedSurfaceTriangulator, LatticeNodesEvaluateAsTheirUV)
+{
+  for (const char* name : { "torus", "nurbs-torus", "boy" })
+  {
+    vtkSmartPointer<vtkParametricFunction> s = vtkSmartPointer<vtkParametricFunction>::Take(
+      vtkParametricFunctionCatalog::CreateFunction(name));
+    for (const int pieces : { 1, 3 })
+    {
+      vtkNew<vtkTrimmedSurfaceTriangulator> withUV, without;
+      for (auto* f : { withUV.Get(), without.Get() })
+      {
+        f->SetParametricFunction(s);
+        f->SetResolution(37, 29);
+      }
+      withUV->GenerateParametricCoordinatesOn();
+      withUV->UpdatePiece(pieces - 1, pieces, 0);
+      without->UpdatePiece(pieces - 1, pieces, 0);
+      vtkPolyData* a = withUV->GetOutput();
+      vtkPolyData* b = without->GetOutput();
+      ASSERT_GT(a->GetNumberOfPoints(), 0) << name;
+      ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints()) << name;
+      ASSERT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells()) << name;
+      EXPECT_EQ(b->GetPointData()->GetArray("UV"), nullptr);
+      const std::array<std::array<vtkDataArray*, 2>, 3> arrays = { {
+        { a->GetPoints()->GetData(), b->GetPoints()->GetData() },
+        { a->GetPointData()->GetNormals(), b->GetPointData()->GetNormals() },
+        { a->GetPointData()->GetTCoords(), b->GetPointData()->GetTCoords() },
+      } };
+      for (const auto& pair : arrays)
+      {
+        ASSERT_NE(pair[0], nullptr);
+        ASSERT_NE(pair[1], nullptr);
+        ASSERT_EQ(pair[0]->GetNumberOfValues(), pair[1]->GetNumberOfValues());
+        for (vtkIdType k = 0; k < pair[0]->GetNumberOfValues(); ++k)
+          ASSERT_EQ(pair[0]->GetVariantValue(k).ToDouble(), pair[1]->GetVariantValue(k).ToDouble())
+            << name << " value " << k;
+      }
+      for (vtkIdType c = 0; c < a->GetNumberOfCells(); ++c)
+      {
+        vtkIdType na, nb;
+        const vtkIdType *ia, *ib;
+        a->GetCellPoints(c, na, ia);
+        b->GetCellPoints(c, nb, ib);
+        ASSERT_EQ(na, 3);
+        ASSERT_EQ(nb, 3);
+        for (int k = 0; k < 3; ++k)
+          ASSERT_EQ(ia[k], ib[k]);
+      }
+    }
+  }
+}

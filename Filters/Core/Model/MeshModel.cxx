@@ -512,8 +512,9 @@ bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
   options.MaximumEdgeLength = 0.0;
   options.ParallelFor = ParallelFor();
   options.Progress = {};
-  // The face's quality measure reads each triangle's cell.
+  // The face's quality measure reads each triangle's cell; its points are matched by (u,v).
   options.TriangleCells = options.TriangleCells || options.MinimumAngle;
+  options.PlanarPoints = true;
   // The face's boundary is shared with its neighbours: refinement must not add points to it.
   options.SplitTrimSegments = false;
   // Which planar points are edge points: equal (up to the rounding by which the loop stages

@@ -56,6 +56,10 @@ struct MeshOptions
   bool TextureCoordinates = true;
   bool ChordalDeviation = false; // per-triangle measured deviation, and its summary
   bool MinimumAngle = false;     // per-triangle smallest angle in 3D, degrees
+  /// Keep the (u,v) points of the planar mesh (PlanarMesh::Points). Off, an untrimmed mesh
+  /// without measures leaves them out: its points are the lattice nodes, evaluated from the
+  /// lattice directly (64 MB less to write and read at 2000 x 2000).
+  bool PlanarPoints = true;
   /// Keep the lattice cell of each triangle (PlanarMesh::TriangleCells); off, it is neither
   /// computed nor stored (the quality measure of MinimumAngle still keeps it).
   bool TriangleCells = true;

@@ -79,6 +79,10 @@ bool MeshWithIndex(const Surface& surface, const std::vector<Loop>& loops,
   lattice.Progress = ProgressBetween(options, 0.0, 0.7);
   // The quality measure of the angles needs each triangle's cell.
   lattice.TriangleCells = options.TriangleCells || options.MinimumAngle;
+  // Untrimmed with no measure, the points are the lattice nodes: evaluated from the lattice.
+  const bool latticeNodes =
+    loops.empty() && !options.PlanarPoints && !options.ChordalDeviation && !options.MinimumAngle;
+  lattice.PlanarPoints = !latticeNodes;
   // Cut cells ask the surface for their stretch, from every thread.
   if (!surface.IsThreadSafe())
     lattice.ParallelFor = ParallelFor();
@@ -106,7 +110,7 @@ bool MeshWithIndex(const Surface& surface, const std::vector<Loop>& loops,
     report.DeviationMeasured = true;
     clock.Done("measure chordal deviation");
   }
-  EvaluateSurface(surface, planar, options, mesh);
+  EvaluateSurface(surface, planar, options, mesh, latticeNodes ? &grid : nullptr);
   clock.Done("evaluate surface");
   if (options.Progress && !options.Progress(0.9))
   {
@@ -153,7 +157,7 @@ std::size_t SurfaceMesh::NumberOfTriangles() const
 
 std::size_t SurfaceMesh::NumberOfPoints() const
 {
-  return std::visit([](const auto& planar) { return planar.Points.size(); }, this->Planar);
+  return std::visit([](const auto& points) { return points.size() / 3; }, this->Points);
 }
 
 bool SampleTrimCurves(const Surface& surface, const std::vector<CurveLoop>& curveLoops,
@@ -200,10 +204,16 @@ void ChooseLattice(
 
 template<typename Index>
 void EvaluateSurface(const Surface& surface, const BasicPlanarMesh<Index>& planar,
-  const MeshOptions& options, SurfaceMesh& mesh)
+  const MeshOptions& options, SurfaceMesh& mesh, const Lattice* latticeNodes)
 {
-  const std::size_t n = planar.Points.size();
-  const Span<const Vec2> uv(planar.Points.data(), n);
+  // Without planar points: the nodes of the piece's lines of `latticeNodes`.
+  const RowBand band =
+    latticeNodes ? PieceRows(options.Piece, options.NumberOfPieces, latticeNodes->NV()) : RowBand();
+  const std::size_t n = !latticeNodes ? planar.Points.size()
+    : band.End == band.Begin          ? 0
+                                      : static_cast<std::size_t>(latticeNodes->NU() + 1) *
+      static_cast<std::size_t>(band.End - band.Begin + 1);
+  const Span<const Vec2> uv(planar.Points.data(), planar.Points.size());
   if (options.Normals)
     mesh.Normals.resize(3 * n);
   if (options.TextureCoordinates)
@@ -216,7 +226,10 @@ void EvaluateSurface(const Surface& surface, const BasicPlanarMesh<Index>& plana
     out.Points = points.data();
     out.Normals = options.Normals ? mesh.Normals.data() : nullptr;
     out.TCoords = options.TextureCoordinates ? mesh.TCoords.data() : nullptr;
-    AssembleSurfacePoints(surface, uv, options.Domain, out, options.ParallelFor);
+    if (latticeNodes && n > 0)
+      AssembleLatticePoints(surface, *latticeNodes, band.Begin, band.End, out, options.ParallelFor);
+    else if (!latticeNodes)
+      AssembleSurfacePoints(surface, uv, options.Domain, out, options.ParallelFor);
   };
   if (options.SinglePrecisionPoints)
     assemble(mesh.Points.emplace<Buffer<float>>());
@@ -262,9 +275,9 @@ bool MeshTrimmedSurface(const Surface& surface, const TrimInput& trims, const Me
   return true;
 }
 
-template void EvaluateSurface(
-  const Surface&, const BasicPlanarMesh<std::int32_t>&, const MeshOptions&, SurfaceMesh&);
-template void EvaluateSurface(
-  const Surface&, const BasicPlanarMesh<std::int64_t>&, const MeshOptions&, SurfaceMesh&);
+template void EvaluateSurface(const Surface&, const BasicPlanarMesh<std::int32_t>&,
+  const MeshOptions&, SurfaceMesh&, const Lattice*);
+template void EvaluateSurface(const Surface&, const BasicPlanarMesh<std::int64_t>&,
+  const MeshOptions&, SurfaceMesh&, const Lattice*);
 
 } // namespace lattice

@@ -84,10 +84,12 @@ void ChooseLattice(
   const Surface& surface, const MeshOptions& options, bool trimmed, MeshReport& report);
 
 /// Stage "evaluate the surface": points (in the options' precision), normals and texture
-/// coordinates of every (u,v) point of `planar`.
+/// coordinates of every (u,v) point of `planar`, or, with `latticeNodes` (an untrimmed mesh
+/// made without planar points, MeshOptions::PlanarPoints), of that lattice's nodes on the
+/// lines of the options' piece.
 template<typename Index>
 void EvaluateSurface(const Surface& surface, const BasicPlanarMesh<Index>& planar,
-  const MeshOptions& options, SurfaceMesh& mesh);
+  const MeshOptions& options, SurfaceMesh& mesh, const Lattice* latticeNodes = nullptr);
 
 /// The whole pipeline. Returns false on bad input (errors in report.Messages; `mesh` is then
 /// empty) or when progress asked to abort (checked every ~1 % of the lattice rows while

@@ -166,7 +166,8 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
   const int nv = band.End - band.Begin;
   const std::int64_t firstNode = grid.NodeIndex(0, band.Begin);
   const std::size_t cells = static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv);
-  mesh.Points.resize(static_cast<std::size_t>(nu + 1) * static_cast<std::size_t>(nv + 1));
+  mesh.Points.resize(
+    options.PlanarPoints ? static_cast<std::size_t>(nu + 1) * static_cast<std::size_t>(nv + 1) : 0);
   mesh.Triangles.resize(6 * cells);
   const bool withCells = options.TriangleCells;
   mesh.TriangleCells.resize(withCells ? 2 * cells : 0);
@@ -186,10 +187,13 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
         for (int r = j0 + static_cast<int>(begin); r < j0 + static_cast<int>(end); ++r)
         {
           const int j = band.Begin + r;
-          Vec2* row = mesh.Points.data() + (grid.NodeIndex(0, j) - firstNode);
-          for (int i = 0; i <= nu; ++i)
+          if (options.PlanarPoints)
           {
-            row[i] = grid.Node(i, j);
+            Vec2* row = mesh.Points.data() + (grid.NodeIndex(0, j) - firstNode);
+            for (int i = 0; i <= nu; ++i)
+            {
+              row[i] = grid.Node(i, j);
+            }
           }
           if (r == nv)
           {

@@ -105,11 +105,10 @@ bool UnitNormal(const double du[3], const double dv[3], double n[3])
 
 // Points, normals, texture coordinates and (u,v) of point k from its position and derivatives.
 template<typename Real>
-void AssemblePoint(const Surface& surface, Span<const Vec2> points, const Domain& d,
+void AssemblePoint(const Surface& surface, Vec2 uv, const Domain& d,
   const SurfacePointBuffers<Real>& out, std::size_t k, const double p[3], double du[3],
   double dv[3])
 {
-  const Vec2 uv = points[k];
   if (out.Points)
   {
     for (int c = 0; c < 3; ++c)
@@ -163,7 +162,7 @@ void AssembleRange(const Surface& surface, Span<const Vec2> points, const Domain
     {
       double p[3], du[3], dv[3];
       SurfaceDerivatives(surface, d, points[k].u, points[k].v, p, du, dv);
-      AssemblePoint(surface, points, d, out, k, p, du, dv);
+      AssemblePoint(surface, points[k], d, out, k, p, du, dv);
     }
     return;
   }
@@ -182,7 +181,8 @@ void AssembleRange(const Surface& surface, Span<const Vec2> points, const Domain
     }
     surface.EvaluateRow(v, Span<const double>(us, n), rowP, rowDu, rowDv);
     for (std::size_t r = 0; r < n; ++r)
-      AssemblePoint(surface, points, d, out, k + r, rowP + 3 * r, rowDu + 3 * r, rowDv + 3 * r);
+      AssemblePoint(
+        surface, points[k + r], d, out, k + r, rowP + 3 * r, rowDu + 3 * r, rowDv + 3 * r);
     k += n;
   }
 }
@@ -219,6 +219,48 @@ void AssembleSurfacePoints(const Surface& surface, Span<const Vec2> points, cons
     { AssembleRange(surface, points, domain, out, begin, end); });
 }
 
+template<typename Real>
+void AssembleLatticePoints(const Surface& surface, const Lattice& grid, int firstLine, int lastLine,
+  const SurfacePointBuffers<Real>& out, const ParallelFor& parallel)
+{
+  const ParallelFor serial;
+  const int nu = grid.NU();
+  const Domain& d = grid.GetDomain();
+  const std::size_t lines = static_cast<std::size_t>(lastLine - firstLine + 1);
+  RunParallel(surface.IsThreadSafe() ? parallel : serial, lines, 16,
+    [&](std::size_t begin, std::size_t end)
+    {
+      // A line's u values, evaluated through EvaluateRow Run at a time (or point by point).
+      constexpr int Run = 256;
+      double us[Run], rowP[3 * Run], rowDu[3 * Run], rowDv[3 * Run];
+      for (std::size_t l = begin; l < end; ++l)
+      {
+        const int j = firstLine + static_cast<int>(l);
+        const double v = grid.V(j);
+        const std::size_t first = l * static_cast<std::size_t>(nu + 1);
+        for (int i0 = 0; i0 <= nu; i0 += Run)
+        {
+          const int n = std::min(Run, nu + 1 - i0);
+          for (int r = 0; r < n; ++r)
+            us[r] = grid.U(i0 + r);
+          if (surface.HasFastRows())
+            surface.EvaluateRow(
+              v, Span<const double>(us, static_cast<std::size_t>(n)), rowP, rowDu, rowDv);
+          else
+            for (int r = 0; r < n; ++r)
+              SurfaceDerivatives(surface, d, us[r], v, rowP + 3 * r, rowDu + 3 * r, rowDv + 3 * r);
+          for (int r = 0; r < n; ++r)
+            AssemblePoint(surface, Vec2{ us[r], v }, d, out,
+              first + static_cast<std::size_t>(i0 + r), rowP + 3 * r, rowDu + 3 * r, rowDv + 3 * r);
+        }
+      }
+    });
+}
+
+template void AssembleLatticePoints<float>(
+  const Surface&, const Lattice&, int, int, const SurfacePointBuffers<float>&, const ParallelFor&);
+template void AssembleLatticePoints<double>(
+  const Surface&, const Lattice&, int, int, const SurfacePointBuffers<double>&, const ParallelFor&);
 template void AssembleSurfacePoints<float>(const Surface&, Span<const Vec2>, const Domain&,
   const SurfacePointBuffers<float>&, const ParallelFor&);
 template void AssembleSurfacePoints<double>(const Surface&, Span<const Vec2>, const Domain&,

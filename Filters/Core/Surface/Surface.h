@@ -103,6 +103,16 @@ template<typename Real>
 void AssembleSurfacePoints(const Surface& surface, Span<const Vec2> points, const Domain& domain,
   const SurfacePointBuffers<Real>& out, const ParallelFor& parallel);
 
+/// The same for the lattice nodes of lines firstLine .. lastLine (row-major, u fastest), without
+/// a list of (u,v) points: the untrimmed mesh's points, when its (u,v) are not kept.
+template<typename Real>
+void AssembleLatticePoints(const Surface& surface, const Lattice& grid, int firstLine, int lastLine,
+  const SurfacePointBuffers<Real>& out, const ParallelFor& parallel);
+
+extern template void AssembleLatticePoints<float>(
+  const Surface&, const Lattice&, int, int, const SurfacePointBuffers<float>&, const ParallelFor&);
+extern template void AssembleLatticePoints<double>(
+  const Surface&, const Lattice&, int, int, const SurfacePointBuffers<double>&, const ParallelFor&);
 extern template void AssembleSurfacePoints<float>(const Surface&, Span<const Vec2>, const Domain&,
   const SurfacePointBuffers<float>&, const ParallelFor&);
 extern template void AssembleSurfacePoints<double>(const Surface&, Span<const Vec2>, const Domain&,
