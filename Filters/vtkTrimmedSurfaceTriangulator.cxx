@@ -116,11 +116,12 @@ void FillTriangles(
   using Id = typename IdArray::ValueType;
   const std::size_t numTriangles = mesh.NumberOfTriangles();
   lattice::Buffer<Id> offsetValues;
-  offsetValues.resize(numTriangles + 1);
+  offsetValues.resize(numTriangles + 1, false); // faulted in by the threads writing it
   Id* o = offsetValues.data();
   lattice::RunParallel(parallel, numTriangles + 1, 1 << 18,
     [o](std::size_t begin, std::size_t end)
     {
+      lattice::memory::Populate(o + begin, (end - begin) * sizeof(Id));
       for (std::size_t t = begin; t < end; ++t)
         o[t] = static_cast<Id>(3 * t);
     });

@@ -215,13 +215,13 @@ void EvaluateSurface(const Surface& surface, const BasicPlanarMesh<Index>& plana
       static_cast<std::size_t>(band.End - band.Begin + 1);
   const Span<const Vec2> uv(planar.Points.data(), planar.Points.size());
   if (options.Normals)
-    mesh.Normals.resize(3 * n);
+    mesh.Normals.resize(3 * n, false); // faulted in by the threads that write them
   if (options.TextureCoordinates)
-    mesh.TCoords.resize(2 * n);
+    mesh.TCoords.resize(2 * n, false);
   auto assemble = [&](auto& points)
   {
     using Real = typename std::decay_t<decltype(points)>::value_type;
-    points.resize(3 * n);
+    points.resize(3 * n, false);
     SurfacePointBuffers<Real> out;
     out.Points = points.data();
     out.Normals = options.Normals ? mesh.Normals.data() : nullptr;

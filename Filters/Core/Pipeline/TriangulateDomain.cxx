@@ -166,11 +166,13 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
   const int nv = band.End - band.Begin;
   const std::int64_t firstNode = grid.NodeIndex(0, band.Begin);
   const std::size_t cells = static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv);
+  // Faulted in row by row by the threads that write them.
   mesh.Points.resize(
-    options.PlanarPoints ? static_cast<std::size_t>(nu + 1) * static_cast<std::size_t>(nv + 1) : 0);
-  mesh.Triangles.resize(6 * cells);
+    options.PlanarPoints ? static_cast<std::size_t>(nu + 1) * static_cast<std::size_t>(nv + 1) : 0,
+    false);
+  mesh.Triangles.resize(6 * cells, false);
   const bool withCells = options.TriangleCells;
-  mesh.TriangleCells.resize(withCells ? 2 * cells : 0);
+  mesh.TriangleCells.resize(withCells ? 2 * cells : 0, false);
   // Rows in parallel, in about 10 waves so that progress is reported from the calling thread
   // (each parallel loop costs a little to start); every row writes its own ranges.
   const int wave = std::max(16, nv / 10);
@@ -184,6 +186,21 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
     RunParallel(options.ParallelFor, static_cast<std::size_t>(rows), 16,
       [&](std::size_t begin, std::size_t end)
       {
+        const std::size_t r0 = static_cast<std::size_t>(j0) + begin;
+        const std::size_t r1 = static_cast<std::size_t>(j0) + end;
+        const std::size_t lineNodes = static_cast<std::size_t>(nu + 1);
+        if (options.PlanarPoints)
+          memory::Populate(
+            mesh.Points.data() + r0 * lineNodes, (r1 - r0) * lineNodes * sizeof(Vec2));
+        // Cell rows r0 .. min(r1, nv) - 1.
+        const std::size_t c0 = std::min(r0, static_cast<std::size_t>(nv));
+        const std::size_t c1 = std::min(r1, static_cast<std::size_t>(nv));
+        const std::size_t rowCells = static_cast<std::size_t>(nu);
+        memory::Populate(
+          mesh.Triangles.data() + 6 * c0 * rowCells, 6 * (c1 - c0) * rowCells * sizeof(Index));
+        if (withCells)
+          memory::Populate(mesh.TriangleCells.data() + 2 * c0 * rowCells,
+            2 * (c1 - c0) * rowCells * sizeof(Index));
         for (int r = j0 + static_cast<int>(begin); r < j0 + static_cast<int>(end); ++r)
         {
           const int j = band.Begin + r;
@@ -560,10 +577,13 @@ void CompactPoints(const TracedLoops& traced, CellTriangles<Index>& cells,
   const std::size_t totalIds = static_cast<std::size_t>(tracedIds) + cells.SteinerPoints.size();
   // remap[id]: 1 + the new id of a used point, 0 for an unused one.
   Buffer<Index> remap;
-  remap.resize(totalIds);
+  remap.resize(totalIds, false); // every buffer here is faulted in by the threads writing it
   RunParallel(parallel, totalIds, 1 << 16,
     [&](std::size_t begin, std::size_t end)
-    { std::fill(remap.data() + begin, remap.data() + end, Index(0)); });
+    {
+      memory::Populate(remap.data() + begin, (end - begin) * sizeof(Index));
+      std::fill(remap.data() + begin, remap.data() + end, Index(0));
+    });
   for (std::int64_t id : cells.Triangles)
   {
     remap[static_cast<std::size_t>(id)] = 1;
@@ -591,10 +611,11 @@ void CompactPoints(const TracedLoops& traced, CellTriangles<Index>& cells,
         }
       }
     });
-  mesh.Triangles.resize(cells.Triangles.size());
+  mesh.Triangles.resize(cells.Triangles.size(), false);
   RunParallel(parallel, cells.Triangles.size(), 1 << 16,
     [&](std::size_t begin, std::size_t end)
     {
+      memory::Populate(mesh.Triangles.data() + begin, (end - begin) * sizeof(Index));
       for (std::size_t k = begin; k < end; ++k)
       {
         mesh.Triangles[k] = remap[static_cast<std::size_t>(cells.Triangles[k])] - 1;

@@ -1,5 +1,6 @@
 #include "Surface.h"
 
+#include "Memory.h"
 #include "Tolerances.h"
 
 #include <algorithm>
@@ -152,10 +153,27 @@ void AssemblePoint(const Surface& surface, Vec2 uv, const Domain& d,
   }
 }
 
+// Faults in points [begin, end) of every output, from the thread that writes them: the kernel
+// then zeroes the pages in parallel too.
+template<typename Real>
+void PopulateRange(const SurfacePointBuffers<Real>& out, std::size_t begin, std::size_t end)
+{
+  const std::size_t n = end - begin;
+  if (out.Points)
+    memory::Populate(out.Points + 3 * begin, 3 * n * sizeof(Real));
+  if (out.Normals)
+    memory::Populate(out.Normals + 3 * begin, 3 * n * sizeof(float));
+  if (out.TCoords)
+    memory::Populate(out.TCoords + 2 * begin, 2 * n * sizeof(float));
+  if (out.UV)
+    memory::Populate(out.UV + 2 * begin, 2 * n * sizeof(double));
+}
+
 template<typename Real>
 void AssembleRange(const Surface& surface, Span<const Vec2> points, const Domain& d,
   const SurfacePointBuffers<Real>& out, std::size_t begin, std::size_t end)
 {
+  PopulateRange(out, begin, end);
   if (!surface.HasFastRows())
   {
     for (std::size_t k = begin; k < end; ++k)
@@ -233,6 +251,8 @@ void AssembleLatticePoints(const Surface& surface, const Lattice& grid, int firs
       // A line's u values, evaluated through EvaluateRow Run at a time (or point by point).
       constexpr int Run = 256;
       double us[Run], rowP[3 * Run], rowDu[3 * Run], rowDv[3 * Run];
+      PopulateRange(
+        out, begin * static_cast<std::size_t>(nu + 1), end * static_cast<std::size_t>(nu + 1));
       for (std::size_t l = begin; l < end; ++l)
       {
         const int j = firstLine + static_cast<int>(l);
