@@ -434,8 +434,8 @@ vtkMTimeType vtkTrimmedSurfaceTriangulator::GetMTime()
 int vtkTrimmedSurfaceTriangulator::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  // Piece k of n is a band of lattice rows (MeshOptions::Piece): pvbatch under MPI meshes a
-  // surface in parallel, a streaming writer piece by piece.
+  // Piece k of n is a band of lattice rows (MeshOptions::Piece), or for a model a share of its
+  // faces: pvbatch under MPI meshes in parallel, a streaming writer piece by piece.
   outputVector->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
   return 1;
 }
@@ -484,8 +484,7 @@ int vtkTrimmedSurfaceTriangulator::RequestData(
   {
     if (lattice::input::IsModel(blocks))
     {
-      // A model is not split into pieces yet: piece 0 holds all of it, the others are empty.
-      return this->Piece == 0 ? this->RequestModel(blocks, output) : 1;
+      return this->RequestModel(blocks, output);
     }
     std::string error;
     if (!lattice::input::ReadTrimmedSurfaceBlocks(

@@ -5,6 +5,8 @@
 #include "ModelShapes.h"
 #include "vtkTrimmedSurfaceTriangulator.h"
 
+#include "SortedTriangles.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -20,11 +22,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -241,4 +246,39 @@ TEST(ModelInput, BadModelsAreErrors)
   EXPECT_NE(m2.Warnings.find("face 1 (base) is left out"), std::string::npos) << m2.Warnings;
   EXPECT_EQ(t2->GetNumberOfFacesMeshed(), 5);
   EXPECT_GT(t2->GetOutput()->GetNumberOfPolys(), 0);
+}
+
+// A model's pieces are shares of its faces, each whole: together they are the serial mesh,
+// triangle for triangle with bitwise-equal points; more pieces than faces leave some empty.
+TEST(ModelInput, PiecesAreSharesOfTheFaces)
+{
+  const lattice::Model box = test_models::Box(1.0, 2.0, 3.0);
+  vtkNew<vtkTrimmedSurfaceTriangulator> serial;
+  serial->SetInputData(Blocks(box));
+  serial->SetMaximumEdgeLength(0.4);
+  serial->Update();
+  const auto expected = test_meshes::SortedTriangles(serial->GetOutput());
+  ASSERT_GT(expected.size(), 100u);
+  for (const int pieces : { 2, 4, 9 })
+  {
+    std::vector<test_meshes::PointTriangle> together;
+    int empty = 0;
+    for (int piece = 0; piece < pieces; ++piece)
+    {
+      vtkNew<vtkTrimmedSurfaceTriangulator> t;
+      Messages m;
+      m.Watch(t);
+      t->SetInputData(Blocks(box));
+      t->SetMaximumEdgeLength(0.4);
+      t->UpdatePiece(piece, pieces, 0);
+      EXPECT_TRUE(m.Errors.empty()) << m.Errors;
+      const auto mine = test_meshes::SortedTriangles(t->GetOutput());
+      empty += mine.empty() ? 1 : 0;
+      together.insert(together.end(), mine.begin(), mine.end());
+    }
+    std::sort(together.begin(), together.end());
+    EXPECT_TRUE(together == expected)
+      << pieces << " pieces: " << together.size() << " triangles, serial " << expected.size();
+    EXPECT_EQ(empty, std::max(0, pieces - 6));
+  }
 }

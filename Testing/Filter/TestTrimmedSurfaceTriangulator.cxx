@@ -3,6 +3,8 @@
 #include "vtkParametricPlane.h"
 #include "vtkTrimmedSurfaceTriangulator.h"
 
+#include "SortedTriangles.h"
+
 #include "RevolutionSurface.h"
 
 #include "vtkCallbackCommand.h"
@@ -522,28 +524,6 @@ TEST(TrimmedSurfaceTriangulator, RevolutionSurfacesAreBitwiseVTK)
   }
 }
 
-namespace
-{
-// Each triangle as its three 3D points, rotated to start at the smallest, sorted.
-std::vector<std::array<std::array<double, 3>, 3>> PointTriangles(vtkPolyData* mesh)
-{
-  std::vector<std::array<std::array<double, 3>, 3>> out;
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    mesh->GetCellPoints(c, n, ids);
-    std::array<std::array<double, 3>, 3> t;
-    for (int k = 0; k < 3; ++k)
-      mesh->GetPoint(ids[k], t[static_cast<std::size_t>(k)].data());
-    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-    out.push_back(t);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-}
-
 // The filter honours piece requests: pieces are bands of lattice rows and together give the
 // serial mesh, triangle for triangle with bitwise-equal points, untrimmed and trimmed; the
 // trims are the whole input in every piece.
@@ -565,17 +545,17 @@ TEST(TrimmedSurfaceTriangulator, PiecesTogetherAreTheSerialMesh)
     vtkNew<vtkTrimmedSurfaceTriangulator> serial;
     configure(serial);
     serial->Update();
-    const auto expected = PointTriangles(serial->GetOutput());
+    const auto expected = test_meshes::SortedTriangles(serial->GetOutput());
     ASSERT_GT(expected.size(), 1000u);
     for (const int pieces : { 2, 3, 8 })
     {
-      std::vector<std::array<std::array<double, 3>, 3>> together;
+      std::vector<test_meshes::PointTriangle> together;
       for (int piece = 0; piece < pieces; ++piece)
       {
         vtkNew<vtkTrimmedSurfaceTriangulator> f;
         configure(f);
         f->UpdatePiece(piece, pieces, 0);
-        const auto mine = PointTriangles(f->GetOutput());
+        const auto mine = test_meshes::SortedTriangles(f->GetOutput());
         EXPECT_LT(mine.size(), expected.size());
         together.insert(together.end(), mine.begin(), mine.end());
       }

@@ -512,6 +512,8 @@ bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
   options.MaximumEdgeLength = 0.0;
   options.ParallelFor = ParallelFor();
   options.Progress = {};
+  options.Piece = 0; // a model's pieces are shares of its faces, each face whole
+  options.NumberOfPieces = 1;
   // The face's quality measure reads each triangle's cell; its points are matched by (u,v).
   options.TriangleCells = options.TriangleCells || options.MinimumAngle;
   options.PlanarPoints = true;
@@ -1155,6 +1157,22 @@ bool MeshModel(
   report.EdgePoints = keyPositions.size();
   stage("place edge points");
 
+  // Piece Piece of NumberOfPieces: an equal share of the faces in order, each face whole (its
+  // edges are placed as in the whole model, so the pieces together are the whole mesh). A
+  // placed copy in the piece needs its prototype meshed, inside the piece or not.
+  const auto inPiece = [&](std::size_t f)
+  {
+    const auto at = [&](int k)
+    {
+      return static_cast<std::size_t>(
+        faces.size() * static_cast<std::size_t>(k) / base.NumberOfPieces);
+    };
+    return f >= at(base.Piece) && f < at(base.Piece + 1);
+  };
+  std::vector<char> needed(faces.size(), 0);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    if (inPiece(f))
+      needed[protoOf[f] >= 0 ? static_cast<std::size_t>(protoOf[f]) : f] = 1;
   // Faces in batches, so that progress and abort are handled on the calling thread.
   std::vector<FaceResult> results(faces.size());
   const std::size_t batch = std::max<std::size_t>(1, faces.size() / 20);
@@ -1165,7 +1183,7 @@ bool MeshModel(
       [&](std::size_t b, std::size_t e)
       {
         for (std::size_t f = b0 + b; f < b0 + e; ++f)
-          if (faces[f].Ok && protoOf[f] < 0)
+          if (faces[f].Ok && protoOf[f] < 0 && needed[f])
             faces[f].Ok = MeshFace(model, f, faces[f], edges, keyPositions, base, results[f]);
       });
     if (base.Progress && !base.Progress(0.05 + 0.85 * static_cast<double>(b1) / faces.size()))
@@ -1181,19 +1199,31 @@ bool MeshModel(
       [&](std::size_t b, std::size_t e)
       {
         for (std::size_t f = b; f < e; ++f)
-          if (faces[f].Ok && protoOf[f] < 0)
+          if (faces[f].Ok && protoOf[f] < 0 && needed[f])
             MeasureFaceDeviation(faces[f], results[f]);
       });
     stage("measure chordal deviation");
   }
   for (std::size_t f = 0; f < faces.size(); ++f)
-    if (protoOf[f] >= 0)
+    if (protoOf[f] >= 0 && inPiece(f))
     {
       const std::size_t p = static_cast<std::size_t>(protoOf[f]);
       faces[f].Ok = faces[p].Ok;
       if (faces[p].Ok)
         PlaceCopy(model, f, p, edges, keyPositions, results[p], results[f]);
     }
+  // Faces of other pieces (prototypes meshed for a copy here included) give nothing here.
+  std::size_t facesInPiece = 0;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    if (inPiece(f))
+    {
+      ++facesInPiece;
+      continue;
+    }
+    results[f] = FaceResult();
+    faces[f].Messages = Diagnostics();
+  }
 
   // Assembly, in face order.
   report.Faces.resize(faces.size());
@@ -1201,14 +1231,14 @@ bool MeshModel(
   {
     FaceMeshReport& fr = report.Faces[f];
     fr.Id = model.Faces[f].Id;
-    fr.Meshed = faces[f].Ok;
+    fr.Meshed = faces[f].Ok && inPiece(f);
     fr.NU = faces[f].NU;
     fr.NV = faces[f].NV;
     fr.Triangles = results[f].Triangles.size() / 3;
     fr.MaxDeviation = results[f].MaxDeviation;
     fr.UnsharedBoundaryPoints = results[f].UnsharedBoundaryPoints;
     fr.LostEdgePoints = results[f].LostEdgePoints;
-    if (base.MinimumAngle && faces[f].Ok)
+    if (base.MinimumAngle && fr.Meshed)
     {
       Merge(report.Quality, results[f].Quality);
       report.QualityMeasured = true;
@@ -1223,9 +1253,16 @@ bool MeshModel(
         " points on its mesh boundary are not on its edges (the mesh may crack there)");
     for (const std::string& w : faces[f].Messages.Warnings)
       report.Messages.Warnings.push_back(FaceLabel(model.Faces[f]) + ": " + w);
-    if (!faces[f].Ok && !faces[f].Messages.Errors.empty())
+    if (inPiece(f) && !faces[f].Ok && !faces[f].Messages.Errors.empty())
       report.Messages.Warnings.push_back(
         FaceLabel(model.Faces[f]) + " is not meshed: " + faces[f].Messages.Errors.front());
+  }
+  if (facesInPiece == 0)
+  {
+    // More pieces than faces: this one is empty.
+    if (base.Progress)
+      base.Progress(1.0);
+    return true;
   }
   if (report.FacesMeshed == 0)
   {

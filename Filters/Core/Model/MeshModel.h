@@ -26,7 +26,9 @@ struct ModelMeshOptions
 {
   /// Per-face options: accuracy limits (ChordalTolerance absolute), MaximumResolution, loop
   /// and node-snap tolerances, attributes, the parallel loop and progress. NU x NV and Domain
-  /// are chosen per face. SinglePrecisionPoints is ignored (model points are double).
+  /// are chosen per face. SinglePrecisionPoints is ignored (model points are double). Piece of
+  /// NumberOfPieces is an equal share of the faces in order, each face whole: the pieces
+  /// together are the whole mesh (edge points are placed once for the whole model).
   MeshOptions Face;
   /// > 0: the chordal tolerance is this fraction of the model's bounding-box diagonal
   /// (OCCT's relative deflection, but of the whole model); overrides Face.ChordalTolerance.
