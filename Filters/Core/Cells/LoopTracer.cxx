@@ -498,12 +498,6 @@ Span<const EdgePoint> TracedLoops::PointsOnEdge(std::int64_t edgeKey) const
   return { first, static_cast<std::size_t>(last - first) };
 }
 
-bool TracedLoops::HasEdgePoints(std::int64_t cell) const
-{
-  return std::binary_search(
-    this->CellsWithEdgePoints.begin(), this->CellsWithEdgePoints.end(), cell);
-}
-
 void SnapToLatticeLines(const Lattice& grid, std::vector<Loop>& loops)
 {
   const Domain& dom = grid.GetDomain();

@@ -87,11 +87,10 @@ public:
   /// Whether node (i, j) is inside (parity of CrossingColumns(j) below i).
   bool NodeInside(int i, int j) const;
 
-  /// Points on lattice edges, sorted; those of one edge; whether cell's boundary holds any.
+  /// Points on lattice edges, sorted; those of one edge.
   Span<const EdgePoint> AllEdgePoints() const { return this->EdgePoints; }
   Span<const EdgePoint> PointsOnEdge(std::int64_t edgeKey) const;
-  bool HasEdgePoints(std::int64_t cell) const;
-  /// Every such cell, in increasing order (for walking a row instead of searching per cell).
+  /// The cells whose boundary holds such points, in increasing order (walked along a row).
   Span<const std::int64_t> CellsWithEdgePointsSorted() const
   {
     return { this->CellsWithEdgePoints.data(), this->CellsWithEdgePoints.size() };

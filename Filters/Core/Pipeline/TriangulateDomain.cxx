@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <unistd.h>
@@ -75,6 +77,26 @@ void FullCell(const Lattice& grid, int i, int j, Id* t)
   t[3] = bl;
   t[4] = tl + 1;
   t[5] = tl;
+}
+
+// The two triangles of each cell i0 .. i1 - 1 of row j at t, ids less `firstNode`, and when c
+// is not null each triangle's cell index; returns the ends of what was written.
+template<typename Id, typename Index>
+std::pair<Id*, Index*> FullCells(
+  const Lattice& grid, int j, int i0, int i1, std::int64_t firstNode, Id* t, Index* c)
+{
+  for (int i = i0; i < i1; ++i, t += 6)
+  {
+    FullCell(grid, i, j, t);
+    for (int k = 0; k < 6; ++k)
+      t[k] = static_cast<Id>(t[k] - firstNode);
+    if (c)
+    {
+      c[0] = c[1] = static_cast<Index>(grid.CellIndex(i, j));
+      c += 2;
+    }
+  }
+  return { t, c };
 }
 
 } // namespace
@@ -216,21 +238,9 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
           {
             continue; // the top line of nodes has no cells above it
           }
-          Index* t = mesh.Triangles.data() + 6 * static_cast<std::size_t>(r) * nu;
-          for (int i = 0; i < nu; ++i, t += 6)
-          {
-            FullCell(grid, i, j, t);
-            for (int k = 0; k < 6; ++k)
-              t[k] = static_cast<Index>(t[k] - firstNode);
-          }
-          if (withCells)
-          {
-            Index* c = mesh.TriangleCells.data() + 2 * static_cast<std::size_t>(r) * nu;
-            for (int i = 0; i < nu; ++i, c += 2)
-            {
-              c[0] = c[1] = static_cast<Index>(grid.CellIndex(i, j));
-            }
-          }
+          const std::size_t cell = static_cast<std::size_t>(r) * nu;
+          FullCells(grid, j, 0, nu, firstNode, mesh.Triangles.data() + 6 * cell,
+            withCells ? mesh.TriangleCells.data() + 2 * cell : nullptr);
         }
       });
   }
@@ -291,15 +301,7 @@ void WriteRow(const Lattice& grid, int j, const RowTriangles<Index>& row,
   for (const auto& run : row.Runs)
   {
     copyCut(run.CutIdsBefore, run.CutCellsBefore);
-    for (int i = run.Begin; i < run.End; ++i, t += 6)
-    {
-      FullCell(grid, i, j, t);
-      if (c)
-      {
-        c[0] = c[1] = static_cast<Index>(grid.CellIndex(i, j));
-        c += 2;
-      }
-    }
+    std::tie(t, c) = FullCells(grid, j, run.Begin, run.End, 0, t, c);
   }
   copyCut(cut.size(), cutCells.size());
 }
@@ -386,8 +388,7 @@ public:
         if (inside)
         {
           // Full cells are written straight into the mesh later (WriteRow), by runs.
-          if (!row.Runs.empty() && row.Runs.back().End == i &&
-            row.Runs.back().CutIdsBefore == out.Triangles.size())
+          if (!row.Runs.empty() && row.Runs.back().End == i)
             ++row.Runs.back().End;
           else
             row.Runs.push_back({ i, i + 1, out.Triangles.size(), out.Cells.size() });
