@@ -169,38 +169,43 @@ void PopulateRange(const SurfacePointBuffers<Real>& out, std::size_t begin, std:
     memory::Populate(out.UV + 2 * begin, 2 * n * sizeof(double));
 }
 
+// At most this many points of one line (same v) are evaluated together, in scratch on the
+// stack (no allocation in the workers).
+constexpr std::size_t RunLength = 256;
+
+// Points k0 .. k0 + n - 1 (n <= RunLength), at (us[r], v): through EvaluateRow when that is
+// faster, else point by point.
+template<typename Real>
+void AssembleRun(const Surface& surface, const Domain& d, double v, const double* us, std::size_t n,
+  const SurfacePointBuffers<Real>& out, std::size_t k0)
+{
+  double p[3 * RunLength], du[3 * RunLength], dv[3 * RunLength];
+  if (surface.HasFastRows())
+    surface.EvaluateRow(v, Span<const double>(us, n), p, du, dv);
+  else
+    for (std::size_t r = 0; r < n; ++r)
+      SurfaceDerivatives(surface, d, us[r], v, p + 3 * r, du + 3 * r, dv + 3 * r);
+  for (std::size_t r = 0; r < n; ++r)
+    AssemblePoint(surface, Vec2{ us[r], v }, d, out, k0 + r, p + 3 * r, du + 3 * r, dv + 3 * r);
+}
+
+// Points [begin, end) of the list, in runs of equal v.
 template<typename Real>
 void AssembleRange(const Surface& surface, Span<const Vec2> points, const Domain& d,
   const SurfacePointBuffers<Real>& out, std::size_t begin, std::size_t end)
 {
   PopulateRange(out, begin, end);
-  if (!surface.HasFastRows())
-  {
-    for (std::size_t k = begin; k < end; ++k)
-    {
-      double p[3], du[3], dv[3];
-      SurfaceDerivatives(surface, d, points[k].u, points[k].v, p, du, dv);
-      AssemblePoint(surface, points[k], d, out, k, p, du, dv);
-    }
-    return;
-  }
-  // Runs of points on one lattice row (same v) go through EvaluateRow, up to Run at a time,
-  // in scratch on the stack (no allocation in the workers).
-  constexpr std::size_t Run = 256;
-  double us[Run], rowP[3 * Run], rowDu[3 * Run], rowDv[3 * Run];
+  double us[RunLength];
   for (std::size_t k = begin; k < end;)
   {
     const double v = points[k].v;
     std::size_t n = 0;
-    while (k + n < end && n < Run && points[k + n].v == v)
+    while (k + n < end && n < RunLength && points[k + n].v == v)
     {
       us[n] = points[k + n].u;
       ++n;
     }
-    surface.EvaluateRow(v, Span<const double>(us, n), rowP, rowDu, rowDv);
-    for (std::size_t r = 0; r < n; ++r)
-      AssemblePoint(
-        surface, points[k + r], d, out, k + r, rowP + 3 * r, rowDu + 3 * r, rowDv + 3 * r);
+    AssembleRun(surface, d, v, us, n, out, k);
     k += n;
   }
 }
@@ -248,30 +253,19 @@ void AssembleLatticePoints(const Surface& surface, const Lattice& grid, int firs
   RunParallel(surface.IsThreadSafe() ? parallel : serial, lines, 16,
     [&](std::size_t begin, std::size_t end)
     {
-      // A line's u values, evaluated through EvaluateRow Run at a time (or point by point).
-      constexpr int Run = 256;
-      double us[Run], rowP[3 * Run], rowDu[3 * Run], rowDv[3 * Run];
       PopulateRange(
         out, begin * static_cast<std::size_t>(nu + 1), end * static_cast<std::size_t>(nu + 1));
+      double us[RunLength];
       for (std::size_t l = begin; l < end; ++l)
       {
-        const int j = firstLine + static_cast<int>(l);
-        const double v = grid.V(j);
+        const double v = grid.V(firstLine + static_cast<int>(l));
         const std::size_t first = l * static_cast<std::size_t>(nu + 1);
-        for (int i0 = 0; i0 <= nu; i0 += Run)
+        for (std::size_t i0 = 0; i0 <= static_cast<std::size_t>(nu); i0 += RunLength)
         {
-          const int n = std::min(Run, nu + 1 - i0);
-          for (int r = 0; r < n; ++r)
-            us[r] = grid.U(i0 + r);
-          if (surface.HasFastRows())
-            surface.EvaluateRow(
-              v, Span<const double>(us, static_cast<std::size_t>(n)), rowP, rowDu, rowDv);
-          else
-            for (int r = 0; r < n; ++r)
-              SurfaceDerivatives(surface, d, us[r], v, rowP + 3 * r, rowDu + 3 * r, rowDv + 3 * r);
-          for (int r = 0; r < n; ++r)
-            AssemblePoint(surface, Vec2{ us[r], v }, d, out,
-              first + static_cast<std::size_t>(i0 + r), rowP + 3 * r, rowDu + 3 * r, rowDv + 3 * r);
+          const std::size_t n = std::min(RunLength, static_cast<std::size_t>(nu) + 1 - i0);
+          for (std::size_t r = 0; r < n; ++r)
+            us[r] = grid.U(static_cast<int>(i0 + r));
+          AssembleRun(surface, d, v, us, n, out, first + i0);
         }
       }
     });
