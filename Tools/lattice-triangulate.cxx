@@ -136,6 +136,20 @@ int WriteWith(WriterT* writer, vtkPolyData* mesh, const std::string& path, Error
   return 0;
 }
 
+// The CLI's .vtp settings (appended data, the --compression compressor) on an XML writer.
+void ConfigureXmlWriter(vtkXMLWriter* w, const std::string& compression)
+{
+  w->SetDataModeToAppended();
+  if (compression == "none")
+    w->SetCompressorTypeToNone();
+  else if (compression == "zlib")
+    w->SetCompressorTypeToZLib();
+  else if (compression == "lzma")
+    w->SetCompressorTypeToLZMA();
+  else
+    w->SetCompressorTypeToLZ4();
+}
+
 int WriteMesh(vtkPolyData* mesh, const std::string& path, const std::string& compression,
   ErrorCollector& errors)
 {
@@ -143,15 +157,7 @@ int WriteMesh(vtkPolyData* mesh, const std::string& path, const std::string& com
   if (ext == "vtp")
   {
     vtkNew<vtkXMLPolyDataWriter> w;
-    w->SetDataModeToAppended();
-    if (compression == "none")
-      w->SetCompressorTypeToNone();
-    else if (compression == "zlib")
-      w->SetCompressorTypeToZLib();
-    else if (compression == "lzma")
-      w->SetCompressorTypeToLZMA();
-    else
-      w->SetCompressorTypeToLZ4();
+    ConfigureXmlWriter(w, compression);
     return WriteWith(w.Get(), mesh, path, errors);
   }
   if (ext == "stl" || ext == "ply")
@@ -268,6 +274,14 @@ std::string Number(int x)
 }
 
 // A value in [lo, hi], or the error naming the option and the range.
+int ReadInt(const std::string& flag, const std::string& text, int minimum, int maximum, int& out)
+{
+  if (!ParseInt(text.c_str(), out) || out < minimum || out > maximum)
+    return Fail(flag + " needs an integer in [" + Number(minimum) + ", " + Number(maximum) +
+      "], got '" + text + "'");
+  return 0;
+}
+
 int ReadReal(
   const std::string& flag, const std::string& text, const lattice::RealParameter& p, double& out)
 {
@@ -404,13 +418,8 @@ const std::vector<Option>& Options()
         Number(parameters::MaximumResolution.Default) + ")",
       [](Settings& s, const Values& v)
       {
-        if (!ParseInt(v[0].c_str(), s.MaxResolution) ||
-          s.MaxResolution < parameters::MaximumResolution.Minimum ||
-          s.MaxResolution > parameters::MaximumResolution.Maximum)
-          return Fail("--max-resolution needs an integer in [" +
-            Number(parameters::MaximumResolution.Minimum) + ", " +
-            Number(parameters::MaximumResolution.Maximum) + "], got '" + v[0] + "'");
-        return 0;
+        return ReadInt("--max-resolution", v[0], parameters::MaximumResolution.Minimum,
+          parameters::MaximumResolution.Maximum, s.MaxResolution);
       } },
     { { "--deviation" }, "",
       "measure each triangle's chordal deviation (cell array ChordalDeviation; with --stats, "
@@ -445,11 +454,8 @@ const std::vector<Option>& Options()
         " = all cores, 1 = serial); the mesh does not depend on it",
       [](Settings& s, const Values& v)
       {
-        if (!ParseInt(v[0].c_str(), s.Threads) || s.Threads < parameters::NumberOfThreads.Minimum ||
-          s.Threads > parameters::NumberOfThreads.Maximum)
-          return Fail("--threads needs an integer in [0, " +
-            Number(parameters::NumberOfThreads.Maximum) + "], got '" + v[0] + "'");
-        return 0;
+        return ReadInt("--threads", v[0], parameters::NumberOfThreads.Minimum,
+          parameters::NumberOfThreads.Maximum, s.Threads);
       } },
     { { "--single-precision" }, "", "write float points (default double)",
       Flag(&Settings::SinglePrecision) },
@@ -487,22 +493,12 @@ const std::vector<Option>& Options()
       "mesh and write N bands of lattice rows one after another (a mesh larger than memory): "
       "needs -o FILE.pvtp, which lists the pieces FILE_k.vtp written beside it (default 1, at "
       "most 65536)",
-      [](Settings& s, const Values& v)
-      {
-        if (!ParseInt(v[0].c_str(), s.Pieces) || s.Pieces < 1 || s.Pieces > 65536)
-          return Fail("--pieces needs an integer in [1, 65536], got '" + v[0] + "'");
-        return 0;
-      } },
+      [](Settings& s, const Values& v) { return ReadInt("--pieces", v[0], 1, 65536, s.Pieces); } },
     { { "--repeat" }, "N",
       "mesh N times (and, with --compare-vtk, run vtkParametricFunctionSource N times) and report "
       "the fastest run of each: memory freed by one run is quicker to touch in the next (default "
       "1, at most 100)",
-      [](Settings& s, const Values& v)
-      {
-        if (!ParseInt(v[0].c_str(), s.Repeat) || s.Repeat < 1 || s.Repeat > 100)
-          return Fail("--repeat needs an integer in [1, 100], got '" + v[0] + "'");
-        return 0;
-      } },
+      [](Settings& s, const Values& v) { return ReadInt("--repeat", v[0], 1, 100, s.Repeat); } },
     { { "-h", "--help" }, "", "this text", Flag(&Settings::Help) },
   };
   return options;
@@ -889,15 +885,7 @@ int WritePieces(vtkTrimmedSurfaceTriangulator* t, const Settings& s, ErrorCollec
   w->SetNumberOfPieces(s.Pieces);
   w->SetStartPiece(0);
   w->SetEndPiece(s.Pieces - 1);
-  w->SetDataModeToAppended();
-  if (s.Compression == "none")
-    w->SetCompressorTypeToNone();
-  else if (s.Compression == "zlib")
-    w->SetCompressorTypeToZLib();
-  else if (s.Compression == "lzma")
-    w->SetCompressorTypeToLZMA();
-  else
-    w->SetCompressorTypeToLZ4();
+  ConfigureXmlWriter(w, s.Compression);
   const int before = errors.Count;
   const auto start = std::chrono::steady_clock::now();
   if (!w->Write() || errors.Count != before)
