@@ -9,3 +9,8 @@ find_package(OpenCASCADE QUIET)
 if (TARGET LatticeTriangulationCADShape OR OpenCASCADE_FOUND)
   add_subdirectory(CAD)
 endif ()
+# What two threads can give on this machine (README, Performance): no dependencies.
+find_package(Threads REQUIRED)
+add_executable(machine-scaling-probe MachineScalingProbe.cxx)
+target_link_libraries(machine-scaling-probe PRIVATE Threads::Threads)
+target_compile_options(machine-scaling-probe PRIVATE ${LT_WARNING_FLAGS})

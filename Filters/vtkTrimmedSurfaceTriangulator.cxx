@@ -91,7 +91,8 @@ std::unique_ptr<lattice::RevolutionSurface> RevolutionFor(vtkParametricFunction*
   return nullptr;
 }
 
-// Hands a core buffer to a VTK array without copying; VTK releases it with free().
+// Hands a core buffer to a VTK array without copying; VTK gives it back through
+// memory::Release, which keeps large blocks for reuse (Memory.h).
 template<typename ArrayT, typename T>
 void Adopt(ArrayT* array, lattice::Buffer<T>& buffer, int components)
 {
@@ -103,8 +104,9 @@ void Adopt(ArrayT* array, lattice::Buffer<T>& buffer, int components)
   {
     return;
   }
-  array->SetArray(
-    reinterpret_cast<Value*>(buffer.Release()), values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  array->SetArray(reinterpret_cast<Value*>(buffer.Release()), values, 0,
+    vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+  array->SetArrayFreeFunction(static_cast<void (*)(void*)>(&lattice::memory::Release));
 }
 
 // Connectivity straight from the core's buffers (offsets 0, 3, 6, ... built in a core buffer,

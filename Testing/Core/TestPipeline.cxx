@@ -2,6 +2,7 @@
 // stages composed by hand equal to TriangulateDomain, MeshTrimmedSurface's report; the shared
 // kernel (predicates, tolerances, parallel loop, options).
 #include "CellClipper.h"
+#include "Memory.h"
 #include "MeshTrimmedSurface.h"
 #include "Parallel.h"
 #include "Predicates.h"
@@ -14,10 +15,12 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 using lattice::Domain;
@@ -443,8 +446,8 @@ TEST(Pipeline, SidePointsLieBetweenCutCellsAndBothCellsUseThem)
 
 // Buffers past Memory.h's large-block size take the huge-page path and are faulted in a chunk at
 // a time: every way of growing (push_back, Append, resize, reserve then Append) must keep the
-// values, across the small-to-large switch and across chunk boundaries, and the memory must be
-// releasable with std::free (as VTK does).
+// values, across the small-to-large switch and across chunk boundaries, and the memory must go
+// back through memory::Release (as VTK does with adopted arrays).
 TEST(Pipeline, LargeBuffersKeepTheirValuesAcrossGrowth)
 {
   const std::size_t large = 3 * lattice::memory::LargeBlockBytes / sizeof(std::int32_t);
@@ -474,15 +477,139 @@ TEST(Pipeline, LargeBuffersKeepTheirValuesAcrossGrowth)
     for (std::size_t k = 0; k < b->size(); ++k)
       ASSERT_EQ((*b)[k], static_cast<std::int32_t>(k * 2654435761u)) << k;
   }
-  // Copies and moves keep them too; released memory is std::free'd.
+  // Copies and moves keep them too; released memory goes back through memory::Release.
   lattice::Buffer<std::int32_t> copy = pushed;
   EXPECT_TRUE(copy == pushed);
   lattice::Buffer<std::int32_t> moved = std::move(copy);
   EXPECT_TRUE(moved == pushed);
-  std::free(moved.Release());
+  lattice::memory::Release(moved.Release());
   EXPECT_TRUE(moved.empty());
   moved.push_back(5);
   EXPECT_EQ(moved[0], 5);
+}
+
+namespace
+{
+std::size_t WholePages(std::size_t bytes)
+{
+  return (bytes + lattice::memory::SmallPageBytes - 1) / lattice::memory::SmallPageBytes *
+    lattice::memory::SmallPageBytes;
+}
+
+void Fill(void* block, std::size_t bytes, unsigned char value)
+{
+  std::memset(block, value, bytes);
+}
+
+// Restores the idle limit and empties the idle blocks, whatever the test did.
+struct IdleLimitGuard
+{
+  std::size_t Saved = lattice::memory::GetIdleLimit();
+  ~IdleLimitGuard()
+  {
+    lattice::memory::SetIdleLimit(this->Saved);
+    lattice::memory::ReleaseIdle();
+  }
+};
+} // namespace
+
+// Released large blocks are reused by the next allocation of about their size, and never raise
+// the peak: an allocation that no idle block fits frees them all first; the idle bytes stay
+// within the limit; small blocks and null pass straight through.
+TEST(Memory, IdleBlocksAreReusedWithinTheirLimit)
+{
+  if (!lattice::memory::HugePagesAvailable())
+    GTEST_SKIP() << "no transparent huge pages here: large blocks are plain malloc";
+  namespace memory = lattice::memory;
+  IdleLimitGuard guard;
+  memory::ReleaseIdle();
+  memory::SetIdleLimit(std::size_t(64) << 20);
+  const std::size_t three = (std::size_t(3) << 20) + 5;
+  void* a = memory::Allocate(three);
+  ASSERT_NE(a, nullptr);
+  Fill(a, three, 1);
+  memory::Release(a);
+  EXPECT_EQ(memory::IdleBytes(), WholePages(three));
+  // About the same size: the same block, resident already.
+  void* b = memory::Allocate(std::size_t(3) << 20);
+  EXPECT_EQ(b, a);
+  EXPECT_EQ(memory::IdleBytes(), 0u);
+  Fill(b, std::size_t(3) << 20, 2);
+  memory::Release(b, std::size_t(3) << 20);
+  // Much smaller, or larger: not that block; and it is freed before new memory is taken.
+  void* c = memory::Allocate(std::size_t(20) << 20);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(memory::IdleBytes(), 0u);
+  Fill(c, std::size_t(20) << 20, 3);
+  memory::Release(c);
+  EXPECT_EQ(memory::IdleBytes(), WholePages(std::size_t(20) << 20));
+  void* d = memory::Allocate(std::size_t(2) << 20);
+  EXPECT_NE(d, c);
+  EXPECT_EQ(memory::IdleBytes(), 0u);
+  memory::Release(d);
+  // A lower limit frees idle blocks down to it; a block over the limit is freed at once.
+  memory::SetIdleLimit(std::size_t(1) << 20);
+  EXPECT_EQ(memory::IdleBytes(), 0u);
+  void* e = memory::Allocate(std::size_t(2) << 20);
+  memory::Release(e);
+  EXPECT_EQ(memory::IdleBytes(), 0u);
+  // Limit 0: no reuse at all.
+  memory::SetIdleLimit(0);
+  void* f = memory::Allocate(std::size_t(4) << 20);
+  memory::Release(f);
+  EXPECT_EQ(memory::IdleBytes(), 0u);
+  EXPECT_EQ(memory::GetIdleLimit(), 0u);
+  // Small blocks and null.
+  memory::SetIdleLimit(std::size_t(64) << 20);
+  void* small = memory::Allocate(100);
+  ASSERT_NE(small, nullptr);
+  Fill(small, 100, 4);
+  memory::Release(small);
+  memory::Release(nullptr);
+  memory::Release(nullptr, 0);
+  EXPECT_EQ(memory::IdleBytes(), 0u);
+}
+
+// Threads allocating, writing and releasing blocks of many sizes at once: every block is
+// whole and private while held (a block handed out twice would show the other thread's
+// bytes), and the idle bytes end within the limit.
+TEST(Memory, IdleBlocksAreSafeAcrossThreads)
+{
+  namespace memory = lattice::memory;
+  IdleLimitGuard guard;
+  memory::SetIdleLimit(std::size_t(48) << 20);
+  std::vector<std::thread> threads;
+  std::atomic<int> failures(0);
+  for (int t = 0; t < 4; ++t)
+  {
+    threads.emplace_back(
+      [t, &failures]
+      {
+        std::mt19937 random(static_cast<unsigned>(t + 1));
+        std::uniform_int_distribution<std::size_t> size(std::size_t(1) << 20, std::size_t(9) << 20);
+        for (int k = 0; k < 40; ++k)
+        {
+          const std::size_t bytes = size(random);
+          auto* block = static_cast<unsigned char*>(memory::Allocate(bytes));
+          if (!block)
+          {
+            ++failures;
+            continue;
+          }
+          const unsigned char mark = static_cast<unsigned char>(16 * t + k % 16);
+          Fill(block, bytes, mark);
+          std::this_thread::yield();
+          for (std::size_t at : { std::size_t(0), bytes / 2, bytes - 1 })
+            if (block[at] != mark)
+              ++failures;
+          memory::Release(block, bytes);
+        }
+      });
+  }
+  for (std::thread& thread : threads)
+    thread.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_LE(memory::IdleBytes(), std::size_t(48) << 20);
 }
 
 namespace

@@ -5,6 +5,7 @@
 
 #include "SortedTriangles.h"
 
+#include "Memory.h"
 #include "RevolutionSurface.h"
 
 #include "vtkCallbackCommand.h"
@@ -330,6 +331,75 @@ TEST(TrimmedSurfaceTriangulator, ThreadCountDoesNotChangeTheMesh)
     ASSERT_EQ(x[1], y[1]);
     ASSERT_EQ(x[2], y[2]);
   }
+}
+
+// The output's arrays are the core's blocks, adopted without copying: released, they go back
+// to the core's idle blocks (not to free()), a re-run takes them again, and VTK can still grow
+// an adopted array (it copies into its own memory and hands the block back).
+TEST(TrimmedSurfaceTriangulator, OutputArraysGoBackToTheCoreAndAreReused)
+{
+  namespace memory = lattice::memory;
+  if (!memory::HugePagesAvailable())
+    GTEST_SKIP() << "no transparent huge pages here: the arrays are plain malloc";
+  const std::size_t savedLimit = memory::GetIdleLimit();
+  memory::SetIdleLimit(std::size_t(512) << 20);
+  memory::ReleaseIdle();
+  vtkNew<vtkParametricTorus> torus;
+  vtkNew<vtkTrimmedSurfaceTriangulator> t;
+  t->SetParametricFunction(torus);
+  t->SetResolution(400, 400);
+  t->SetNumberOfThreads(1);
+  t->Update();
+  vtkPolyData* out = t->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPolys(), 2 * 400 * 400);
+  vtkNew<vtkPoints> firstPoints;
+  firstPoints->SetDataTypeToDouble();
+  firstPoints->DeepCopy(out->GetPoints());
+  std::size_t large = 0; // bytes of the output's arrays of at least a large block
+  for (vtkDataArray* array : { out->GetPoints()->GetData(), out->GetPointData()->GetNormals(),
+         out->GetPointData()->GetTCoords(), out->GetPolys()->GetConnectivityArray(),
+         out->GetPolys()->GetOffsetsArray() })
+  {
+    ASSERT_NE(array, nullptr);
+    const std::size_t bytes = static_cast<std::size_t>(array->GetDataSize()) *
+      static_cast<std::size_t>(array->GetDataTypeSize());
+    if (bytes >= memory::LargeBlockBytes)
+      large += bytes;
+  }
+  EXPECT_GT(large, std::size_t(8) << 20);
+  const std::size_t idleBefore = memory::IdleBytes();
+  out->Initialize();
+  const std::size_t idleReleased = memory::IdleBytes();
+  EXPECT_GE(idleReleased, idleBefore + large);
+  t->Modified();
+  t->Update();
+  EXPECT_LT(memory::IdleBytes(), idleReleased - large / 2);
+  ASSERT_EQ(out->GetNumberOfPoints(), firstPoints->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); p += 97)
+  {
+    double a[3], b[3];
+    out->GetPoint(p, a);
+    firstPoints->GetPoint(p, b);
+    ASSERT_EQ(a[0], b[0]);
+    ASSERT_EQ(a[1], b[1]);
+    ASSERT_EQ(a[2], b[2]);
+  }
+  // VTK grows an adopted array by copying it into memory of its own and giving the block back.
+  const std::size_t idleBeforeGrowth = memory::IdleBytes();
+  const vtkIdType n = out->GetNumberOfPoints();
+  out->GetPoints()->InsertNextPoint(1.0, 2.0, 3.0);
+  out->GetPoints()->Resize(2 * n);
+  EXPECT_GT(memory::IdleBytes(), idleBeforeGrowth);
+  double last[3];
+  out->GetPoints()->GetPoint(n, last);
+  EXPECT_EQ(last[2], 3.0);
+  double first[3], expected[3];
+  out->GetPoints()->GetPoint(0, first);
+  firstPoints->GetPoint(0, expected);
+  EXPECT_EQ(first[0], expected[0]);
+  out->Initialize();
+  memory::SetIdleLimit(savedLimit);
+  memory::ReleaseIdle();
 }
 
 TEST(TrimmedSurfaceTriangulator, MTimeIncludesTheFunction)

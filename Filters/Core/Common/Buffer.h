@@ -1,6 +1,7 @@
-// A growable array of trivially copyable values in memory for std::free, so that the VTK
-// adapter can hand finished buffers to vtkDataArray without copying (VTK frees them with
-// free()). Large buffers live in huge pages faulted in ahead of the writes (Memory.h).
+// A growable array of trivially copyable values in memory from memory::Allocate, so that the
+// VTK adapter can hand finished buffers to vtkDataArray without copying (VTK releases them
+// with memory::Release). Large buffers live in huge pages faulted in ahead of the writes
+// (Memory.h).
 #ifndef LatticeTriangulation_Buffer_h
 #define LatticeTriangulation_Buffer_h
 
@@ -30,7 +31,7 @@ public:
     this->Swap(other);
     return *this;
   }
-  ~Buffer() { std::free(this->Data); }
+  ~Buffer() { memory::Release(this->Data, this->Capacity * sizeof(T)); }
 
   void Swap(Buffer& other) noexcept
   {
@@ -68,7 +69,7 @@ public:
     {
       std::memcpy(static_cast<void*>(p), this->Data, this->Size * sizeof(T));
     }
-    std::free(this->Data);
+    memory::Release(this->Data, this->Capacity * sizeof(T));
     this->Data = p;
     this->Capacity = n;
     this->Populated = this->Size;
@@ -110,7 +111,7 @@ public:
     }
   }
   void clear() { this->Size = 0; }
-  /// Gives up the memory (to be released with std::free) and leaves the buffer empty.
+  /// Gives up the memory (to be released with memory::Release) and leaves the buffer empty.
   T* Release() noexcept
   {
     T* p = this->Data;

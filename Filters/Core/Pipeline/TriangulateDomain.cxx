@@ -5,9 +5,12 @@
 #include "PolygonTriangulator.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 
 #if defined(__unix__) || defined(__APPLE__)
@@ -249,6 +252,16 @@ bool MeshFullLattice(const Lattice& grid, const MeshOptions& options, BasicPlana
 
 namespace
 {
+// A row's cut cells, triangles with 64-bit ids as the triangulators write them (converted to
+// Index as the row is written into place).
+template<typename Index>
+struct RowCutCells
+{
+  Buffer<std::int64_t> Triangles;
+  Buffer<Index> Cells;
+  std::vector<Vec2> SteinerPoints;
+};
+
 // One row's triangles, in cell order: runs of full cells [Begin, End) (two triangles each,
 // not expanded here) between the triangles of its cut cells.
 template<typename Index>
@@ -260,7 +273,7 @@ struct RowTriangles
     std::size_t CutIdsBefore;   // the cut cells' ids before the run
     std::size_t CutCellsBefore; // and their Cells entries
   };
-  CellTriangles<Index> CutCells;
+  RowCutCells<Index> CutCells;
   std::vector<FullRun> Runs;
   std::size_t FullCells = 0;
   void Clear()
@@ -282,7 +295,7 @@ struct RowTriangles
 // cells' Steiner ids (>= firstRowSteinerId) shifted by `shift`.
 template<typename Index>
 void WriteRow(const Lattice& grid, int j, const RowTriangles<Index>& row,
-  std::int64_t firstRowSteinerId, std::int64_t shift, std::int64_t* t, Index* c)
+  std::int64_t firstRowSteinerId, std::int64_t shift, Index* t, Index* c)
 {
   const Buffer<std::int64_t>& cut = row.CutCells.Triangles;
   const Buffer<Index>& cutCells = row.CutCells.Cells;
@@ -292,7 +305,7 @@ void WriteRow(const Lattice& grid, int j, const RowTriangles<Index>& row,
     for (; id < idEnd; ++id)
     {
       const std::int64_t v = cut[id];
-      *t++ = v >= firstRowSteinerId ? v + shift : v;
+      *t++ = static_cast<Index>(v >= firstRowSteinerId ? v + shift : v);
     }
     if (c)
       for (; entry < entryEnd; ++entry)
@@ -357,7 +370,7 @@ public:
   template<typename Index>
   void Row(int j, std::int64_t firstRowSteinerId, RowTriangles<Index>& row)
   {
-    CellTriangles<Index>& out = row.CutCells;
+    auto& out = row.CutCells;
     const Lattice& grid = this->Traced.Grid();
     // Even-odd status of node (i, j): parity of the crossings on line j in columns < i.
     const Span<const int> crossings = this->Traced.CrossingColumns(j);
@@ -403,7 +416,7 @@ public:
 private:
   template<typename Index>
   void CutCell(int i, int j, Span<const Chain> chains, bool inside, std::int64_t firstRowSteinerId,
-    CellTriangles<Index>& out)
+    RowCutCells<Index>& out)
   {
     const Lattice& grid = this->Traced.Grid();
     const std::int64_t cell = grid.CellIndex(i, j);
@@ -549,8 +562,8 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
         for (std::size_t r = begin; r < end; ++r)
         {
           const RowTriangles<Index>& row = rows[r];
-          std::int64_t* t = out.Triangles.data() + placed[r].Triangles;
-          memory::Populate(t, row.NumberOfIds() * sizeof(std::int64_t));
+          Index* t = out.Triangles.data() + placed[r].Triangles;
+          memory::Populate(t, row.NumberOfIds() * sizeof(Index));
           Index* c = nullptr;
           if (options.TriangleCells)
           {
@@ -576,52 +589,96 @@ void CompactPoints(const TracedLoops& traced, CellTriangles<Index>& cells,
 {
   const std::int64_t tracedIds = traced.NumberOfIds();
   const std::size_t totalIds = static_cast<std::size_t>(tracedIds) + cells.SteinerPoints.size();
-  // remap[id]: 1 + the new id of a used point, 0 for an unused one.
-  Buffer<Index> remap;
-  remap.resize(totalIds, false); // every buffer here is faulted in by the threads writing it
-  RunParallel(parallel, totalIds, 1 << 16,
+  // used[id]: whether a triangle uses point id, marked from every thread (relaxed stores of
+  // the same value, hence atomics: std::atomic<uint8_t> is one byte, trivially constructible,
+  // so zeroed bytes are such flags; once marked they are read as the bytes they are).
+  using Flag = std::atomic<std::uint8_t>;
+  static_assert(sizeof(Flag) == 1 && std::is_trivially_default_constructible<Flag>::value &&
+      std::is_trivially_destructible<Flag>::value,
+    "byte flags");
+  Buffer<std::uint8_t> usedBytes;
+  usedBytes.resize(totalIds, false);
+  RunParallel(parallel, totalIds, 1 << 18,
     [&](std::size_t begin, std::size_t end)
     {
-      memory::Populate(remap.data() + begin, (end - begin) * sizeof(Index));
-      std::fill(remap.data() + begin, remap.data() + end, Index(0));
+      memory::Populate(usedBytes.data() + begin, end - begin);
+      std::memset(usedBytes.data() + begin, 0, end - begin);
     });
-  for (std::int64_t id : cells.Triangles)
-  {
-    remap[static_cast<std::size_t>(id)] = 1;
-  }
-  Index next = 0;
-  for (Index& r : remap)
-  {
-    if (r != 0)
-    {
-      r = ++next;
-    }
-  }
-  mesh.Points.resize(static_cast<std::size_t>(next));
-  RunParallel(parallel, totalIds, 1 << 16,
-    [&](std::size_t begin, std::size_t end)
-    {
-      for (std::size_t id = begin; id < end; ++id)
-      {
-        const Index r = remap[id];
-        if (r != 0)
-        {
-          mesh.Points[static_cast<std::size_t>(r - 1)] = static_cast<std::int64_t>(id) < tracedIds
-            ? traced.Point(static_cast<std::int64_t>(id))
-            : cells.SteinerPoints[id - static_cast<std::size_t>(tracedIds)];
-        }
-      }
-    });
-  mesh.Triangles.resize(cells.Triangles.size(), false);
+  Flag* used = reinterpret_cast<Flag*>(usedBytes.data());
+  const Index* ids = cells.Triangles.data();
   RunParallel(parallel, cells.Triangles.size(), 1 << 16,
     [&](std::size_t begin, std::size_t end)
     {
-      memory::Populate(mesh.Triangles.data() + begin, (end - begin) * sizeof(Index));
       for (std::size_t k = begin; k < end; ++k)
+        used[static_cast<std::size_t>(ids[k])].store(1, std::memory_order_relaxed);
+    });
+  const std::uint8_t* isUsed = usedBytes.data();
+  // New ids in id order, by blocks: count each block's used points, scan the counts, then
+  // number each block from its first new id and write its points there.
+  const std::size_t block = std::size_t(1) << 16;
+  const std::size_t blocks = (totalIds + block - 1) / block;
+  auto blockEnd = [&](std::size_t b) { return std::min(totalIds, (b + 1) * block); };
+  std::vector<Index> firstOfBlock(blocks + 1, 0);
+  RunParallel(parallel, blocks, 1,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t b = begin; b < end; ++b)
       {
-        mesh.Triangles[k] = remap[static_cast<std::size_t>(cells.Triangles[k])] - 1;
+        Index count = 0;
+        for (std::size_t id = b * block; id < blockEnd(b); ++id)
+          count += isUsed[id];
+        firstOfBlock[b + 1] = count;
       }
     });
+  for (std::size_t b = 0; b < blocks; ++b)
+    firstOfBlock[b + 1] += firstOfBlock[b];
+  // remap[id]: 1 + the new id of a used point, 0 for an unused one.
+  Buffer<Index> remap;
+  remap.resize(totalIds, false); // every buffer here is faulted in by the threads writing it
+  mesh.Points.resize(static_cast<std::size_t>(firstOfBlock[blocks]), false);
+  const Lattice& grid = traced.Grid();
+  const std::size_t nodes = static_cast<std::size_t>(grid.NumberOfNodes());
+  const std::size_t stride = static_cast<std::size_t>(grid.NU()) + 1;
+  RunParallel(parallel, blocks, 1,
+    [&](std::size_t begin, std::size_t end)
+    {
+      const std::size_t first = begin * block, last = blockEnd(end - 1);
+      memory::Populate(remap.data() + first, (last - first) * sizeof(Index));
+      memory::Populate(mesh.Points.data() + firstOfBlock[begin],
+        static_cast<std::size_t>(firstOfBlock[end] - firstOfBlock[begin]) * sizeof(Vec2));
+      Index r = firstOfBlock[begin];
+      // Lattice nodes row by row (id = j * stride + i), then traced and Steiner points.
+      std::size_t id = first;
+      while (id < std::min(last, nodes))
+      {
+        const std::size_t j = id / stride, rowEnd = std::min(last, (j + 1) * stride);
+        const double v = grid.V(static_cast<int>(j));
+        for (std::size_t i = id - j * stride; id < rowEnd; ++id, ++i)
+        {
+          if (isUsed[id])
+            mesh.Points[static_cast<std::size_t>(r)] = { grid.U(static_cast<int>(i)), v };
+          remap[id] = isUsed[id] ? ++r : Index(0);
+        }
+      }
+      for (; id < last; ++id)
+      {
+        if (isUsed[id])
+          mesh.Points[static_cast<std::size_t>(r)] = static_cast<std::int64_t>(id) < tracedIds
+            ? traced.Point(static_cast<std::int64_t>(id))
+            : cells.SteinerPoints[id - static_cast<std::size_t>(tracedIds)];
+        remap[id] = isUsed[id] ? ++r : Index(0);
+      }
+    });
+  usedBytes = Buffer<std::uint8_t>();
+  // The triangles renumbered in place: they become the mesh's.
+  Index* triangles = cells.Triangles.data();
+  RunParallel(parallel, cells.Triangles.size(), 1 << 16,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+        triangles[k] = remap[static_cast<std::size_t>(triangles[k])] - 1;
+    });
+  mesh.Triangles.Swap(cells.Triangles);
   mesh.TriangleCells.Swap(cells.Cells);
 }
 

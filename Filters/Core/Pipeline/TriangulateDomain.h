@@ -51,13 +51,14 @@ struct RowBand
 /// (empty when there are more pieces than rows).
 RowBand PieceRows(int piece, int pieces, int nv);
 
-/// The triangles of every cell, before compaction: 64-bit ids (lattice nodes and traced
-/// points, numbered sparsely, then the Steiner points refinement added, from
-/// TracedLoops::NumberOfIds() on) and the cell of each triangle.
+/// The triangles of every cell, before compaction: ids of lattice nodes and traced points,
+/// numbered sparsely, then of the Steiner points refinement added, from
+/// TracedLoops::NumberOfIds() on (Index holds them all: FitsInt32 counts every lattice node),
+/// and the cell of each triangle.
 template<typename Index>
 struct CellTriangles
 {
-  Buffer<std::int64_t> Triangles;
+  Buffer<Index> Triangles;
   Buffer<Index> Cells;
   std::vector<Vec2> SteinerPoints; // id = traced.NumberOfIds() + index
 };
