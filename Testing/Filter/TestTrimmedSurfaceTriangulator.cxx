@@ -93,6 +93,24 @@ struct ErrorCounter
 };
 }
 
+namespace
+{
+// The same points bitwise, in the same order.
+void ExpectSamePoints(vtkPoints* a, vtkPoints* b)
+{
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double x[3], y[3];
+    a->GetPoint(i, x);
+    b->GetPoint(i, y);
+    ASSERT_EQ(x[0], y[0]) << i;
+    ASSERT_EQ(x[1], y[1]) << i;
+    ASSERT_EQ(x[2], y[2]) << i;
+  }
+}
+} // namespace
+
 TEST(TrimmedSurfaceTriangulator, TorusOutputArraysAreSane)
 {
   vtkNew<vtkParametricTorus> torus;
@@ -319,18 +337,7 @@ TEST(TrimmedSurfaceTriangulator, ThreadCountDoesNotChangeTheMesh)
   b->SetNumberOfThreads(4);
   a->Update();
   b->Update();
-  vtkPoints* pa = a->GetOutput()->GetPoints();
-  vtkPoints* pb = b->GetOutput()->GetPoints();
-  ASSERT_EQ(pa->GetNumberOfPoints(), pb->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < pa->GetNumberOfPoints(); ++i)
-  {
-    double x[3], y[3];
-    pa->GetPoint(i, x);
-    pb->GetPoint(i, y);
-    ASSERT_EQ(x[0], y[0]);
-    ASSERT_EQ(x[1], y[1]);
-    ASSERT_EQ(x[2], y[2]);
-  }
+  ExpectSamePoints(a->GetOutput()->GetPoints(), b->GetOutput()->GetPoints());
 }
 
 // The output's arrays are the core's blocks, adopted without copying: released, they go back
@@ -374,16 +381,7 @@ TEST(TrimmedSurfaceTriangulator, OutputArraysGoBackToTheCoreAndAreReused)
   t->Modified();
   t->Update();
   EXPECT_LT(memory::IdleBytes(), idleReleased - large / 2);
-  ASSERT_EQ(out->GetNumberOfPoints(), firstPoints->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); p += 97)
-  {
-    double a[3], b[3];
-    out->GetPoint(p, a);
-    firstPoints->GetPoint(p, b);
-    ASSERT_EQ(a[0], b[0]);
-    ASSERT_EQ(a[1], b[1]);
-    ASSERT_EQ(a[2], b[2]);
-  }
+  ExpectSamePoints(out->GetPoints(), firstPoints);
   // VTK grows an adopted array by copying it into memory of its own and giving the block back.
   const std::size_t idleBeforeGrowth = memory::IdleBytes();
   const vtkIdType n = out->GetNumberOfPoints();
