@@ -524,29 +524,65 @@ TEST(Memory, IdleBlocksAreReusedWithinTheirLimit)
   IdleLimitGuard guard;
   memory::ReleaseIdle();
   memory::SetIdleLimit(std::size_t(64) << 20);
+  const std::size_t live = memory::GetUsage().Live;
+  auto withinPeak = [&]
+  {
+    const memory::Usage usage = memory::GetUsage();
+    EXPECT_LE(usage.Live + usage.Idle, usage.LivePeak);
+  };
   const std::size_t three = (std::size_t(3) << 20) + 5;
   void* a = memory::Allocate(three);
   ASSERT_NE(a, nullptr);
   Fill(a, three, 1);
+  EXPECT_EQ(memory::GetUsage().Live, live + WholePages(three));
   memory::Release(a);
   EXPECT_EQ(memory::IdleBytes(), WholePages(three));
+  withinPeak();
   // About the same size: the same block, resident already.
   void* b = memory::Allocate(std::size_t(3) << 20);
   EXPECT_EQ(b, a);
   EXPECT_EQ(memory::IdleBytes(), 0u);
   Fill(b, std::size_t(3) << 20, 2);
   memory::Release(b, std::size_t(3) << 20);
-  // Much smaller, or larger: not that block; and it is freed before new memory is taken.
+  // Much larger: a new block, and the idle one is freed, which would otherwise take the
+  // total past the peak (the most live so far: this new block).
   void* c = memory::Allocate(std::size_t(20) << 20);
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(memory::IdleBytes(), 0u);
+  EXPECT_EQ(memory::GetUsage().LivePeak, live + WholePages(std::size_t(20) << 20));
+  withinPeak();
   Fill(c, std::size_t(20) << 20, 3);
   memory::Release(c);
   EXPECT_EQ(memory::IdleBytes(), WholePages(std::size_t(20) << 20));
+  // Much smaller: a new block; the idle 20 MB stay within the peak alongside it only in
+  // part, so it is freed (the one block covering the excess).
   void* d = memory::Allocate(std::size_t(2) << 20);
   EXPECT_NE(d, c);
   EXPECT_EQ(memory::IdleBytes(), 0u);
+  withinPeak();
   memory::Release(d);
+  // Two idle blocks, one allocation past the peak by less than the smaller: that one goes.
+  memory::ReleaseIdle();
+  void* big = memory::Allocate(std::size_t(16) << 20);
+  void* mid = memory::Allocate(std::size_t(8) << 20);
+  memory::Release(big);
+  memory::Release(mid);
+  EXPECT_EQ(memory::IdleBytes(), WholePages(std::size_t(24) << 20));
+  void* other = memory::Allocate(std::size_t(28) << 20); // 4 MB past the 24 MB peak
+  EXPECT_EQ(memory::IdleBytes(), 0u);                    // both had to go: 24 + 28 > 28
+  memory::Release(other);
+  void* small4 = memory::Allocate(std::size_t(4) << 20);
+  withinPeak();
+  memory::Release(small4);
+  memory::ReleaseIdle();
+  void* keepA = memory::Allocate(std::size_t(16) << 20);
+  void* keepB = memory::Allocate(std::size_t(8) << 20);
+  memory::Release(keepA);
+  memory::Release(keepB);
+  void* fourMore = memory::Allocate(std::size_t(4) << 20);           // 24 idle + 4 live > 24 peak
+  EXPECT_EQ(memory::IdleBytes(), WholePages(std::size_t(16) << 20)); // the 8 MB block went
+  withinPeak();
+  memory::Release(fourMore);
   // A lower limit frees idle blocks down to it; a block over the limit is freed at once.
   memory::SetIdleLimit(std::size_t(1) << 20);
   EXPECT_EQ(memory::IdleBytes(), 0u);

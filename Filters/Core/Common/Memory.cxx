@@ -159,7 +159,7 @@ void* Allocate(std::size_t bytes)
       madvise(p, huge, MADV_HUGEPAGE);
     if (rounded > huge)
       madvise(static_cast<char*>(p) + huge, rounded - huge, MADV_NOHUGEPAGE);
-    blocks.HandOut(p, rounded); // frees the oldest idle blocks past the peak
+    blocks.HandOut(p, rounded); // frees idle blocks that would take the total past the peak
     return p;
   }
 #endif
