@@ -76,8 +76,8 @@ void Bisect(bool vertical, double x, double t0, double t1, double f0, double f1,
 
 } // namespace
 
-SidePoints SplitCellSides(
-  const TracedLoops& traced, const NodeAliases& nodes, std::int64_t firstId, int maxDepth)
+SidePoints SplitCellSides(const TracedLoops& traced, const NodeAliases& nodes, std::int64_t firstId,
+  const ParallelFor& parallel, int maxDepth)
 {
   SidePoints sides;
   sides.FirstId = firstId;
@@ -93,12 +93,15 @@ SidePoints SplitCellSides(
     const std::int64_t node = grid.NodeIndex(i, j);
     return nodes.Of(node) != node;
   };
-  std::vector<Vec2> features;
-  std::vector<double> cuts;
-  std::vector<double> ends;
-  // Edge (vertical, line, index) between the cells (a) and (b), either of which may be off the
-  // lattice; split when every cell on the lattice beside it has chains.
-  auto split = [&](bool vertical, int line, int index, int ai, int aj, int bi, int bj)
+  // One band of rows' points: EdgePoint ids index the band's Positions until placed.
+  struct Band
+  {
+    std::vector<EdgePoint> Points;
+    std::vector<Vec2> Positions;
+    std::vector<Vec2> Features;
+    std::vector<double> Cuts, Ends;
+  };
+  auto split = [&](Band& band, bool vertical, int line, int index, int ai, int aj, int bi, int bj)
   {
     const bool aOn = ai >= 0 && aj >= 0 && ai < nu && aj < nv;
     const bool bOn = bi >= 0 && bj >= 0 && bi < nu && bj < nv;
@@ -106,9 +109,8 @@ SidePoints SplitCellSides(
       return;
     const int n0i = vertical ? line : index, n0j = vertical ? index : line;
     const int n1i = vertical ? line : index + 1, n1j = vertical ? index + 1 : line;
-    // A piece ending at a node that snapping moved is bent (the node left this line, or slid
-    // along it): it stays whole; the edge's other pieces lie on the line.
     const bool firstBent = moved(n0i, n0j), lastBent = moved(n1i, n1j);
+    std::vector<Vec2>& features = band.Features;
     features.clear();
     if (aOn)
       CellLoopPoints(traced, grid.CellIndex(ai, aj), features);
@@ -116,14 +118,13 @@ SidePoints SplitCellSides(
       CellLoopPoints(traced, grid.CellIndex(bi, bj), features);
     const std::int64_t key = EdgeKey(vertical, line, index);
     const double x = vertical ? grid.U(line) : grid.V(line);
+    std::vector<double>& ends = band.Ends;
     ends.clear();
     const double t0 = vertical ? grid.V(index) : grid.U(index);
     const double t1 = vertical ? grid.V(index + 1) : grid.U(index + 1);
     ends.push_back(t0);
     for (const EdgePoint& e : traced.PointsOnEdge(key))
       ends.push_back(e.T);
-    // Loop points on the edge that are no edge point of it (on the domain border) end
-    // pieces too: no side point may fall on one.
     for (const Vec2& q : features)
     {
       const double along = vertical ? q.v : q.u;
@@ -137,37 +138,56 @@ SidePoints SplitCellSides(
     {
       if ((k == 0 && firstBent) || (k + 2 == ends.size() && lastBent))
         continue;
-      cuts.clear();
+      band.Cuts.clear();
       Bisect(vertical, x, ends[k], ends[k + 1], FeatureDistance(vertical, x, ends[k], features),
-        FeatureDistance(vertical, x, ends[k + 1], features), features, maxDepth, cuts);
-      for (const double t : cuts)
+        FeatureDistance(vertical, x, ends[k + 1], features), features, maxDepth, band.Cuts);
+      for (const double t : band.Cuts)
       {
-        const std::int64_t id = firstId + static_cast<std::int64_t>(sides.Positions.size());
-        sides.Points.push_back({ key, t, id });
-        sides.Positions.push_back(vertical ? Vec2{ x, t } : Vec2{ t, x });
+        band.Points.push_back({ key, t, static_cast<std::int64_t>(band.Positions.size()) });
+        band.Positions.push_back(vertical ? Vec2{ x, t } : Vec2{ t, x });
       }
     }
   };
   // Only the cells with chains, row by row and in order: each edge once, as the bottom or
   // left side of the cell above or right of it, or the top or right side of a cell on the
   // domain border (an inner top or right side is split only if the cell beyond has chains,
-  // which then takes it as its bottom or left side).
-  for (int j = 0; j < nv; ++j)
-  {
-    std::int64_t previous = -1;
-    for (const Chain& chain : traced.ChainsInRow(j))
+  // which then takes it as its bottom or left side). Bands of rows in parallel, placed in
+  // order: the ids are the serial ones.
+  constexpr int bandRows = 32;
+  std::vector<Band> bands(static_cast<std::size_t>((nv + bandRows - 1) / bandRows));
+  RunParallel(parallel, bands.size(), 1,
+    [&](std::size_t begin, std::size_t end)
     {
-      if (chain.Cell == previous)
-        continue;
-      previous = chain.Cell;
-      const int i = static_cast<int>(chain.Cell - grid.CellIndex(0, j));
-      split(false, j, i, i, j - 1, i, j);
-      split(true, i, j, i - 1, j, i, j);
-      if (j + 1 == nv)
-        split(false, j + 1, i, i, j, i, j + 1);
-      if (i + 1 == nu)
-        split(true, i + 1, j, i, j, i + 1, j);
-    }
+      for (std::size_t b = begin; b < end; ++b)
+      {
+        Band& band = bands[b];
+        const int j0 = static_cast<int>(b) * bandRows;
+        for (int j = j0; j < std::min(nv, j0 + bandRows); ++j)
+        {
+          std::int64_t previous = -1;
+          for (const Chain& chain : traced.ChainsInRow(j))
+          {
+            if (chain.Cell == previous)
+              continue;
+            previous = chain.Cell;
+            const int i = static_cast<int>(chain.Cell - grid.CellIndex(0, j));
+            split(band, false, j, i, i, j - 1, i, j);
+            split(band, true, i, j, i - 1, j, i, j);
+            if (j + 1 == nv)
+              split(band, false, j + 1, i, i, j, i, j + 1);
+            if (i + 1 == nu)
+              split(band, true, i + 1, j, i, j, i + 1, j);
+          }
+        }
+      }
+    });
+  for (Band& band : bands)
+  {
+    const std::int64_t first = firstId + static_cast<std::int64_t>(sides.Positions.size());
+    for (EdgePoint& e : band.Points)
+      e.Id += first;
+    sides.Points.insert(sides.Points.end(), band.Points.begin(), band.Points.end());
+    sides.Positions.insert(sides.Positions.end(), band.Positions.begin(), band.Positions.end());
   }
   std::sort(sides.Points.begin(), sides.Points.end());
   return sides;

@@ -7,6 +7,7 @@
 
 #include "LoopTracer.h"
 #include "NodeSnapper.h"
+#include "Parallel.h"
 
 #include <cstdint>
 #include <vector>
@@ -33,9 +34,10 @@ struct SidePoints
 /// the cells are triangulated, so both cells take the same points) or it is longer than 3
 /// times the distance from its nearer end to the nearest other loop point (grading away from
 /// small features), at most `maxDepth` times. Cells no loop passes through get no point on
-/// their sides: full cells keep their two triangles. Ids start at `firstId`.
-SidePoints SplitCellSides(
-  const TracedLoops& traced, const NodeAliases& nodes, std::int64_t firstId, int maxDepth = 6);
+/// their sides: full cells keep their two triangles. Ids start at `firstId`. Bands of rows run
+/// through `parallel` (empty: serially); the result does not depend on it.
+SidePoints SplitCellSides(const TracedLoops& traced, const NodeAliases& nodes, std::int64_t firstId,
+  const ParallelFor& parallel = ParallelFor(), int maxDepth = 6);
 
 } // namespace lattice
 

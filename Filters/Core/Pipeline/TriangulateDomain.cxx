@@ -8,6 +8,8 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <tuple>
 #include <type_traits>
@@ -489,6 +491,48 @@ private:
 // thread reports progress and places the rows' results in order. Few waves: a parallel loop
 // through vtkSMPTools (STDThread) costs 0.12-0.17 ms to start here, and full cells are kept as
 // runs until they are written, so a wave's results are small.
+// Row meshers handed from chunk to chunk: a chunk takes an idle one (or a new one) and gives
+// it back. Their buffers are scratch (each row starts from empty ones), so which mesher a row
+// gets does not change its triangles.
+class MesherPool
+{
+public:
+  MesherPool(const TracedLoops& traced, const NodeAliases& nodes, const MeshOptions& options,
+    const SidePoints* sides)
+    : Traced(traced)
+    , Nodes(nodes)
+    , Options(options)
+    , Sides(sides)
+  {
+  }
+  std::unique_ptr<RowMesher> Take()
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      if (!this->Idle.empty())
+      {
+        std::unique_ptr<RowMesher> mesher = std::move(this->Idle.back());
+        this->Idle.pop_back();
+        return mesher;
+      }
+    }
+    return std::make_unique<RowMesher>(this->Traced, this->Nodes, this->Options, this->Sides);
+  }
+  void Give(std::unique_ptr<RowMesher> mesher)
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    this->Idle.push_back(std::move(mesher));
+  }
+
+private:
+  const TracedLoops& Traced;
+  const NodeAliases& Nodes;
+  const MeshOptions& Options;
+  const SidePoints* Sides;
+  std::mutex Mutex;
+  std::vector<std::unique_ptr<RowMesher>> Idle;
+};
+
 int RowsPerWave(int rows)
 {
   return std::max(8, (rows + 7) / 8);
@@ -515,6 +559,9 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
   if (options.TriangleCells)
     out.Cells.reserve(2 * bandCells);
   const int perWave = RowsPerWave(band.End - band.Begin);
+  // Meshers (and their grown buffers) serve chunk after chunk: about one per thread, instead
+  // of one per chunk of two rows.
+  MesherPool meshers(traced, nodes, options, sides);
   std::vector<RowTriangles<Index>> rows(
     static_cast<std::size_t>(std::max(0, std::min(perWave, band.End - band.Begin))));
   // Where a row's results go in `out`.
@@ -534,12 +581,13 @@ bool ClipAndTriangulateCells(const TracedLoops& traced, const NodeAliases& nodes
     RunParallel(options.ParallelFor, static_cast<std::size_t>(count), 2,
       [&](std::size_t begin, std::size_t end)
       {
-        RowMesher mesher(traced, nodes, options, sides);
+        std::unique_ptr<RowMesher> mesher = meshers.Take();
         for (std::size_t r = begin; r < end; ++r)
         {
           rows[r].Clear();
-          mesher.Row(wave + static_cast<int>(r), firstRowSteinerId, rows[r]);
+          mesher->Row(wave + static_cast<int>(r), firstRowSteinerId, rows[r]);
         }
+        meshers.Give(std::move(mesher));
       });
     // Where each row goes (its Steiner ids shifted past the rows before it), then the rows
     // written into place in parallel, each range faulted in by the thread that writes it.
@@ -725,7 +773,7 @@ void Triangulate(const MeshOptions& options, Span<const Loop> loops, BasicPlanar
     // Points on the sides of cut cells, for refinement (not for a model face: its lattice
     // lines at the domain border may be its edges, shared with other faces).
     const SidePoints sides = options.CutCellMinimumAngle > 0.0 && options.SplitTrimSegments
-      ? SplitCellSides(traced, nodes, traced.NumberOfIds())
+      ? SplitCellSides(traced, nodes, traced.NumberOfIds(), options.ParallelFor)
       : SidePoints();
     CellTriangles<Index> cells;
     finished = ClipAndTriangulateCells(traced, nodes, options, cells, &sides);
