@@ -89,6 +89,63 @@ TEST(Pipeline, TracingGivesChainsPerCellAndCrossingsPerLine)
   EXPECT_EQ(traced.AllEdgePoints().size(), 8u);
 }
 
+// Node snapping judges the moves no earlier move can affect in parallel and the rest in order:
+// the result must not depend on the threads. Loops with many vertices close to lattice nodes
+// (so that neighbouring nodes move, and later moves see earlier ones). That it is the old
+// all-in-order choice the mesh fingerprints check (judging every move alone changes 22 of them).
+TEST(Pipeline, NodeSnappingInParallelIsTheSerialChoice)
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const lattice::ParallelFor threads = lattice::ThreadParallelFor(3);
+  int neighbourMoves = 0, moves = 0;
+  for (int seed = 0; seed < 40; ++seed)
+  {
+    const int n = 24 + seed % 7;
+    const lattice::Lattice grid(Domain{ 0, 1, 0, 1 }, n, n);
+    Loop loop;
+    const int vertices = 40 + 3 * seed;
+    for (int k = 0; k < vertices; ++k)
+    {
+      const double a = 2.0 * 3.14159265358979323846 * (k + 0.5 * unit(random)) / vertices;
+      const double r = 0.2 + 0.25 * unit(random);
+      Vec2 p{ 0.5 + r * std::cos(a), 0.5 + r * std::sin(a) };
+      if (k % 2 == 0) // next to the nearest node, within 0.08 of a cell
+      {
+        const double i = std::round(p.u * n), j = std::round(p.v * n);
+        p = { (i + 0.08 * (2.0 * unit(random) - 1.0)) / n,
+          (j + 0.08 * (2.0 * unit(random) - 1.0)) / n };
+      }
+      loop.Points.push_back(p);
+    }
+    const std::vector<Loop> loops = { loop };
+    std::vector<Loop> prepared;
+    lattice::Diagnostics diagnostics;
+    lattice::PrepareLoops(loops, Domain{ 0, 1, 0, 1 }, prepared, diagnostics, 1e-10);
+    ASSERT_TRUE(diagnostics.Ok()) << seed;
+    lattice::SnapToLatticeLines(grid, prepared);
+    const lattice::TracedLoops traced = lattice::TraceLoops(grid, prepared);
+    const lattice::NodeAliases serial = lattice::SnapNodes(traced, 0.2);
+    const lattice::NodeAliases parallel = lattice::SnapNodes(traced, 0.2, threads);
+    ASSERT_EQ(serial.NumberOfMoves(), parallel.NumberOfMoves()) << seed;
+    moves += static_cast<int>(serial.NumberOfMoves());
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+      {
+        const std::int64_t node = grid.NodeIndex(i, j);
+        ASSERT_EQ(serial.Of(node), parallel.Of(node)) << seed << " node " << i << " " << j;
+        if (serial.Of(node) != node && i + 1 <= n &&
+          serial.Of(grid.NodeIndex(i + 1, j)) != grid.NodeIndex(i + 1, j))
+          ++neighbourMoves;
+      }
+    const auto a = serial.CellsWithMovedCornersSorted();
+    const auto b = parallel.CellsWithMovedCornersSorted();
+    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << seed;
+  }
+  EXPECT_GT(moves, 200);
+  EXPECT_GT(neighbourMoves, 5); // moves next to moves: the in-order path was taken
+}
+
 TEST(Pipeline, NodeSnappingMovesOnlyNearNodesAndReturnsItsResult)
 {
   const lattice::Lattice grid(Domain{ 0, 1, 0, 1 }, 4, 4);

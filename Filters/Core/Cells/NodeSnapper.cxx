@@ -187,7 +187,128 @@ bool CellStaysSimple(const TracedLoops& traced, CellClipper& clipper, int i, int
 
 } // namespace
 
-NodeAliases SnapNodes(const TracedLoops& traced, double fraction)
+namespace
+{
+// A tried move's verdict, and when kept the states of the cells around the node after it.
+struct Verdict
+{
+  bool Keep = false;
+  int Cells = 0;
+  std::int64_t CellIds[4];
+  CellState After[4];
+};
+
+// Judges moving candidate c's node: kept only if the four cells around it stay simple and
+// cover the same area together (a corner moved across a trim would cover some of it twice),
+// and keep every loop point they held (a node moved onto a trim point next to a loop running
+// along its lattice line would drop the loop's vertices between them from both cells). The
+// move is tried in `aliases` (seen by `clipper`) and undone. States before come from `cache`
+// (a cell's state with the moves so far: memoised, filled as cells are first seen) when given,
+// else are evaluated afresh.
+class MoveJudge
+{
+public:
+  MoveJudge(const TracedLoops& traced, NodeAliases& aliases)
+    : Traced(traced)
+    , Aliases(aliases)
+    , Clipper(traced, aliases) // sees the moves as they are tried
+  {
+  }
+
+  void Judge(const Candidate& c, std::unordered_map<std::int64_t, CellState>* cache, Verdict& v)
+  {
+    const Lattice& grid = this->Traced.Grid();
+    const int stride = grid.NU() + 1;
+    const int ni = static_cast<int>(c.Node % stride);
+    const int nj = static_cast<int>(c.Node / stride);
+    v.Keep = false;
+    v.Cells = 0;
+    for (int cj = nj - 1; cj <= nj; ++cj)
+      for (int ci = ni - 1; ci <= ni; ++ci)
+        if (ci >= 0 && cj >= 0 && ci < grid.NU() && cj < grid.NV())
+          v.CellIds[v.Cells++] = grid.CellIndex(ci, cj);
+    bool wasSimple = true;
+    double before = 0.0;
+    this->PointsBefore.clear();
+    for (int k4 = 0; k4 < v.Cells; ++k4)
+    {
+      const CellState* state = &this->Fresh;
+      if (cache)
+      {
+        auto it = cache->find(v.CellIds[k4]);
+        if (it == cache->end())
+        {
+          it = cache->emplace(v.CellIds[k4], CellState()).first;
+          this->Evaluate(v.CellIds[k4], it->second);
+        }
+        state = &it->second;
+      }
+      else
+      {
+        this->Evaluate(v.CellIds[k4], this->Fresh);
+      }
+      wasSimple = wasSimple && state->Simple;
+      before += state->Area;
+      this->PointsBefore.insert(
+        this->PointsBefore.end(), state->Points.begin(), state->Points.end());
+    }
+    if (!wasSimple)
+      return;
+    this->Aliases.Move(c.Node, c.Id);
+    bool isSimple = true;
+    double after = 0.0;
+    this->PointsAfter.clear();
+    for (int k4 = 0; k4 < v.Cells && isSimple; ++k4)
+    {
+      this->Evaluate(v.CellIds[k4], v.After[k4]);
+      isSimple = v.After[k4].Simple;
+      after += v.After[k4].Area;
+      this->PointsAfter.insert(
+        this->PointsAfter.end(), v.After[k4].Points.begin(), v.After[k4].Points.end());
+    }
+    this->Aliases.Undo(c.Node);
+    SortUnique(this->PointsBefore);
+    SortUnique(this->PointsAfter);
+    const double cellArea = grid.CellWidth() * grid.CellHeight();
+    v.Keep = isSimple && std::abs(after - before) <= tolerance::SnapAreaCheck * cellArea &&
+      std::includes(this->PointsAfter.begin(), this->PointsAfter.end(), this->PointsBefore.begin(),
+        this->PointsBefore.end());
+  }
+
+private:
+  static void SortUnique(std::vector<std::int64_t>& points)
+  {
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+  }
+  void Evaluate(std::int64_t cell, CellState& state)
+  {
+    const int nu = this->Traced.Grid().NU();
+    state.Points.clear();
+    state.Simple = CellStaysSimple(this->Traced, this->Clipper, static_cast<int>(cell % nu),
+      static_cast<int>(cell / nu), state.Area, state.Points, this->Scratch);
+  }
+
+  const TracedLoops& Traced;
+  NodeAliases& Aliases;
+  CellClipper Clipper;
+  SimpleScratch Scratch;
+  CellState Fresh;
+  std::vector<std::int64_t> PointsBefore, PointsAfter;
+};
+
+// Whether a node sharing a cell with node (i, j) has moved.
+bool NeighbourMoved(const NodeAliases& aliases, const Lattice& grid, int i, int j)
+{
+  for (int nj = std::max(0, j - 1); nj <= std::min(grid.NV(), j + 1); ++nj)
+    for (int ni = std::max(0, i - 1); ni <= std::min(grid.NU(), i + 1); ++ni)
+      if ((ni != i || nj != j) && aliases.Of(grid.NodeIndex(ni, nj)) != grid.NodeIndex(ni, nj))
+        return true;
+  return false;
+}
+} // namespace
+
+NodeAliases SnapNodes(const TracedLoops& traced, double fraction, const ParallelFor& parallel)
 {
   NodeAliases aliases;
   if (!(fraction > 0.0) || traced.AllEdgePoints().empty())
@@ -205,86 +326,49 @@ NodeAliases SnapNodes(const TracedLoops& traced, double fraction)
   }
   std::sort(onLoop.begin(), onLoop.end());
   const std::vector<Candidate> candidates = Candidates(traced, fraction);
-  CellClipper clipper(traced, aliases); // sees the moves as they are tried
-  const int stride = grid.NU() + 1;
-  const double cellArea = grid.CellWidth() * grid.CellHeight();
-  std::unordered_map<std::int64_t, CellState> cache;
-  CellState afterStates[4];
-  SimpleScratch scratch;
-  std::vector<std::int64_t> pointsBefore, pointsAfter;
+  // The moves tried: each node's nearest candidate, unless the node is a loop point.
+  std::vector<const Candidate*> tried;
   for (std::size_t k = 0; k < candidates.size(); ++k)
   {
     const Candidate& c = candidates[k];
-    if ((k > 0 && candidates[k - 1].Node == c.Node) ||
-      std::binary_search(onLoop.begin(), onLoop.end(), c.Node))
+    if ((k == 0 || candidates[k - 1].Node != c.Node) &&
+      !std::binary_search(onLoop.begin(), onLoop.end(), c.Node))
+      tried.push_back(&c);
+  }
+  // Moves are decided in node order, each seeing the moves kept before it. A move whose
+  // neighbouring nodes (those sharing a cell with it) stay put sees none of them: it is judged
+  // alone, all such judgements in parallel; the rest again in order, with the moves so far.
+  std::vector<Verdict> alone(tried.size());
+  RunParallel(parallel, tried.size(), 64,
+    [&](std::size_t begin, std::size_t end)
     {
-      continue;
-    }
-    // Try the move; keep it only if the four cells around the node stay simple and cover the
-    // same area together (a corner moved across a trim would cover some of it twice).
+      NodeAliases none;
+      MoveJudge judge(traced, none);
+      for (std::size_t t = begin; t < end; ++t)
+        judge.Judge(*tried[t], nullptr, alone[t]);
+    });
+  MoveJudge judge(traced, aliases);
+  std::unordered_map<std::int64_t, CellState> cache; // cell -> its state with the moves so far
+  Verdict again;
+  const int stride = grid.NU() + 1;
+  for (std::size_t t = 0; t < tried.size(); ++t)
+  {
+    const Candidate& c = *tried[t];
     const int ni = static_cast<int>(c.Node % stride);
     const int nj = static_cast<int>(c.Node / stride);
-    // The loop points the four cells' polygons hold: a move must keep every one of them (a
-    // node moved onto a trim point next to a loop running along its lattice line would
-    // drop the loop's vertices between them from both cells). A cell's state before a move is
-    // the one it had after the last move of one of its corners (cached), or its first one.
-    std::int64_t cells[4];
-    int ncells = 0;
-    for (int cj = nj - 1; cj <= nj; ++cj)
-      for (int ci = ni - 1; ci <= ni; ++ci)
-        if (ci >= 0 && cj >= 0 && ci < grid.NU() && cj < grid.NV())
-          cells[ncells++] = grid.CellIndex(ci, cj);
-    auto evaluate = [&](std::int64_t cell, CellState& state)
+    Verdict* verdict = &alone[t];
+    if (NeighbourMoved(aliases, grid, ni, nj))
     {
-      state.Points.clear();
-      state.Simple = CellStaysSimple(traced, clipper, static_cast<int>(cell % grid.NU()),
-        static_cast<int>(cell / grid.NU()), state.Area, state.Points, scratch);
-    };
-    bool wasSimple = true;
-    double before = 0.0;
-    pointsBefore.clear();
-    for (int k4 = 0; k4 < ncells; ++k4)
-    {
-      auto it = cache.find(cells[k4]);
-      if (it == cache.end())
-      {
-        it = cache.emplace(cells[k4], CellState()).first;
-        evaluate(cells[k4], it->second);
-      }
-      wasSimple = wasSimple && it->second.Simple;
-      before += it->second.Area;
-      pointsBefore.insert(pointsBefore.end(), it->second.Points.begin(), it->second.Points.end());
+      judge.Judge(c, &cache, again);
+      verdict = &again;
     }
-    if (!wasSimple)
+    if (!verdict->Keep)
       continue;
     aliases.Move(c.Node, c.Id);
-    bool isSimple = true;
-    double after = 0.0;
-    pointsAfter.clear();
-    for (int k4 = 0; k4 < ncells && isSimple; ++k4)
-    {
-      evaluate(cells[k4], afterStates[k4]);
-      isSimple = afterStates[k4].Simple;
-      after += afterStates[k4].Area;
-      pointsAfter.insert(
-        pointsAfter.end(), afterStates[k4].Points.begin(), afterStates[k4].Points.end());
-    }
-    auto sortUnique = [](std::vector<std::int64_t>& points)
-    {
-      std::sort(points.begin(), points.end());
-      points.erase(std::unique(points.begin(), points.end()), points.end());
-    };
-    sortUnique(pointsBefore);
-    sortUnique(pointsAfter);
-    if (!(isSimple && std::abs(after - before) <= tolerance::SnapAreaCheck * cellArea &&
-          std::includes(
-            pointsAfter.begin(), pointsAfter.end(), pointsBefore.begin(), pointsBefore.end())))
-    {
-      aliases.Undo(c.Node);
-      continue;
-    }
-    for (int k4 = 0; k4 < ncells; ++k4)
-      std::swap(cache[cells[k4]], afterStates[k4]);
+    // The cache holds each cell's state with the moves so far (only cells next to a moved
+    // node are ever looked up in it, all of them set here).
+    for (int k4 = 0; k4 < verdict->Cells; ++k4)
+      std::swap(cache[verdict->CellIds[k4]], verdict->After[k4]);
     aliases.MarkCellsAround(grid, ni, nj);
   }
   aliases.FinishCells();

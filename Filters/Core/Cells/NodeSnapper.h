@@ -8,6 +8,7 @@
 #define LatticeTriangulation_NodeSnapper_h
 
 #include "LoopTracer.h"
+#include "Parallel.h"
 
 #include <cstdint>
 #include <utility>
@@ -46,7 +47,10 @@ private:
 };
 
 /// Chooses the node moves for `traced` with snap distance `fraction` of a cell edge (0 = none).
-NodeAliases SnapNodes(const TracedLoops& traced, double fraction);
+/// Moves are decided in node order, each seeing those kept before it; the ones no earlier move
+/// can affect are judged through `parallel` (empty: serially), with the same result.
+NodeAliases SnapNodes(
+  const TracedLoops& traced, double fraction, const ParallelFor& parallel = ParallelFor());
 
 } // namespace lattice
 

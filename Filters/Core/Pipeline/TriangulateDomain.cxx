@@ -769,7 +769,7 @@ void Triangulate(const MeshOptions& options, Span<const Loop> loops, BasicPlanar
   {
     SnapToLatticeLines(grid, prepared);
     const TracedLoops traced = TraceLoops(grid, prepared);
-    const NodeAliases nodes = SnapNodes(traced, options.NodeSnapFraction);
+    const NodeAliases nodes = SnapNodes(traced, options.NodeSnapFraction, options.ParallelFor);
     // Points on the sides of cut cells, for refinement (not for a model face: its lattice
     // lines at the domain border may be its edges, shared with other faces).
     const SidePoints sides = options.CutCellMinimumAngle > 0.0 && options.SplitTrimSegments
