@@ -90,6 +90,13 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/LatticeTriangulation"
   VERSION "${PROJECT_VERSION}")
 
+# Python wrapping: for now against ParaView's VTK (pvpython, pvbatch); VTK 9.1's python3 next.
+option(LT_WRAP_PYTHON "Wrap the VTK modules for Python (package latticetriangulation)"
+  ${LT_WITH_PARAVIEW})
+if (LT_WRAP_PYTHON)
+  add_subdirectory(Wrapping/Python)
+endif ()
+
 if (LT_WITH_PARAVIEW)
   paraview_plugin_scan(
     PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"

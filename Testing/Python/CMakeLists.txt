@@ -6,6 +6,15 @@ add_test(NAME Plugin.LoadInPvpython
     "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py" "${LT_PLUGIN_FILE}" "${LT_DATA_DIR}")
 set_tests_properties(Plugin.LoadInPvpython PROPERTIES LABELS plugin TIMEOUT 300)
 
+# The wrapped package (Wrapping/Python) in pvpython: numpy trims, an error event for bad input.
+if (LT_WRAP_PYTHON)
+  add_test(NAME Python.ModuleInPvpython
+    COMMAND "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_python_module.py"
+      "${CMAKE_BINARY_DIR}/${LT_PYTHON_DESTINATION}")
+  set_tests_properties(Python.ModuleInPvpython PROPERTIES LABELS python TIMEOUT 300
+    FAIL_REGULAR_EXPRESSION "FAIL")
+endif ()
+
 find_program(PARAVIEW_GUI paraview)
 if (PARAVIEW_GUI)
   add_test(NAME Plugin.LoadInParaViewGUI
