@@ -90,10 +90,13 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/LatticeTriangulation"
   VERSION "${PROJECT_VERSION}")
 
-# Python wrapping: for now against ParaView's VTK (pvpython, pvbatch); VTK 9.1's python3 next.
-option(LT_WRAP_PYTHON "Wrap the VTK modules for Python (package latticetriangulation)"
-  ${LT_WITH_PARAVIEW})
+# Python wrapping, for the Python of the VTK built against: ParaView's (pvpython, pvbatch) or a
+# standalone VTK's (python3; give Python3_EXECUTABLE if the first python3 on PATH is not it).
+option(LT_WRAP_PYTHON "Wrap the VTK modules for Python (package latticetriangulation)" ON)
 if (LT_WRAP_PYTHON)
+  # Here, not in Wrapping/Python: VTK's imported VTK::Python target links to Python3::Module,
+  # which must be visible where VTK was found.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
   add_subdirectory(Wrapping/Python)
 endif ()
 

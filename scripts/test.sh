@@ -3,7 +3,8 @@
 #  1. build against ParaView 5.11 (warnings as errors) and run every test (ctest), the CAD
 #     reader (OCCT) and the CAD corpus checks included;
 #  2. build the module alone against the standalone VTK 9.1 and run its tests (no CAD reader:
-#     it is built and tested in 1; the model meshing it feeds is core and filter code, tested here);
+#     it is built and tested in 1; the model meshing it feeds is core and filter code, tested here),
+#     the Python package in Debian's python3 (VTK 9.1's Python) among them;
 #  3. build with AddressSanitizer + UndefinedBehaviorSanitizer and run every test (the plugin
 #     tests with the sanitizer runtimes preloaded into pvpython and paraview, which are not
 #     instrumented themselves);
@@ -20,7 +21,8 @@ BUILD_DIR="$here/build" "$here/scripts/build.sh" -DLT_WARNINGS_AS_ERRORS=ON
 echo "== standalone VTK 9.1: module, core and filter tests"
 vtk91="$here/.deps/vtk-9.1/usr/lib/x86_64-linux-gnu/cmake/vtk-9.1"
 BUILD_DIR="$here/build-vtk91" "$here/scripts/build.sh" -DLT_WITH_PARAVIEW=OFF \
-  -DVTK_DIR="$vtk91" -DLT_WARNINGS_AS_ERRORS=ON -DLT_BUILD_BENCHMARKS=OFF -DLT_WITH_CAD=OFF
+  -DVTK_DIR="$vtk91" -DLT_WARNINGS_AS_ERRORS=ON -DLT_BUILD_BENCHMARKS=OFF -DLT_WITH_CAD=OFF \
+  -DPython3_EXECUTABLE=/usr/bin/python3
 (cd "$here/build-vtk91" && ctest --output-on-failure -j "$jobs")
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer: all tests"

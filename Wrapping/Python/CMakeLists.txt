@@ -1,6 +1,5 @@
 # Python wrapping of the project's VTK modules: package `latticetriangulation`, beside VTK's own
 # `vtkmodules` (ParaView's in pvpython/pvbatch, VTK 9.1's in python3). README "Python".
-find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 vtk_module_python_default_destination(LT_PYTHON_DESTINATION)
 set(LT_PYTHON_DESTINATION "${LT_PYTHON_DESTINATION}" PARENT_SCOPE)
 vtk_module_wrap_python(
