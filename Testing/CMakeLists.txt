@@ -28,4 +28,11 @@ elseif (LT_WRAP_PYTHON)
       "${CMAKE_BINARY_DIR}/${LT_PYTHON_DESTINATION}")
   set_tests_properties(Python.ModuleInPython3 PROPERTIES LABELS python TIMEOUT 300
     FAIL_REGULAR_EXPRESSION "FAIL")
+  add_test(NAME Python.ExampleTrimmedTorusInPython3
+    COMMAND "${CMAKE_COMMAND}" -E env
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/${LT_PYTHON_DESTINATION}:${_lt_vtk_prefix}/${VTK_PYTHONPATH}"
+      "LD_LIBRARY_PATH=${_lt_vtk_libdir}" "${Python3_EXECUTABLE}"
+      "${LT_SOURCE_DIR}/Examples/Python/trimmed_torus.py")
+  set_tests_properties(Python.ExampleTrimmedTorusInPython3 PROPERTIES LABELS python TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "[1-9][0-9]* triangles")
 endif ()

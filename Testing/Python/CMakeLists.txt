@@ -13,6 +13,12 @@ if (LT_WRAP_PYTHON)
       "${CMAKE_BINARY_DIR}/${LT_PYTHON_DESTINATION}")
   set_tests_properties(Python.ModuleInPvpython PROPERTIES LABELS python TIMEOUT 300
     FAIL_REGULAR_EXPRESSION "FAIL")
+  # The README's example, as a user runs it: the package on PYTHONPATH.
+  add_test(NAME Python.ExampleTrimmedTorusInPvpython
+    COMMAND "${CMAKE_COMMAND}" -E env "PYTHONPATH=${CMAKE_BINARY_DIR}/${LT_PYTHON_DESTINATION}"
+      "${PVPYTHON}" "${LT_SOURCE_DIR}/Examples/Python/trimmed_torus.py")
+  set_tests_properties(Python.ExampleTrimmedTorusInPvpython PROPERTIES LABELS python
+    TIMEOUT 300 PASS_REGULAR_EXPRESSION "[1-9][0-9]* triangles")
 endif ()
 
 find_program(PARAVIEW_GUI paraview)
