@@ -618,24 +618,26 @@ TEST(Memory, IdleBlocksAreReusedWithinTheirLimit)
   EXPECT_EQ(memory::IdleBytes(), 0u);
   withinPeak();
   memory::Release(d);
-  // Two idle blocks, one allocation past the peak by less than the smaller: that one goes.
-  memory::ReleaseIdle();
-  void* big = memory::Allocate(std::size_t(16) << 20);
-  void* mid = memory::Allocate(std::size_t(8) << 20);
-  memory::Release(big);
-  memory::Release(mid);
-  EXPECT_EQ(memory::IdleBytes(), WholePages(std::size_t(24) << 20));
+  // Idle blocks of 16 and 8 MB, the peak forgotten before them (so it is their 24 MB).
+  auto idle16And8 = [&]
+  {
+    memory::ReleaseIdle();
+    void* sixteen = memory::Allocate(std::size_t(16) << 20);
+    void* eight = memory::Allocate(std::size_t(8) << 20);
+    memory::Release(sixteen);
+    memory::Release(eight);
+    EXPECT_EQ(memory::IdleBytes(), WholePages(std::size_t(24) << 20));
+  };
+  // An allocation past the peak by more than either: both go.
+  idle16And8();
   void* other = memory::Allocate(std::size_t(28) << 20); // 4 MB past the 24 MB peak
   EXPECT_EQ(memory::IdleBytes(), 0u);                    // both had to go: 24 + 28 > 28
   memory::Release(other);
   void* small4 = memory::Allocate(std::size_t(4) << 20);
   withinPeak();
   memory::Release(small4);
-  memory::ReleaseIdle();
-  void* keepA = memory::Allocate(std::size_t(16) << 20);
-  void* keepB = memory::Allocate(std::size_t(8) << 20);
-  memory::Release(keepA);
-  memory::Release(keepB);
+  // One past the peak by less than the smaller: the smaller, which covers the excess, goes.
+  idle16And8();
   void* fourMore = memory::Allocate(std::size_t(4) << 20);           // 24 idle + 4 live > 24 peak
   EXPECT_EQ(memory::IdleBytes(), WholePages(std::size_t(16) << 20)); // the 8 MB block went
   withinPeak();

@@ -101,6 +101,8 @@ SidePoints SplitCellSides(const TracedLoops& traced, const NodeAliases& nodes, s
     std::vector<Vec2> Features;
     std::vector<double> Cuts, Ends;
   };
+  // Edge (vertical, line, index) between the cells (a) and (b), either of which may be off the
+  // lattice; split when every cell on the lattice beside it has chains.
   auto split = [&](Band& band, bool vertical, int line, int index, int ai, int aj, int bi, int bj)
   {
     const bool aOn = ai >= 0 && aj >= 0 && ai < nu && aj < nv;
@@ -109,6 +111,8 @@ SidePoints SplitCellSides(const TracedLoops& traced, const NodeAliases& nodes, s
       return;
     const int n0i = vertical ? line : index, n0j = vertical ? index : line;
     const int n1i = vertical ? line : index + 1, n1j = vertical ? index + 1 : line;
+    // A piece ending at a node that snapping moved is bent (the node left this line, or slid
+    // along it): it stays whole; the edge's other pieces lie on the line.
     const bool firstBent = moved(n0i, n0j), lastBent = moved(n1i, n1j);
     std::vector<Vec2>& features = band.Features;
     features.clear();
@@ -125,6 +129,8 @@ SidePoints SplitCellSides(const TracedLoops& traced, const NodeAliases& nodes, s
     ends.push_back(t0);
     for (const EdgePoint& e : traced.PointsOnEdge(key))
       ends.push_back(e.T);
+    // Loop points on the edge that are no edge point of it (on the domain border) end
+    // pieces too: no side point may fall on one.
     for (const Vec2& q : features)
     {
       const double along = vertical ? q.v : q.u;

@@ -365,8 +365,8 @@ NodeAliases SnapNodes(const TracedLoops& traced, double fraction, const Parallel
     if (!verdict->Keep)
       continue;
     aliases.Move(c.Node, c.Id);
-    // The cache holds each cell's state with the moves so far (only cells next to a moved
-    // node are ever looked up in it, all of them set here).
+    // The cache holds each cell's state with the moves so far (memoised as cells are first
+    // looked up; the cells a kept move changes are set here).
     for (int k4 = 0; k4 < verdict->Cells; ++k4)
       std::swap(cache[verdict->CellIds[k4]], verdict->After[k4]);
     aliases.MarkCellsAround(grid, ni, nj);
