@@ -13,4 +13,7 @@ if (TARGET LatticeTriangulation::IOCAD)
 endif ()
 vtk_module_autoinit(TARGETS lattice-triangulate MODULES
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+# Installed, it finds the project's libraries beside it (ParaView's are on the system path).
+set_target_properties(lattice-triangulate PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS lattice-triangulate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
