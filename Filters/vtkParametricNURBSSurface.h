@@ -22,7 +22,7 @@
 
 #include "LatticeTriangulationFiltersModule.h" // export macro
 #include "vtkParametricFunction.h"
-#include "vtkWrappingHints.h" // VTK_WRAPEXCLUDE
+#include "vtkWrappingHints.h" // VTK_WRAPEXCLUDE, VTK_SIZEHINT
 
 #include <memory> // shared_ptr
 #include <string> // error message
@@ -58,9 +58,10 @@ public:
   ///@}
 
   ///@{
-  /// Knot vectors; they also set MinimumU/MaximumU (resp. V) to their parameter range.
-  void SetKnotsU(int count, const double* knots);
-  void SetKnotsV(int count, const double* knots);
+  /// Knot vectors; they also set MinimumU/MaximumU (resp. V) to their parameter range. (The
+  /// size hints make Python check that `knots` has `count` values.)
+  void SetKnotsU(int count, const double* knots) VTK_SIZEHINT(knots, count);
+  void SetKnotsV(int count, const double* knots) VTK_SIZEHINT(knots, count);
   int GetNumberOfKnotsU() const { return static_cast<int>(this->Knots[0].size()); }
   int GetNumberOfKnotsV() const { return static_cast<int>(this->Knots[1].size()); }
   double GetKnotU(int k) const;
@@ -94,7 +95,8 @@ public:
   void SetToSphere(double r);
   void SetToTorus(double R, double r);
   void SetToCylinder(double r, double h);
-  void SetToSurfaceOfRevolution(int count, const double* xz, double angle);
+  void SetToSurfaceOfRevolution(int count, const double* xz, double angle)
+    VTK_SIZEHINT(xz, 2 * count);
   /// A free-form bicubic patch over [0,1]^2 (4 x 4 spans, 7 x 7 control points): the default.
   void SetToBicubicPatch();
   /// One of the presets with fixed sizes (for the ParaView plugin): 0 bicubic patch, 1 sphere

@@ -4,10 +4,10 @@
 #     reader (OCCT) and the CAD corpus checks included;
 #  2. build the module alone against the standalone VTK 9.1 and run its tests (no CAD reader:
 #     it is built and tested in 1; the model meshing it feeds is core and filter code, tested here),
-#     the Python package in Debian's python3 (VTK 9.1's Python) among them;
+#     the Python package and its examples in Debian's python3 (VTK 9.1's Python) among them;
 #  3. build with AddressSanitizer + UndefinedBehaviorSanitizer and run every test (the plugin
-#     tests with the sanitizer runtimes preloaded into pvpython and paraview, which are not
-#     instrumented themselves);
+#     and Python-package tests with the sanitizer runtimes preloaded into pvpython and paraview,
+#     which are not instrumented themselves);
 #  4. fuzz the trim-loop input (libFuzzer, ASan + UBSan; 30000 inputs from a fixed seed).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -34,7 +34,7 @@ BUILD_DIR="$here/build-asan" BUILD_TYPE=RelWithDebInfo "$here/scripts/build.sh" 
   -L "core|filter|tools|rendering" -E MeshFingerprints)
 sanitizers="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libubsan.so)"
 (cd "$here/build-asan" && LD_PRELOAD="$sanitizers" ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0 \
-  ctest --output-on-failure -L plugin)
+  ctest --output-on-failure -L "plugin|python")
 echo "== libFuzzer over the trim loops, ${FUZZ_RUNS:-30000} inputs"
 "$here/scripts/fuzz.sh"
 echo "== all tests passed"

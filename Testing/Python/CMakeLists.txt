@@ -6,21 +6,6 @@ add_test(NAME Plugin.LoadInPvpython
     "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py" "${LT_PLUGIN_FILE}" "${LT_DATA_DIR}")
 set_tests_properties(Plugin.LoadInPvpython PROPERTIES LABELS plugin TIMEOUT 300)
 
-# The wrapped package (Wrapping/Python) in pvpython: numpy trims, an error event for bad input.
-if (LT_WRAP_PYTHON)
-  add_test(NAME Python.ModuleInPvpython
-    COMMAND "${PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/test_python_module.py"
-      "${CMAKE_BINARY_DIR}/${LT_PYTHON_DESTINATION}")
-  set_tests_properties(Python.ModuleInPvpython PROPERTIES LABELS python TIMEOUT 300
-    FAIL_REGULAR_EXPRESSION "FAIL")
-  # The README's example, as a user runs it: the package on PYTHONPATH.
-  add_test(NAME Python.ExampleTrimmedTorusInPvpython
-    COMMAND "${CMAKE_COMMAND}" -E env "PYTHONPATH=${CMAKE_BINARY_DIR}/${LT_PYTHON_DESTINATION}"
-      "${PVPYTHON}" "${LT_SOURCE_DIR}/Examples/Python/trimmed_torus.py")
-  set_tests_properties(Python.ExampleTrimmedTorusInPvpython PROPERTIES LABELS python
-    TIMEOUT 300 PASS_REGULAR_EXPRESSION "[1-9][0-9]* triangles")
-endif ()
-
 find_program(PARAVIEW_GUI paraview)
 if (PARAVIEW_GUI)
   add_test(NAME Plugin.LoadInParaViewGUI

@@ -1,21 +1,24 @@
-"""The wrapped package in pvpython: the triangulator as an ordinary VTK class, trims from numpy
-arrays, and bad input reaching the Python caller as an error event and an empty output.
+"""The wrapped package (on PYTHONPATH) in pvpython or python3: the triangulator as an ordinary
+VTK class, trims from numpy arrays, and bad input reaching the Python caller: an error event
+and an empty output, `update` raising MeshingError with the filter's message and turning its
+warnings into Python warnings, and array arguments of the wrong length refused.
 
-Usage: pvpython test_python_module.py PYTHON_PACKAGE_DIR
+Usage: python test_python_module.py
 """
 import math
 import sys
+import warnings
 
-sys.path.insert(0, sys.argv[1])
+import numpy as np
+from vtkmodules.numpy_interface import dataset_adapter as dsa
+from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
+from vtkmodules.vtkCommonCore import vtkCommand, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkFiltersSources import vtkRegularPolygonSource
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
-import numpy as np  # noqa: E402
-from vtkmodules.numpy_interface import dataset_adapter as dsa  # noqa: E402
-from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray  # noqa: E402
-from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus  # noqa: E402
-from vtkmodules.vtkCommonCore import vtkCommand, vtkPoints  # noqa: E402
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData  # noqa: E402
-
-import latticetriangulation as lt  # noqa: E402
+import latticetriangulation as lt
 
 failures = []
 
@@ -94,6 +97,88 @@ t2.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda caller, event: error
 t2.Update()
 check(len(errors) > 0, "an error event for a NaN trim point")
 check(t2.GetOutput().GetNumberOfPolys() == 0, "empty output for a NaN trim point")
+
+
+
+def raised(mesh):
+    """The MeshingError lt.update(mesh) raises, or None."""
+    try:
+        lt.update(mesh)
+    except lt.MeshingError as error:
+        return error
+    return None
+
+
+def torus_mesher(trims=None):
+    mesh = lt.vtkTrimmedSurfaceTriangulator()
+    mesh.SetParametricFunction(vtkParametricTorus())
+    if trims is not None:
+        mesh.SetInputData(trims)
+    mesh.SetTrimCoordinatesToNormalized()
+    return mesh
+
+
+# update(): a good mesh is returned, as the filter's output.
+good = torus_mesher(trims)
+check(lt.update(good) is good.GetOutput() and good.GetOutput().GetNumberOfPolys() == triangles,
+      "update returns the output")
+
+# update(): the filter's own error message, without VTK's prefix, in the exception.
+error = raised(torus_mesher(bad))
+check(error is not None and error.messages == ["trim loop 0 has a NaN or infinite coordinate"],
+      "MeshingError for a NaN trim point: %r" % (error and error.messages))
+check(error is not None and str(error).startswith("vtkTrimmedSurfaceTriangulator: trim loop 0"),
+      "MeshingError text names the class and the problem: %s" % error)
+nothing = lt.vtkTrimmedSurfaceTriangulator()
+error = raised(nothing)
+check(error is not None and error.messages[0].startswith("No parametric function"),
+      "MeshingError without a parametric function: %s" % error)
+check(nothing.GetOutput().GetNumberOfPolys() == 0, "empty output without a parametric function")
+nurbs = lt.vtkParametricNURBSSurface()
+nurbs.SetNumberOfControlPoints(3, 3)  # the default patch's knots need 7 x 7
+mesh = lt.vtkTrimmedSurfaceTriangulator()
+mesh.SetParametricFunction(nurbs)
+error = raised(mesh)
+check(error is not None and error.messages[0].startswith("The NURBS surface is invalid"),
+      "MeshingError for an invalid NURBS net: %s" % error)
+# An input that fails: raised too, though the filter itself reported nothing.
+reader = vtkXMLPolyDataReader()
+reader.SetFileName("/nonexistent/trims.vtp")
+mesh = torus_mesher()
+mesh.SetInputConnection(reader.GetOutputPort())
+error = raised(mesh)
+check(error is not None and error.messages == [], "MeshingError for a failed input: %s" % error)
+
+# update(): warnings become Python warnings and the mesh is made from the rest. A polygon
+# source's default output is the loop twice (polygon and polyline): they cancel.
+polygon = vtkRegularPolygonSource()
+polygon.SetCenter(0.5, 0.5, 0.0)
+polygon.SetRadius(0.3)
+mesh = torus_mesher()
+mesh.SetInputConnection(polygon.GetOutputPort())
+with warnings.catch_warnings(record=True) as caught:
+    warnings.simplefilter("always")
+    output = lt.update(mesh)
+texts = [str(w.message) for w in caught if issubclass(w.category, lt.MeshingWarning)]
+check(any("even-odd rule" in t for t in texts) and any("zero area" in t for t in texts),
+      "warnings for a loop given twice: %s" % texts)
+check(output.GetNumberOfPolys() == 0, "a loop given twice bounds nothing")
+polygon.GeneratePolylineOff()
+with warnings.catch_warnings(record=True) as caught:
+    warnings.simplefilter("always")
+    output = lt.update(mesh)
+check(not caught and output.GetNumberOfPolys() > 0, "one loop: a mesh and no warning")
+check(mesh.HasObserver(vtkCommand.ErrorEvent) == 0 and mesh.HasObserver(vtkCommand.WarningEvent) == 0,
+      "update leaves no observer behind")
+
+# Arrays of the wrong length are refused before they reach C++ (size hints).
+for call, args in ((nurbs.SetKnotsU, (10, [0.0] * 8)), (nurbs.SetKnotsV, (3, [0.0] * 4)),
+                   (nurbs.SetToSurfaceOfRevolution, (3, [1.0, 0.0, 1.0, 1.0], math.pi))):
+    try:
+        call(*args)
+        check(False, "%s refuses an array of the wrong length" % call.__name__)
+    except TypeError:
+        pass
 
 if failures:
     print("%d failure(s)" % len(failures))

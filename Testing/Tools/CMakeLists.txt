@@ -8,3 +8,8 @@ add_test(NAME Tools.ParametersAgree
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_parameters.py"
     "${LT_SOURCE_DIR}" $<TARGET_FILE:lattice-triangulate>)
 set_tests_properties(Tools.ParametersAgree PROPERTIES LABELS tools TIMEOUT 60)
+# No untested Python in the README: its python blocks are the examples, each run by a test.
+add_test(NAME Tools.ReadmePythonIsTheExamples
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_readme_examples.py"
+    "${LT_SOURCE_DIR}")
+set_tests_properties(Tools.ReadmePythonIsTheExamples PROPERTIES LABELS tools TIMEOUT 60)

@@ -1,0 +1,114 @@
+# The Python package (Wrapping/Python) and the examples (Examples/Python, the README's Python
+# blocks), run as a user runs them: in the Python of the VTK built against (pvpython for a
+# ParaView build; Debian's python3 with the standalone VTK's vtkmodules and libraries on the
+# paths, since a private prefix has no RUNPATH) with the package on PYTHONPATH, from the build
+# tree and from an installed tree. Label "python"; the MPI example's label is "mpi".
+find_program(XVFB_RUN xvfb-run REQUIRED)
+set(_lt_examples "${LT_SOURCE_DIR}/Examples/Python")
+set(_lt_built_package "${CMAKE_BINARY_DIR}/${LT_PYTHON_DESTINATION}")
+set(_lt_installed "${CMAKE_CURRENT_BINARY_DIR}/installed")
+set(_lt_installed_package "${_lt_installed}/${LT_PYTHON_DESTINATION}")
+if (LT_WITH_PARAVIEW)
+  find_program(PVPYTHON pvpython REQUIRED)
+  set(_lt_python Pvpython)
+  set(_lt_python_command "${PVPYTHON}")
+  set(_lt_vtk_python_path "")
+  set(_lt_python_env "")
+else ()
+  set(_lt_python Python3)
+  set(_lt_python_command "${Python3_EXECUTABLE}")
+  get_filename_component(_lt_vtk_prefix "${_lt_vtk_libdir}/../.." ABSOLUTE)
+  set(_lt_vtk_python_path ":${_lt_vtk_prefix}/${VTK_PYTHONPATH}")
+  set(_lt_python_env "LD_LIBRARY_PATH=${_lt_vtk_libdir}")
+endif ()
+
+# lt_python_test(<name> PACKAGE <dir> [DISPLAY] [PASS <regex>] [PROPERTIES ...] COMMAND ...):
+# test Python.<name>In<Pvpython|Python3> runs the Python with the arguments after COMMAND;
+# DISPLAY runs it under Xvfb; PASS is a regular expression the output must match.
+function(lt_python_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "DISPLAY" "PACKAGE;PASS" "PROPERTIES;COMMAND")
+  set(display)
+  if (arg_DISPLAY)
+    set(display "${XVFB_RUN}" -a)
+  endif ()
+  set(test "Python.${name}In${_lt_python}")
+  add_test(NAME "${test}"
+    COMMAND "${CMAKE_COMMAND}" -E env "PYTHONPATH=${arg_PACKAGE}${_lt_vtk_python_path}"
+      ${_lt_python_env} ${display} "${_lt_python_command}" ${arg_COMMAND})
+  set_tests_properties("${test}" PROPERTIES LABELS python TIMEOUT 300
+    FAIL_REGULAR_EXPRESSION "FAIL|Traceback" ${arg_PROPERTIES})
+  if (arg_PASS)
+    set_tests_properties("${test}" PROPERTIES PASS_REGULAR_EXPRESSION "${arg_PASS}")
+  endif ()
+endfunction ()
+
+# The package: classes, numpy trims, errors raised in Python.
+lt_python_test(Module PACKAGE "${_lt_built_package}"
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/test_python_module.py")
+
+# The examples every Python runs.
+lt_python_test(ExampleTrimmedFromNumpy PACKAGE "${_lt_built_package}"
+  PASS "[1-9][0-9]* triangles, normalised"
+  COMMAND "${_lt_examples}/trimmed_from_numpy.py")
+lt_python_test(ExampleNurbsControlNet PACKAGE "${_lt_built_package}"
+  PASS "[1-9][0-9]* triangles on a [0-9]+ x [0-9]+ lattice"
+  COMMAND "${_lt_examples}/nurbs_control_net.py")
+set(_lt_png "${CMAKE_CURRENT_BINARY_DIR}/chordal-deviation-${_lt_python}.png")
+lt_python_test(ExampleChordalDeviationPng PACKAGE "${_lt_built_package}" DISPLAY
+  PASS "[1-9][0-9]* triangles, deviation at most"
+  PROPERTIES FIXTURES_SETUP "lt_png_${_lt_python}"
+  COMMAND "${_lt_examples}/chordal_deviation_png.py" "${_lt_png}")
+lt_python_test(ExampleChordalDeviationPngIsAPicture PACKAGE "${_lt_built_package}"
+  PROPERTIES FIXTURES_REQUIRED "lt_png_${_lt_python}"
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check_png.py" "${_lt_png}" 800 600)
+
+# The installed tree (cmake --install into the build folder): the package imports from there
+# by itself, and so does the command-line tool.
+add_test(NAME "Python.Install${_lt_python}"
+  COMMAND "${CMAKE_COMMAND}" --install "${CMAKE_BINARY_DIR}" --prefix "${_lt_installed}")
+set_tests_properties("Python.Install${_lt_python}" PROPERTIES LABELS python TIMEOUT 120
+  FIXTURES_SETUP "lt_installed_${_lt_python}")
+lt_python_test(InstalledExampleTrimmedFromNumpy PACKAGE "${_lt_installed_package}"
+  PASS "[1-9][0-9]* triangles, normalised"
+  PROPERTIES FIXTURES_REQUIRED "lt_installed_${_lt_python}"
+  COMMAND "${_lt_examples}/trimmed_from_numpy.py")
+
+if (LT_WITH_PARAVIEW)
+  # paraview.simple with the plugin, from the build tree and from the installed tree.
+  set(_lt_pv_png "${CMAKE_CURRENT_BINARY_DIR}/paraview-simple.png")
+  lt_python_test(ExampleParaViewSimple PACKAGE "" DISPLAY
+    PASS "[1-9][0-9]* triangles: "
+    PROPERTIES FIXTURES_SETUP lt_pv_png
+    COMMAND --force-offscreen-rendering "${_lt_examples}/paraview_simple.py" "${LT_PLUGIN_FILE}"
+      "${_lt_pv_png}")
+  lt_python_test(ExampleParaViewSimplePngIsAPicture PACKAGE ""
+    PROPERTIES FIXTURES_REQUIRED lt_pv_png
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check_png.py" "${_lt_pv_png}" 800 600)
+  lt_python_test(InstalledExampleParaViewSimple PACKAGE "" DISPLAY
+    PASS "[1-9][0-9]* triangles: "
+    PROPERTIES FIXTURES_REQUIRED lt_installed_Pvpython
+    COMMAND --force-offscreen-rendering "${_lt_examples}/paraview_simple.py"
+      "${_lt_installed}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/LatticeTriangulation/LatticeTriangulation.so"
+      "${CMAKE_CURRENT_BINARY_DIR}/paraview-simple-installed.png")
+  add_test(NAME Python.InstalledCommandLineTool
+    COMMAND "${_lt_installed}/${CMAKE_INSTALL_BINDIR}/lattice-triangulate" --surface torus
+      --resolution 16 16 --stats)
+  set_tests_properties(Python.InstalledCommandLineTool PROPERTIES LABELS python TIMEOUT 120
+    FIXTURES_REQUIRED lt_installed_Pvpython PASS_REGULAR_EXPRESSION "triangles +512\n")
+
+  # Pieces under MPI (two pvbatch ranks; label "mpi": the sanitizer build's preloaded runtimes
+  # do not go through mpiexec).
+  find_program(MPIEXEC_PROGRAM mpiexec)
+  find_program(PVBATCH pvbatch)
+  if (MPIEXEC_PROGRAM AND PVBATCH)
+    # OpenMPI refuses more ranks than cores without --oversubscribe, and root without
+    # --allow-run-as-root.
+    add_test(NAME Python.ExampleMeshInPiecesInPvbatch
+      COMMAND "${CMAKE_COMMAND}" -E env OMPI_MCA_rmaps_base_oversubscribe=1
+        "${MPIEXEC_PROGRAM}" -n 2 --oversubscribe --allow-run-as-root "${PVBATCH}"
+        "${_lt_examples}/mesh_in_pieces.py" "${LT_PLUGIN_FILE}"
+        "${CMAKE_CURRENT_BINARY_DIR}/pieces/torus.pvtp")
+    set_tests_properties(Python.ExampleMeshInPiecesInPvbatch PROPERTIES LABELS mpi TIMEOUT 300
+      PASS_REGULAR_EXPRESSION "[1-9][0-9]* triangles in 2 pieces")
+  endif ()
+endif ()
