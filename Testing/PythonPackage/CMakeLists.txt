@@ -112,3 +112,16 @@ if (LT_WITH_PARAVIEW)
       PASS_REGULAR_EXPRESSION "[1-9][0-9]* triangles in 2 pieces")
   endif ()
 endif ()
+
+# A STEP file of the CAD corpus through the CAD reader (built with ParaView and OCCT), watertight.
+if (LT_CAD_MODULE)
+  set(_lt_step "${LT_CAD_CORPUS_DIR}/face_recognition_sample_part.stp")
+  if (EXISTS "${_lt_step}")
+    lt_python_test(ExampleCADModelToSTL PACKAGE "${_lt_built_package}"
+      PASS "23 faces, [1-9][0-9]* triangles, 0 boundary edges: "
+      COMMAND "${_lt_examples}/cad_model_to_stl.py" "${_lt_step}"
+        "${CMAKE_CURRENT_BINARY_DIR}/face_recognition_sample_part.stl")
+  else ()
+    message(STATUS "LatticeTriangulation: no ${_lt_step}, the CAD example is not tested")
+  endif ()
+endif ()
