@@ -1,5 +1,7 @@
 # Tests: core (no VTK), filter (VTK), rendering (image regression under Xvfb), plugin
-# (pvpython) and the command-line tool.
+# (pvpython), the Python package and examples, and the command-line tool. Every test run under
+# `xvfb-run -a` holds RESOURCE_LOCK xvfb: two xvfb-run starting at once can pick the same free
+# display number, and one then fails ("bad X server connection").
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(LT_DATA_DIR "${LT_SOURCE_DIR}/Data")

@@ -47,7 +47,7 @@ if (LT_WITH_PARAVIEW)
     COMMAND "${XVFB_RUN}" -a "${PVPYTHON}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/test_cad_plugin.py" "${LT_PLUGIN_FILE}" "${_lt_cad_generated}"
       "${LT_CAD_CORPUS_DIR}")
-  set_tests_properties(Plugin.OpenCADFiles PROPERTIES LABELS "plugin;cad" TIMEOUT 600)
+  set_tests_properties(Plugin.OpenCADFiles PROPERTIES RESOURCE_LOCK xvfb LABELS "plugin;cad" TIMEOUT 600)
 
   # The GUI: a corpus model opened, meshed and coloured by FaceId in the view, screenshot into
   # the build tree (skipped, exit code 77, without the corpus).
@@ -56,7 +56,7 @@ if (LT_WITH_PARAVIEW)
     add_test(NAME Plugin.CADModelInParaViewGUI
       COMMAND "${XVFB_RUN}" -a "${PARAVIEW_GUI}"
         "--script=${CMAKE_CURRENT_SOURCE_DIR}/test_cad_gui.py")
-    set_tests_properties(Plugin.CADModelInParaViewGUI PROPERTIES LABELS "plugin;cad"
+    set_tests_properties(Plugin.CADModelInParaViewGUI PROPERTIES RESOURCE_LOCK xvfb LABELS "plugin;cad"
       TIMEOUT 300 SKIP_RETURN_CODE 77
       ENVIRONMENT "LT_PLUGIN=${LT_PLUGIN_FILE};LT_CAD_MODEL=${LT_CAD_CORPUS_DIR}/as1-oc-214.stp;LT_OUT=${CMAKE_CURRENT_BINARY_DIR}")
   endif ()

@@ -24,19 +24,24 @@ endif ()
 
 # lt_python_test(<name> PACKAGE <dir> [DISPLAY] [PASS <regex>] [PROPERTIES ...] COMMAND ...):
 # test Python.<name>In<Pvpython|Python3> runs the Python with the arguments after COMMAND;
-# DISPLAY runs it under Xvfb; PASS is a regular expression the output must match.
+# DISPLAY runs it under Xvfb; PASS is a regular expression the output must match (CTest then
+# ignores the exit code: only for scripts whose last statement prints the result; the others
+# exit non-zero when their own checks fail).
 function(lt_python_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "DISPLAY" "PACKAGE;PASS" "PROPERTIES;COMMAND")
   set(display)
+  set(lock)
   if (arg_DISPLAY)
-    set(display "${XVFB_RUN}" -a)
+    # Xvfb's own messages (why a display could not be had) into the build tree.
+    set(display "${XVFB_RUN}" -a -e "${CMAKE_CURRENT_BINARY_DIR}/${name}-xvfb.log")
+    set(lock RESOURCE_LOCK xvfb)
   endif ()
   set(test "Python.${name}In${_lt_python}")
   add_test(NAME "${test}"
     COMMAND "${CMAKE_COMMAND}" -E env "PYTHONPATH=${arg_PACKAGE}${_lt_vtk_python_path}"
       ${_lt_python_env} ${display} "${_lt_python_command}" ${arg_COMMAND})
   set_tests_properties("${test}" PROPERTIES LABELS python TIMEOUT 300
-    FAIL_REGULAR_EXPRESSION "FAIL|Traceback" ${arg_PROPERTIES})
+    FAIL_REGULAR_EXPRESSION "FAIL|Traceback" ${lock} ${arg_PROPERTIES})
   if (arg_PASS)
     set_tests_properties("${test}" PROPERTIES PASS_REGULAR_EXPRESSION "${arg_PASS}")
   endif ()
@@ -48,10 +53,8 @@ lt_python_test(Module PACKAGE "${_lt_built_package}"
 
 # The examples every Python runs.
 lt_python_test(ExampleTrimmedFromNumpy PACKAGE "${_lt_built_package}"
-  PASS "[1-9][0-9]* triangles, normalised"
   COMMAND "${_lt_examples}/trimmed_from_numpy.py")
 lt_python_test(ExampleNurbsControlNet PACKAGE "${_lt_built_package}"
-  PASS "[1-9][0-9]* triangles on a [0-9]+ x [0-9]+ lattice"
   COMMAND "${_lt_examples}/nurbs_control_net.py")
 set(_lt_png "${CMAKE_CURRENT_BINARY_DIR}/chordal-deviation-${_lt_python}.png")
 lt_python_test(ExampleChordalDeviationPng PACKAGE "${_lt_built_package}" DISPLAY
@@ -69,7 +72,6 @@ add_test(NAME "Python.Install${_lt_python}"
 set_tests_properties("Python.Install${_lt_python}" PROPERTIES LABELS python TIMEOUT 120
   FIXTURES_SETUP "lt_installed_${_lt_python}")
 lt_python_test(InstalledExampleTrimmedFromNumpy PACKAGE "${_lt_installed_package}"
-  PASS "[1-9][0-9]* triangles, normalised"
   PROPERTIES FIXTURES_REQUIRED "lt_installed_${_lt_python}"
   COMMAND "${_lt_examples}/trimmed_from_numpy.py")
 

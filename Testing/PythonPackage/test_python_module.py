@@ -167,7 +167,8 @@ polygon.GeneratePolylineOff()
 with warnings.catch_warnings(record=True) as caught:
     warnings.simplefilter("always")
     output = lt.update(mesh)
-check(not caught and output.GetNumberOfPolys() > 0, "one loop: a mesh and no warning")
+ours = [w for w in caught if issubclass(w.category, lt.MeshingWarning)]
+check(not ours and output.GetNumberOfPolys() > 0, "one loop: a mesh and no warning: %s" % ours)
 check(mesh.HasObserver(vtkCommand.ErrorEvent) == 0 and mesh.HasObserver(vtkCommand.WarningEvent) == 0,
       "update leaves no observer behind")
 

@@ -13,7 +13,7 @@ add_test(NAME Rendering.TrimmedTorusImage
     "${LT_DATA_DIR}/disk-with-holes.vtp"
     -V "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/TestTrimmedTorus.png"
     -T "${CMAKE_CURRENT_BINARY_DIR}")
-set_tests_properties(Rendering.TrimmedTorusImage PROPERTIES LABELS rendering TIMEOUT 120)
+set_tests_properties(Rendering.TrimmedTorusImage PROPERTIES RESOURCE_LOCK xvfb LABELS rendering TIMEOUT 120)
 
 # A CAD model without OCCT: Data/box-with-hole.vtm (model format, Data/make_cad_sample.sh)
 # meshed at RelativeTolerance 1e-3, coloured by FaceId, compared with
@@ -29,4 +29,4 @@ add_test(NAME Rendering.CADModelImage
     "${LT_DATA_DIR}/box-with-hole.vtm"
     -V "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/TestCADModel.png"
     -T "${CMAKE_CURRENT_BINARY_DIR}")
-set_tests_properties(Rendering.CADModelImage PROPERTIES LABELS rendering TIMEOUT 120)
+set_tests_properties(Rendering.CADModelImage PROPERTIES RESOURCE_LOCK xvfb LABELS rendering TIMEOUT 120)
