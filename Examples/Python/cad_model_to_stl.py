@@ -25,5 +25,7 @@ writer = vtkSTLWriter()
 writer.SetInputData(output)
 writer.SetFileName(stl)
 writer.Write()
+if writer.GetErrorCode():  # VTK's writers report failure only so
+    raise SystemExit("could not write " + stl)
 print("%d faces, %d triangles, %d boundary edges: %s"
       % (reader.GetNumberOfFaces(), output.GetNumberOfPolys(), mesh.GetNumberOfBoundaryEdges(), stl))

@@ -4,8 +4,8 @@
 import os
 import sys
 
-import vtkmodules.vtkRenderingFreeType  # noqa: F401 (text of the colour legend)
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the render window's implementation)
+import vtkmodules.vtkRenderingFreeType  # the colour legend's text
+import vtkmodules.vtkRenderingOpenGL2  # the render window's implementation
 from vtkmodules.vtkCommonCore import vtkLookupTable
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader
@@ -59,5 +59,10 @@ writer = vtkPNGWriter()
 writer.SetInputConnection(image.GetOutputPort())
 writer.SetFileName(png)
 writer.Write()
+if writer.GetErrorCode():  # VTK's writers report failure only so
+    raise SystemExit("could not write " + png)
+largest = mesh.GetMeasuredDeviation()[0]
 print("%d triangles, deviation at most %.2e of %.0e: %s"
-      % (output.GetNumberOfPolys(), mesh.GetMeasuredDeviation()[0], tolerance, png))
+      % (output.GetNumberOfPolys(), largest, tolerance, png))
+if not 0.0 < largest <= tolerance:
+    raise SystemExit("the mesh is not within the tolerance")

@@ -4,7 +4,7 @@
 import os
 import sys
 
-from paraview.simple import *  # noqa: F401,F403
+from paraview.simple import *
 
 root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 plugin = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
@@ -13,7 +13,7 @@ out = sys.argv[2] if len(sys.argv) > 2 else "torus.pvtp"
 
 LoadPlugin(plugin, remote=True, ns=globals())  # remote: every rank of the data server
 trims = XMLPolyDataReader(FileName=[os.path.join(root, "Data", "disk-with-holes.vtp")])
-mesh = TrimmedSurfaceTriangulator(Input=trims, ParametricFunction="Torus",  # noqa: F405
+mesh = TrimmedSurfaceTriangulator(Input=trims, ParametricFunction="Torus",
                                   Resolution=[1000, 1000], TrimCoordinates="Normalized [0,1]")
 SaveData(out, proxy=mesh)
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()

@@ -4,7 +4,7 @@
 import os
 import sys
 
-from paraview.simple import *  # noqa: F401,F403
+from paraview.simple import *
 
 root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 plugin = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
@@ -13,7 +13,7 @@ png = sys.argv[2] if len(sys.argv) > 2 else "torus.png"
 
 LoadPlugin(plugin, remote=False, ns=globals())
 trims = XMLPolyDataReader(FileName=[os.path.join(root, "Data", "disk-with-holes.vtp")])
-mesh = TrimmedSurfaceTriangulator(Input=trims)  # noqa: F405 (defined by LoadPlugin)
+mesh = TrimmedSurfaceTriangulator(Input=trims)  # defined by LoadPlugin
 mesh.ParametricFunction = "Torus"  # the names shown in the GUI list
 mesh.TrimCoordinates = "Normalized [0,1]"
 mesh.Resolution = [128, 96]
@@ -23,5 +23,6 @@ if triangles == 0:  # bad input: the error is printed and the output is empty
     raise SystemExit("meshing failed")
 display = Show(mesh)
 ColorBy(display, ("POINTS", "Normals", "Z"))
-SaveScreenshot(png, ImageResolution=[800, 600])
+if not SaveScreenshot(png, ImageResolution=[800, 600]):
+    raise SystemExit("could not save " + png)
 print("%d triangles: %s" % (triangles, png))

@@ -38,7 +38,8 @@ output = lt.update(mesh)  # raises lt.MeshingError with the filter's message on 
 
 uv = vtk_to_numpy(output.GetPointData().GetArray("UV"))
 a, b, c = uv[vtk_to_numpy(output.GetPolys().GetConnectivityArray()).reshape(-1, 3).T]
-area = 0.5 * np.abs(np.cross(b - a, c - a)).sum() / (2.0 * np.pi) ** 2  # torus: [0, 2 pi]^2
+doubled = (b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0]
+area = 0.5 * np.abs(doubled).sum() / (2.0 * np.pi) ** 2  # the torus's domain: [0, 2 pi]^2
 loops_area = 0.8 ** 2 - 50 * np.sin(2.0 * np.pi / 100) * 0.25 ** 2
 print("%d triangles, normalised (u,v) area %.12f (loops: %.12f)"
       % (output.GetNumberOfPolys(), area, loops_area))

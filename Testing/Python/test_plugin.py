@@ -54,6 +54,8 @@ for bad in ([0, 10], [1000000, 1000000]):
     empty = servermanager.Fetch(f)
     if empty.GetNumberOfCells() != 0 or empty.GetNumberOfPoints() != 0:
         failures.append("resolution %s should give an empty output" % (bad,))
+    if f.GetDataInformation().GetNumberOfCells() != 0:  # what the README tells scripts to test
+        failures.append("resolution %s: the data information should count no cells" % (bad,))
 f.Resolution = [10, 10]
 f.UpdatePipeline()
 if servermanager.Fetch(f).GetNumberOfCells() != flat.GetNumberOfCells():

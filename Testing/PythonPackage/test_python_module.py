@@ -13,7 +13,8 @@ import numpy as np
 from vtkmodules.numpy_interface import dataset_adapter as dsa
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
-from vtkmodules.vtkCommonCore import vtkCommand, vtkPoints
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersSources import vtkRegularPolygonSource
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
@@ -148,6 +149,49 @@ mesh = torus_mesher()
 mesh.SetInputConnection(reader.GetOutputPort())
 error = raised(mesh)
 check(error is not None and error.messages == [], "MeshingError for a failed input: %s" % error)
+check(error is not None and "an input's update failed" in str(error),
+      "MeshingError says the input failed: %s" % error)
+
+# Without update(): Update(0, None) returns 0 when the update fails, and an observer declared
+# with calldata_type receives the filter's message text.
+texts = []
+
+
+@calldata_type(VTK_STRING)
+def on_error(caller, event, text):
+    texts.append(text)
+
+
+plain = torus_mesher(bad)
+plain.AddObserver(vtkCommand.ErrorEvent, on_error)
+check(plain.Update(0, None) == 0, "Update(0, None) returns 0 for a NaN trim point")
+check(len(texts) == 1 and "trim loop 0 has a NaN or infinite coordinate" in texts[0],
+      "the error observer receives the message: %s" % texts)
+plain.SetInputData(trims)
+check(plain.Update(0, None) == 1, "Update(0, None) returns 1 once the input is good")
+
+# A warning raised as an error (warnings.simplefilter("error", ...)) does not hide a failure:
+# the MeshingError comes first and carries the warnings.
+with warnings.catch_warnings():
+    warnings.simplefilter("error", lt.MeshingWarning)
+    crossing = loops_polydata([np.array([[0.1, 0.1], [0.9, 0.9], [0.9, 0.1], [0.1, 0.9]]),
+                               np.array([[0.2, 0.2], [0.3, 0.2], [float("inf"), 0.3]])])
+    try:
+        lt.update(torus_mesher(crossing))
+        check(False, "a NaN loop beside a crossing one fails")
+    except lt.MeshingError as failure:
+        check(failure.messages == ["trim loop 1 has a NaN or infinite coordinate"],
+              "the failure's message: %s" % failure.messages)
+    except lt.MeshingWarning as warning:
+        check(False, "a warning hid the failure: %s" % warning)
+
+# The CAD reader, where it is built: an unreadable file raises MeshingError naming it.
+if hasattr(lt, "vtkCADReader"):
+    cad = lt.vtkCADReader()
+    cad.SetFileName("/nonexistent/part.step")
+    error = raised(cad)
+    check(error is not None and "/nonexistent/part.step" in str(error),
+          "MeshingError naming an unreadable CAD file: %s" % error)
 
 # update(): warnings become Python warnings and the mesh is made from the rest. A polygon
 # source's default output is the loop twice (polygon and polyline): they cancel.

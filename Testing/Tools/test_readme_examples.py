@@ -24,7 +24,9 @@ blocks = re.findall(r"^```python\n(.*?)^```$", readme, re.DOTALL | re.MULTILINE)
 folder = os.path.join(source, "Examples", "Python")
 examples = {name: open(os.path.join(folder, name)).read()
             for name in sorted(os.listdir(folder)) if name.endswith(".py")}
-tests = open(os.path.join(source, "Testing", "PythonPackage", "CMakeLists.txt")).read()
+# The test definitions, without comments: an example counts as tested where a command runs it.
+tests = "\n".join(line.split("#")[0] for line in
+                  open(os.path.join(source, "Testing", "PythonPackage", "CMakeLists.txt")))
 check(len(examples) >= 5, "at least five examples, found %s" % sorted(examples))
 shown = set()
 for k, block in enumerate(blocks):
@@ -34,7 +36,8 @@ for k, block in enumerate(blocks):
     shown.update(match)
 for name in examples:
     check(name in shown, "example %s is not shown in the README" % name)
-    check(re.search(r"\b%s\b" % re.escape(name), tests), "example %s has no test" % name)
+    check(re.search(r'"\$\{_lt_examples\}/%s"' % re.escape(name), tests),
+          "example %s has no test" % name)
     # The README names the file just before the block, so readers find the runnable copy.
     check("Examples/Python/" + name in readme, "README does not name Examples/Python/" + name)
 

@@ -25,12 +25,18 @@ except ImportError:  # built without OpenCASCADE
 
 class MeshingError(RuntimeError):
     """An update failed. ``messages`` holds the errors the algorithm reported (the text of its
-    vtkErrorMacro calls, without VTK's file, line and object prefix)."""
+    vtkErrorMacro calls, without VTK's file, line and object prefix), ``warnings`` the warnings
+    it reported before failing."""
 
-    def __init__(self, algorithm, messages):
+    def __init__(self, algorithm, messages, warned=(), input_failed=False):
         self.messages = list(messages)
-        what = "; ".join(self.messages) if self.messages else (
-            "an input's update failed (its errors were printed by VTK)")
+        self.warnings = list(warned)
+        if self.messages:
+            what = "; ".join(self.messages)
+        elif input_failed:
+            what = "an input's update failed (VTK printed its errors)"
+        else:
+            what = "the update failed without a message"
         super().__init__("%s: %s" % (algorithm.GetClassName(), what))
 
 
@@ -50,11 +56,12 @@ def _message(text):
 def update(algorithm, port=0):
     """Update ``algorithm`` (any vtkAlgorithm) and return its output on ``port``.
 
-    Errors the algorithm reports raise ``MeshingError`` carrying their messages, as does a
-    failed update of an input; its warnings become Python warnings of category
-    ``MeshingWarning``. While it runs, the algorithm's own messages go to Python instead of
+    A failed update raises ``MeshingError`` carrying the algorithm's error messages (none when
+    it was an input that failed: VTK prints that input's errors). Otherwise the warnings it
+    reported become Python warnings of category ``MeshingWarning``. While it runs, the
+    algorithm's messages, and its executive's report that it failed, go to Python instead of
     VTK's output window."""
-    errors, warned = [], []
+    errors, warned, reported_failure = [], [], []
 
     @calldata_type(VTK_STRING)
     def on_error(caller, event, text):
@@ -64,15 +71,21 @@ def update(algorithm, port=0):
     def on_warning(caller, event, text):
         warned.append(_message(text))
 
-    tags = [algorithm.AddObserver(vtkCommand.ErrorEvent, on_error),
-            algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)]
+    @calldata_type(VTK_STRING)
+    def on_executive_error(caller, event, text):
+        reported_failure.append(text)  # "Algorithm ... returned failure for request: ..."
+
+    executive = algorithm.GetExecutive()
+    observed = [(algorithm, algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)),
+                (algorithm, algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)),
+                (executive, executive.AddObserver(vtkCommand.ErrorEvent, on_executive_error))]
     try:
         succeeded = algorithm.Update(port, None)
     finally:
-        for tag in tags:
-            algorithm.RemoveObserver(tag)
+        for owner, tag in observed:
+            owner.RemoveObserver(tag)
+    if errors or not succeeded:
+        raise MeshingError(algorithm, errors, warned, input_failed=not reported_failure)
     for text in warned:
         warnings.warn("%s: %s" % (algorithm.GetClassName(), text), MeshingWarning, stacklevel=2)
-    if errors or not succeeded:
-        raise MeshingError(algorithm, errors)
     return algorithm.GetOutputDataObject(port)
