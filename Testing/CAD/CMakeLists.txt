@@ -42,9 +42,9 @@ gtest_discover_tests(CADReaderTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cad T
 # ParaView: the plugin's reader opens CAD files through OpenDataFile (pvpython).
 if (LT_WITH_PARAVIEW)
   find_program(PVPYTHON pvpython REQUIRED)
-  find_program(XVFB_RUN xvfb-run REQUIRED)
+  lt_xvfb_run(_lt_xvfb)
   add_test(NAME Plugin.OpenCADFiles
-    COMMAND "${XVFB_RUN}" -a "${PVPYTHON}" --force-offscreen-rendering
+    COMMAND ${_lt_xvfb} "${PVPYTHON}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/test_cad_plugin.py" "${LT_PLUGIN_FILE}" "${_lt_cad_generated}"
       "${LT_CAD_CORPUS_DIR}")
   set_tests_properties(Plugin.OpenCADFiles PROPERTIES RESOURCE_LOCK xvfb LABELS "plugin;cad" TIMEOUT 600)
@@ -53,8 +53,9 @@ if (LT_WITH_PARAVIEW)
   # the build tree (skipped, exit code 77, without the corpus).
   find_program(PARAVIEW_GUI paraview)
   if (PARAVIEW_GUI)
+    lt_xvfb_run(_lt_xvfb)
     add_test(NAME Plugin.CADModelInParaViewGUI
-      COMMAND "${XVFB_RUN}" -a "${PARAVIEW_GUI}"
+      COMMAND ${_lt_xvfb} "${PARAVIEW_GUI}"
         "--script=${CMAKE_CURRENT_SOURCE_DIR}/test_cad_gui.py")
     set_tests_properties(Plugin.CADModelInParaViewGUI PROPERTIES RESOURCE_LOCK xvfb LABELS "plugin;cad"
       TIMEOUT 300 SKIP_RETURN_CODE 77

@@ -3,7 +3,6 @@
 # ParaView build; Debian's python3 with the standalone VTK's vtkmodules and libraries on the
 # paths, since a private prefix has no RUNPATH) with the package on PYTHONPATH, from the build
 # tree and from an installed tree. Label "python"; the MPI example's label is "mpi".
-find_program(XVFB_RUN xvfb-run REQUIRED)
 set(_lt_examples "${LT_SOURCE_DIR}/Examples/Python")
 set(_lt_built_package "${CMAKE_BINARY_DIR}/${LT_PYTHON_DESTINATION}")
 set(_lt_installed "${CMAKE_CURRENT_BINARY_DIR}/installed")
@@ -43,7 +42,8 @@ function(lt_python_test name)
   set(lock)
   if (arg_DISPLAY)
     # Xvfb's own messages (why a display could not be had) into the build tree.
-    set(display "${XVFB_RUN}" -a -e "${CMAKE_CURRENT_BINARY_DIR}/${name}-xvfb.log")
+    lt_xvfb_run(display)
+    list(APPEND display -e "${CMAKE_CURRENT_BINARY_DIR}/${name}-xvfb.log")
     set(lock RESOURCE_LOCK xvfb)
   endif ()
   set(test "Python.${name}In${_lt_python_suffix}")

@@ -1,15 +1,15 @@
 # VTK regression image test: a trimmed torus rendered under Xvfb, compared with
 # Baseline/TestTrimmedTorus.png by vtkTesting (a missing baseline fails and writes the
 # rendered image into the -T folder, which is how a new baseline is made).
-find_program(XVFB_RUN xvfb-run REQUIRED)
 add_executable(TestTrimmedTorusImage TestTrimmedTorusImage.cxx)
 target_link_libraries(TestTrimmedTorusImage PRIVATE
   LatticeTriangulation::Filters VTK::CommonCore VTK::CommonComputationalGeometry VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
 target_compile_options(TestTrimmedTorusImage PRIVATE ${LT_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS TestTrimmedTorusImage MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+lt_xvfb_run(_lt_xvfb 1024x768x24)
 add_test(NAME Rendering.TrimmedTorusImage
-  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1024x768x24" $<TARGET_FILE:TestTrimmedTorusImage>
+  COMMAND ${_lt_xvfb} $<TARGET_FILE:TestTrimmedTorusImage>
     "${LT_DATA_DIR}/disk-with-holes.vtp"
     -V "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/TestTrimmedTorus.png"
     -T "${CMAKE_CURRENT_BINARY_DIR}")
@@ -24,8 +24,9 @@ target_link_libraries(TestCADModelImage PRIVATE
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
 target_compile_options(TestCADModelImage PRIVATE ${LT_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS TestCADModelImage MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+lt_xvfb_run(_lt_xvfb 1024x768x24)
 add_test(NAME Rendering.CADModelImage
-  COMMAND "${XVFB_RUN}" -a -s "-screen 0 1024x768x24" $<TARGET_FILE:TestCADModelImage>
+  COMMAND ${_lt_xvfb} $<TARGET_FILE:TestCADModelImage>
     "${LT_DATA_DIR}/box-with-hole.vtm"
     -V "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/TestCADModel.png"
     -T "${CMAKE_CURRENT_BINARY_DIR}")
