@@ -487,10 +487,6 @@ private:
   CellPolygons Polygons;
 };
 
-// Rows are meshed in waves (about 8 per run), each wave in parallel; between waves the calling
-// thread reports progress and places the rows' results in order. Few waves: a parallel loop
-// through vtkSMPTools (STDThread) costs 0.12-0.17 ms to start here, and full cells are kept as
-// runs until they are written, so a wave's results are small.
 // Row meshers handed from chunk to chunk: a chunk takes an idle one (or a new one) and gives
 // it back. Their buffers are scratch (each row starts from empty ones), so which mesher a row
 // gets does not change its triangles.
@@ -533,6 +529,10 @@ private:
   std::vector<std::unique_ptr<RowMesher>> Idle;
 };
 
+// Rows are meshed in waves (about 8 per run), each wave in parallel; between waves the calling
+// thread reports progress and places the rows' results in order. Few waves: a parallel loop
+// through vtkSMPTools (STDThread) costs 0.12-0.17 ms to start here, and full cells are kept as
+// runs until they are written, so a wave's results are small.
 int RowsPerWave(int rows)
 {
   return std::max(8, (rows + 7) / 8);
