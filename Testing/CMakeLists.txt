@@ -24,6 +24,17 @@ function(lt_xvfb_run var)
   set_property(GLOBAL PROPERTY LT_XVFB_NEXT ${next})
   set(${var} "${XVFB_RUN}" -a -n ${number} -s "-screen 0 ${screen} -noreset" PARENT_SCOPE)
 endfunction ()
+# LT_PVBATCH_TWO_RANKS: pvbatch on two MPI ranks, for the tests of pieces (empty without MPI
+# or pvbatch). OpenMPI refuses to start more ranks than cores without --oversubscribe, and as
+# root without --allow-run-as-root. Such tests get label "mpi" (not "plugin" or "python"): the
+# sanitizer build's preloaded runtimes do not go through mpiexec.
+find_program(MPIEXEC_PROGRAM mpiexec)
+find_program(PVBATCH pvbatch)
+set(LT_PVBATCH_TWO_RANKS)
+if (MPIEXEC_PROGRAM AND PVBATCH)
+  set(LT_PVBATCH_TWO_RANKS "${CMAKE_COMMAND}" -E env OMPI_MCA_rmaps_base_oversubscribe=1
+    "${MPIEXEC_PROGRAM}" -n 2 --oversubscribe --allow-run-as-root "${PVBATCH}")
+endif ()
 include(GoogleTest)
 set(LT_DATA_DIR "${LT_SOURCE_DIR}/Data")
 add_subdirectory(Core)

@@ -16,17 +16,11 @@ if (PARAVIEW_GUI)
 endif ()
 
 # Pieces under MPI: two pvbatch ranks mesh one piece each into a .pvtp, which pvpython then
-# compares with the serial mesh. Label "mpi" (not "plugin"): the sanitizer build's preloaded
-# runtimes do not go through mpiexec.
-find_program(MPIEXEC_PROGRAM mpiexec)
-find_program(PVBATCH pvbatch)
-if (MPIEXEC_PROGRAM AND PVBATCH)
+# compares with the serial mesh (label "mpi", see LT_PVBATCH_TWO_RANKS).
+if (LT_PVBATCH_TWO_RANKS)
   set(_lt_mpi_out "${CMAKE_CURRENT_BINARY_DIR}/mpi-pieces")
-  # OpenMPI refuses to start more ranks than cores without --oversubscribe, and as root without
-  # --allow-run-as-root.
   add_test(NAME Plugin.MPIPiecesWrite
-    COMMAND "${CMAKE_COMMAND}" -E env OMPI_MCA_rmaps_base_oversubscribe=1
-      "${MPIEXEC_PROGRAM}" -n 2 --oversubscribe --allow-run-as-root "${PVBATCH}"
+    COMMAND ${LT_PVBATCH_TWO_RANKS}
       "${CMAKE_CURRENT_SOURCE_DIR}/test_mpi_pieces.py" write "${LT_PLUGIN_FILE}" "${LT_DATA_DIR}"
       "${_lt_mpi_out}")
   set_tests_properties(Plugin.MPIPiecesWrite PROPERTIES LABELS mpi TIMEOUT 300

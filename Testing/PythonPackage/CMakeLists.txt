@@ -129,19 +129,12 @@ if (LT_WITH_PARAVIEW)
       COMMAND "${_lt_examples}/cad_model_to_stl.py" "${_lt_step}" "${_lt_stl}")
   endif ()
 
-  # Pieces under MPI (two pvbatch ranks; label "mpi": the sanitizer build's preloaded runtimes
-  # do not go through mpiexec).
-  find_program(MPIEXEC_PROGRAM mpiexec)
-  find_program(PVBATCH pvbatch)
-  if (MPIEXEC_PROGRAM AND PVBATCH)
-    # OpenMPI refuses more ranks than cores without --oversubscribe, and root without
-    # --allow-run-as-root.
+  # Pieces under MPI, two pvbatch ranks (label "mpi", see LT_PVBATCH_TWO_RANKS).
+  if (LT_PVBATCH_TWO_RANKS)
     set(_lt_pvtp "${CMAKE_CURRENT_BINARY_DIR}/pieces/torus.pvtp")
     add_test(NAME Python.ExampleMeshInPiecesInPvbatch
       COMMAND ${_lt_run_checked} --expect "[1-9][0-9]* triangles in 2 pieces"
-        --output "${_lt_pvtp}" --
-        "${CMAKE_COMMAND}" -E env OMPI_MCA_rmaps_base_oversubscribe=1
-        "${MPIEXEC_PROGRAM}" -n 2 --oversubscribe --allow-run-as-root "${PVBATCH}"
+        --output "${_lt_pvtp}" -- ${LT_PVBATCH_TWO_RANKS}
         "${_lt_examples}/mesh_in_pieces.py" "${LT_PLUGIN_FILE}" "${_lt_pvtp}")
     set_tests_properties(Python.ExampleMeshInPiecesInPvbatch PROPERTIES LABELS mpi TIMEOUT 300
       FAIL_REGULAR_EXPRESSION "FAIL|Traceback")
