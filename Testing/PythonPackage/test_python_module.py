@@ -11,9 +11,9 @@ import warnings
 
 import numpy as np
 from vtkmodules.numpy_interface import dataset_adapter as dsa
+from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
-from vtkmodules.util.misc import calldata_type
 from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersSources import vtkRegularPolygonSource
@@ -50,6 +50,24 @@ def circle(cu, cv, r, n):
     return np.column_stack([cu + r * np.cos(a), cv + r * np.sin(a)])
 
 
+def raised(mesh):
+    """The MeshingError lt.update(mesh) raises, or None."""
+    try:
+        lt.update(mesh)
+    except lt.MeshingError as error:
+        return error
+    return None
+
+
+def torus_mesher(trims=None):
+    mesh = lt.vtkTrimmedSurfaceTriangulator()
+    mesh.SetParametricFunction(vtkParametricTorus())
+    if trims is not None:
+        mesh.SetInputData(trims)
+    mesh.SetTrimCoordinatesToNormalized()
+    return mesh
+
+
 # Every class is there and is a VTK object.
 for name in ("vtkTrimmedSurfaceTriangulator", "vtkParametricNURBSSurface", "vtkParametricPlane",
              "vtkParametricFunctionCatalog"):
@@ -57,10 +75,7 @@ for name in ("vtkTrimmedSurfaceTriangulator", "vtkParametricNURBSSurface", "vtkP
 
 # A trimmed torus: a disk with a hole, in normalised (u, v).
 trims = loops_polydata([circle(0.5, 0.5, 0.4, 200), circle(0.5, 0.5, 0.15, 80)])
-t = lt.vtkTrimmedSurfaceTriangulator()
-t.SetParametricFunction(vtkParametricTorus())
-t.SetInputData(trims)
-t.SetTrimCoordinatesToNormalized()
+t = torus_mesher(trims)
 t.SetResolution(64, 64)
 t.Update()
 mesh = dsa.WrapDataObject(t.GetOutput())
@@ -86,37 +101,8 @@ expected = 200 / 2 * math.sin(2 * math.pi / 200) * 0.4 ** 2 - 80 / 2 * math.sin(
     2 * math.pi / 80) * 0.15 ** 2
 check(abs(area - expected) < 1e-9, "(u,v) area %.12f, polygons %.12f" % (area, expected))
 
-# Bad input: a trim point that is not a number. The error reaches Python through an observer,
-# the output is empty.
-errors = []
+# Bad input: a trim point that is not a number.
 bad = loops_polydata([np.array([[0.1, 0.1], [0.9, 0.1], [float("nan"), 0.9]])])
-t2 = lt.vtkTrimmedSurfaceTriangulator()
-t2.SetParametricFunction(vtkParametricTorus())
-t2.SetInputData(bad)
-t2.AddObserver(vtkCommand.ErrorEvent, lambda caller, event: errors.append(event))
-t2.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda caller, event: errors.append(event))
-t2.Update()
-check(len(errors) > 0, "an error event for a NaN trim point")
-check(t2.GetOutput().GetNumberOfPolys() == 0, "empty output for a NaN trim point")
-
-
-
-def raised(mesh):
-    """The MeshingError lt.update(mesh) raises, or None."""
-    try:
-        lt.update(mesh)
-    except lt.MeshingError as error:
-        return error
-    return None
-
-
-def torus_mesher(trims=None):
-    mesh = lt.vtkTrimmedSurfaceTriangulator()
-    mesh.SetParametricFunction(vtkParametricTorus())
-    if trims is not None:
-        mesh.SetInputData(trims)
-    mesh.SetTrimCoordinatesToNormalized()
-    return mesh
 
 
 # update(): a good mesh is returned, as the filter's output.
@@ -152,8 +138,8 @@ check(error is not None and error.messages == [], "MeshingError for a failed inp
 check(error is not None and "an input's update failed" in str(error),
       "MeshingError says the input failed: %s" % error)
 
-# Without update(): Update(0, None) returns 0 when the update fails, and an observer declared
-# with calldata_type receives the filter's message text.
+# Without update(): Update(0, None) returns 0 when the update fails, an observer declared with
+# calldata_type receives the filter's message text, and the output is empty.
 texts = []
 
 
@@ -167,6 +153,7 @@ plain.AddObserver(vtkCommand.ErrorEvent, on_error)
 check(plain.Update(0, None) == 0, "Update(0, None) returns 0 for a NaN trim point")
 check(len(texts) == 1 and "trim loop 0 has a NaN or infinite coordinate" in texts[0],
       "the error observer receives the message: %s" % texts)
+check(plain.GetOutput().GetNumberOfPolys() == 0, "empty output for a NaN trim point")
 plain.SetInputData(trims)
 check(plain.Update(0, None) == 1, "Update(0, None) returns 1 once the input is good")
 
