@@ -224,18 +224,16 @@ std::size_t GetIdleLimit()
   return blocks.IdleLimit;
 }
 
-std::size_t IdleBytes()
-{
-  Blocks& blocks = TheBlocks();
-  std::lock_guard<std::mutex> lock(blocks.Mutex);
-  return blocks.IdleBytes;
-}
-
 Usage GetUsage()
 {
   Blocks& blocks = TheBlocks();
   std::lock_guard<std::mutex> lock(blocks.Mutex);
   return { blocks.LiveBytes, blocks.IdleBytes, blocks.LivePeak };
+}
+
+std::size_t IdleBytes()
+{
+  return GetUsage().Idle;
 }
 
 void Populate(void* begin, std::size_t bytes)

@@ -54,7 +54,7 @@ void ReleaseIdle();
 void SetIdleLimit(std::size_t bytes);
 std::size_t GetIdleLimit();
 
-/// Bytes in idle blocks now; for tests and reports.
+/// Bytes in idle blocks now (GetUsage().Idle); for tests and reports.
 std::size_t IdleBytes();
 
 /// Large-block bytes handed out now, idle now, and handed out at most (since the last
