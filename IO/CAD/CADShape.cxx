@@ -1,6 +1,8 @@
 // Reading CAD files with OCCT and converting the B-rep into a lattice::Model (CADShape.h).
 #include "CADShape.h"
 
+#include "OcctSignals.h"
+
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepBuilderAPI_NurbsConvert.hxx>
@@ -52,6 +54,7 @@
 #include <ShapeExtend_DataMapOfTransientListOfMsg.hxx>
 #include <ShapeExtend_MsgRegistrator.hxx>
 #include <ShapeFix_Shape.hxx>
+#include <Standard_ErrorHandler.hxx>
 #include <Standard_Failure.hxx>
 #include <TCollection_AsciiString.hxx>
 #include <TDF_Label.hxx>
@@ -59,7 +62,6 @@
 #include <TDataStd_Name.hxx>
 #include <TDocStd_Document.hxx>
 #include <TopExp.hxx>
-#include <gp_Trsf.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_DataMapOfShapeInteger.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
@@ -77,6 +79,7 @@
 #include <XCAFDoc_ColorType.hxx>
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
+#include <gp_Trsf.hxx>
 
 #include <map>
 
@@ -269,7 +272,9 @@ bool ReadXcaf(const std::string& path, TopoDS_Shape& shape, std::vector<Attribut
   Handle(TDocStd_Document) doc;
   application->NewDocument("MDTV-XCAF", doc);
   bool ok = false;
+  try
   {
+    OCC_CATCH_SIGNALS
     CafReader reader;
     reader.SetColorMode(Standard_True);
     reader.SetNameMode(Standard_True);
@@ -286,6 +291,11 @@ bool ReadXcaf(const std::string& path, TopoDS_Shape& shape, std::vector<Attribut
       subShapes = std::move(walker.SubShapes);
       ok = !shape.IsNull();
     }
+  }
+  catch (const Standard_Failure& failure)
+  {
+    error = "cannot read " + path + ": " + FailureText(failure);
+    ok = false;
   }
   application->Close(doc);
   return ok;
@@ -334,14 +344,8 @@ void Assign(const Attributed& from, const TopoDS_Shape& shape,
   }
 }
 
-} // namespace
-
-bool IsCADFileName(const std::string& path)
-{
-  return FormatOf(path) != FileFormat::Unknown;
-}
-
-bool LoadShape(
+// LoadShape, with OCCT's signals already turned into exceptions.
+bool ReadAndHeal(
   const std::string& path, const LoadOptions& options, LoadedShape& out, std::string& error)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -367,6 +371,7 @@ bool LoadShape(
   std::vector<Attributed> subShapes;
   try
   {
+    OCC_CATCH_SIGNALS
     switch (format)
     {
       case FileFormat::Step:
@@ -379,16 +384,16 @@ bool LoadShape(
             : ReadXcaf<IGESCAFControl_Reader>(path, shape, parts, subShapes, error);
           if (!error.empty())
             return false;
-          out.FromXCAF = ok && CountFaces(shape) > 0;
-          if (!out.FromXCAF)
+          // No second reading when the first gave nothing: a translator that failed on a
+          // broken file can leave OCCT's reader state such that reading again never ends.
+          if (!ok || CountFaces(shape) == 0)
           {
-            out.Warnings.push_back(
-              "the XCAF reader gave no shape; read again without names and colours");
-            parts.clear();
-            subShapes.clear();
+            error = "cannot read " + path + ": the file holds no faces that translate";
+            return false;
           }
+          out.FromXCAF = true;
         }
-        if (!out.FromXCAF)
+        else
         {
           const bool ok = format == FileFormat::Step
             ? ReadPlain<STEPControl_Reader>(path, shape, error)
@@ -430,6 +435,7 @@ bool LoadShape(
   {
     try
     {
+      OCC_CATCH_SIGNALS
       Handle(ShapeFix_Shape) fixer = new ShapeFix_Shape(shape);
       Handle(ShapeExtend_MsgRegistrator) messages = new ShapeExtend_MsgRegistrator;
       fixer->SetMsgRegistrator(messages);
@@ -493,6 +499,30 @@ bool LoadShape(
   }
   out.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
+}
+
+} // namespace
+
+bool IsCADFileName(const std::string& path)
+{
+  return FormatOf(path) != FileFormat::Unknown;
+}
+
+bool LoadShape(
+  const std::string& path, const LoadOptions& options, LoadedShape& out, std::string& error)
+{
+  const OcctSignalScope signals;
+  try
+  {
+    OCC_CATCH_SIGNALS
+    return ReadAndHeal(path, options, out, error);
+  }
+  catch (const Standard_Failure& failure)
+  {
+    out = LoadedShape();
+    error = "cannot read " + path + ": " + FailureText(failure);
+    return false;
+  }
 }
 
 // ---- conversion into the model -------------------------------------------------------
@@ -866,7 +896,11 @@ std::string SurfaceTypeName(const TopoDS_Shape& face)
   return TypeName(BasisSurface(BRep_Tool::Surface(TopoDS::Face(face), location)));
 }
 
-bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnostics,
+namespace
+{
+
+// ShapeToModel, with OCCT's signals already turned into exceptions.
+bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnostics,
   const std::function<void(double)>& progress)
 {
   model = Model();
@@ -916,6 +950,7 @@ bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
   TopoDS_Shape converted;
   try
   {
+    OCC_CATCH_SIGNALS
     copier = std::make_unique<BRepBuilderAPI_Copy>(shape, Standard_True, Standard_False);
     converter = std::make_unique<BRepBuilderAPI_NurbsConvert>(copier->Shape());
     if (converter->IsDone())
@@ -936,6 +971,7 @@ bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
   {
     try
     {
+      OCC_CATCH_SIGNALS
       return converter->ModifiedShape(copier->ModifiedShape(s));
     }
     catch (const Standard_Failure&)
@@ -983,6 +1019,7 @@ bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     int worst = 0;
     try
     {
+      OCC_CATCH_SIGNALS
       // Face against face (what the mesher needs), and each face against the 3D curve.
       auto measure = [&](double& curveGap, double& curveAt)
       {
@@ -1056,6 +1093,7 @@ bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     {
       try
       {
+        OCC_CATCH_SIGNALS
         double f, l;
         const Handle(Geom_Curve) curve = BRep_Tool::Curve(e, f, l);
         if (curve.IsNull())
@@ -1115,6 +1153,7 @@ bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     const std::string label = FaceLabel(k, mf.Name, mf.SurfaceType);
     try
     {
+      OCC_CATCH_SIGNALS
       const TopoDS_Shape m = modified(original);
       if (m.IsNull() || m.ShapeType() != TopAbs_FACE)
         throw Standard_Failure("not found after the NURBS conversion");
@@ -1291,6 +1330,26 @@ bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
   if (progress)
     progress(1.0);
   return true;
+}
+
+} // namespace
+
+bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnostics,
+  const std::function<void(double)>& progress)
+{
+  const OcctSignalScope signals;
+  try
+  {
+    OCC_CATCH_SIGNALS
+    return ConvertShape(loaded, model, diagnostics, progress);
+  }
+  catch (const Standard_Failure& failure)
+  {
+    model = Model();
+    diagnostics.Errors.push_back(
+      "cannot convert " + loaded.SourceFile + ": " + FailureText(failure));
+    return false;
+  }
 }
 
 } // namespace cad

@@ -27,8 +27,8 @@ struct LoadOptions
 {
   /// Run ShapeFix_Shape on the shape read (LoadedShape::HealingFixes counts what it did).
   bool Heal = true;
-  /// Read names, colours and assemblies through an XCAF document (STEP, IGES); when off, or
-  /// when the XCAF reader fails, the plain STEPControl_Reader / IGESControl_Reader is used.
+  /// Read names, colours and assemblies through an XCAF document (STEP, IGES); when off, the
+  /// plain STEPControl_Reader / IGESControl_Reader is used.
   bool UseXCAF = true;
 };
 
@@ -60,7 +60,9 @@ struct LoadedShape
 
 /// Reads `path` (.step/.stp/.iges/.igs/.brep/.brp, extension case-insensitive), heals it when
 /// asked. False with `error` naming the file when the file is missing or unreadable, the
-/// extension unknown, or the shape empty (no faces).
+/// extension unknown, the shape empty (no faces), or OCCT failed on it (a crash inside OCCT
+/// included: OcctSignals.h). A broken file whose translation skips what it cannot read gives
+/// the rest of the shape.
 bool LoadShape(
   const std::string& path, const LoadOptions& options, LoadedShape& out, std::string& error);
 

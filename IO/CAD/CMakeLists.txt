@@ -2,12 +2,13 @@
 # is found and LT_WITH_CAD is on (top-level CMakeLists.txt). OCCT stays in this folder: the
 # Filters module never sees it.
 #
-# LatticeTriangulationCADShape: plain C++ + OCCT (CADShape.h, no VTK), a static PIC library
+# LatticeTriangulationCADShape: plain C++ + OCCT (CADShape.h, OcctSignals.h; no VTK), a static PIC library
 # that the module and other tools link. OCCT headers are SYSTEM includes (they raise warnings
 # under -Wall -Wextra -Wshadow).
 set(LT_CAD_OCCT_LIBRARIES TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo
   TKShHealing TKXSBase TKSTEP TKIGES TKLCAF TKCAF TKXCAF TKXDESTEP TKXDEIGES)
-add_library(LatticeTriangulationCADShape STATIC "${CMAKE_CURRENT_SOURCE_DIR}/CADShape.cxx")
+add_library(LatticeTriangulationCADShape STATIC "${CMAKE_CURRENT_SOURCE_DIR}/CADShape.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/OcctSignals.cxx")
 add_library(LatticeTriangulation::CADShape ALIAS LatticeTriangulationCADShape)
 set_target_properties(LatticeTriangulationCADShape PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(LatticeTriangulationCADShape
@@ -17,6 +18,9 @@ target_include_directories(LatticeTriangulationCADShape SYSTEM
 target_link_libraries(LatticeTriangulationCADShape
   PUBLIC LatticeTriangulation::Core ${LT_CAD_OCCT_LIBRARIES})
 target_compile_options(LatticeTriangulationCADShape PRIVATE ${LT_WARNING_FLAGS})
+# OCC_CATCH_SIGNALS turns a signal inside OCCT into an exception only with this, as OCCT itself
+# is built on Linux (OcctSignals.h); users of the library get it too.
+target_compile_definitions(LatticeTriangulationCADShape PUBLIC OCC_CONVERT_SIGNALS)
 
 vtk_module_add_module(LatticeTriangulation::IOCAD
   CLASSES vtkCADReader)

@@ -39,6 +39,17 @@ add_dependencies(CADReaderTests cad-models)
 gtest_discover_tests(CADReaderTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cad TIMEOUT 300
   SKIP_REGULAR_EXPRESSION "  SKIPPED ")
 
+# Broken files: mutants of every corpus model (mutate_cad.py) end in a mesh or in an error
+# naming the file, never in a crash or a hang (skipped, exit code 77, without the corpus).
+if (TARGET lattice-triangulate)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME CAD.MutatedFilesNeverCrash
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_cad_fuzz.py"
+      "$<TARGET_FILE:lattice-triangulate>" "${LT_CAD_CORPUS_DIR}")
+  set_tests_properties(CAD.MutatedFilesNeverCrash PROPERTIES LABELS cad TIMEOUT 1200
+    SKIP_RETURN_CODE 77)
+endif ()
+
 # ParaView: the plugin's reader opens CAD files through OpenDataFile (pvpython).
 if (LT_WITH_PARAVIEW)
   find_program(PVPYTHON pvpython REQUIRED)
