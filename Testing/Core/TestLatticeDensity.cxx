@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 using namespace lattice;
 
@@ -302,4 +303,121 @@ TEST(LatticeDensity, SingularDerivativesCapTheLattice)
   const DensityChoice choice = ChooseDensity(root, Domain{ 0, 1, 0, 1 }, request);
   EXPECT_TRUE(choice.Capped);
   EXPECT_FALSE(std::isfinite(choice.DeviationBound) && choice.DeviationBound <= 1e-3);
+}
+
+// FewestCells (CAD faces): each direction as coarse as the tolerance allows where one direction
+// needs no lattice line. Measured against the exact surfaces, over many tolerances and trims
+// with node snapping: the tolerance holds, never more cells than the square-cell rule, flat
+// directions get no lattice line, surfaces curved both ways keep square cells.
+namespace
+{
+
+DensityChoice Fewest(const Surface& s, const Domain& d, double tolerance, double snap)
+{
+  DensityRequest request;
+  request.ChordalTolerance = tolerance;
+  request.NodeSnapFraction = snap;
+  request.CellShape = DensityRequest::Shape::FewestCells;
+  return ChooseDensity(s, d, request);
+}
+
+DensityChoice Square(const Surface& s, const Domain& d, double tolerance, double snap)
+{
+  DensityRequest request;
+  request.ChordalTolerance = tolerance;
+  request.NodeSnapFraction = snap;
+  return ChooseDensity(s, d, request);
+}
+
+// A loop through many cells of `d`: an ellipse over most of the domain.
+std::vector<Loop> EllipseIn(const Domain& d)
+{
+  std::vector<Loop> loops(1);
+  const double cu = 0.5 * (d.u0 + d.u1), cv = 0.5 * (d.v0 + d.v1);
+  for (int k = 0; k < 301; ++k)
+  {
+    const double a = 2 * M_PI * k / 301;
+    loops[0].Points.push_back(
+      { cu + 0.47 * (d.u1 - d.u0) * std::cos(a), cv + 0.43 * (d.v1 - d.v0) * std::sin(a) });
+  }
+  return loops;
+}
+
+} // namespace
+
+TEST(LatticeDensityFewestCells, FlatDirectionsGetNoLatticeLine)
+{
+  const PlaneSurface plane;
+  // A thin planar face (a pad's side): one cell, where square cells would take 9.
+  const Domain thin{ 0, 0.25, 0, 0.03 };
+  const DensityChoice fewest = Fewest(plane, thin, 1e-6, 0.1);
+  EXPECT_EQ(fewest.NU, 1);
+  EXPECT_EQ(fewest.NV, 1);
+  EXPECT_FALSE(fewest.Capped);
+  // A cylinder: cells around it only, as many as the radius and the tolerance need.
+  for (double tolerance : { 1e-2, 1e-3, 1e-4 })
+  {
+    const testsurfaces::Cylinder cylinder(1.0, 10.0);
+    const Domain d = cylinder.ParameterDomain();
+    const DensityChoice c = Fewest(cylinder, d, tolerance, 0.1);
+    EXPECT_EQ(c.NV, 1) << tolerance;
+    // The fewest chords of a unit circle within the tolerance (sagitta 1 - cos(pi / n)).
+    const int chords = static_cast<int>(std::ceil(M_PI / std::acos(1.0 - tolerance)));
+    EXPECT_GE(c.NU, chords) << tolerance;
+    // The bound widens the cells by the node snapping (1 + 2 x 0.1) and samples the rest.
+    EXPECT_LE(c.NU, static_cast<int>(std::ceil(1.3 * chords))) << tolerance;
+    EXPECT_LE(Measure(cylinder, d, c.NU, c.NV).Max, tolerance);
+  }
+}
+
+TEST(LatticeDensityFewestCells, MeetsTheToleranceWithNoMoreCellsThanSquareCells)
+{
+  const testsurfaces::Torus torus(1.0, 0.3);
+  const testsurfaces::Sphere sphere(1.0);
+  const testsurfaces::Cylinder cylinder(0.5, 3.0);
+  const NurbsSurface nurbsTorus(NurbsTorus(1.0, 0.3));
+  const NurbsSurface patch(NurbsBicubicPatch());
+  const NurbsSurface vase(
+    NurbsRevolution({ 0.3, 0, 0.6, 0.3, 0.2, 0.8, 0.35, 1.2, 0.25, 1.5 }, 2 * M_PI));
+  struct Case
+  {
+    const char* Name;
+    const Surface* S;
+    Domain D;
+    double Size;
+  };
+  const Case cases[] = { { "torus", &torus, torus.ParameterDomain(), 2.6 },
+    { "torus quarter", &torus, Domain{ 0, 0.5 * M_PI, 0, 2 * M_PI }, 2.6 },
+    { "sphere band", &sphere, Domain{ 0, 2 * M_PI, -1.2, 1.2 }, 2.0 },
+    { "cylinder", &cylinder, cylinder.ParameterDomain(), 3.2 },
+    { "NURBS torus", &nurbsTorus, nurbsTorus.ParameterDomain(), 2.6 },
+    { "bicubic patch", &patch, patch.ParameterDomain(), 1.0 },
+    { "revolved profile", &vase, vase.ParameterDomain(), 1.5 } };
+  int fewer = 0, runs = 0, same = 0;
+  for (const Case& c : cases)
+    for (double relative : { 1e-1, 3e-2, 1e-2, 3e-3, 1e-3 })
+      for (bool trimmed : { false, true })
+      {
+        const double tolerance = relative * c.Size;
+        const double snap = trimmed ? 0.1 : 0.0;
+        const DensityChoice f = Fewest(*c.S, c.D, tolerance, snap);
+        const DensityChoice q = Square(*c.S, c.D, tolerance, snap);
+        const DeviationSummary measured =
+          Measure(*c.S, c.D, f.NU, f.NV, trimmed ? EllipseIn(c.D) : std::vector<Loop>());
+        EXPECT_GT(measured.Triangles, 0u);
+        EXPECT_LE(measured.Max, tolerance) << c.Name << " at " << relative;
+        EXPECT_LE(measured.Max, f.DeviationBound * (1 + 1e-9)) << c.Name << " bound";
+        EXPECT_LE(double(f.NU) * f.NV, double(q.NU) * q.NV) << c.Name << " at " << relative;
+        fewer += double(f.NU) * f.NV < double(q.NU) * q.NV ? 1 : 0;
+        same += f.NU == q.NU && f.NV == q.NV ? 1 : 0;
+        ++runs;
+        if (std::string(c.Name) == "cylinder")
+        {
+          EXPECT_EQ(f.NV, 1) << "flat along its axis, at " << relative;
+        }
+      }
+  // Surfaces curved both ways keep square cells; the others gain (not merely the square-cell
+  // lattice again).
+  EXPECT_EQ(fewer + same, runs);
+  EXPECT_GE(fewer, 10) << fewer << " of " << runs;
 }

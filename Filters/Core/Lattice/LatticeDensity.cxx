@@ -431,6 +431,109 @@ void Coarsen(const Sampled& s, const Domain& domain, const DensityRequest& reque
   choice.NU = lattice(hi);
 }
 
+// The lattice with the fewest cells (DensityRequest::Shape::FewestCells) on a surface that
+// one cell spans within the tolerance along a direction at least (planes, cylinders, cones,
+// extrusions, gently curved patches). Every column count
+// nu (each up to 64, then 3 % apart) takes the fewest rows nv that meet the limits with every
+// bound at its face-wide maximum (cheap, so all of them can be tried); the pair with the fewest
+// cells (then the squarest in 3D) is coarsened along each direction by the cell-by-cell bound.
+// False when the surface is curved both ways, or no lattice within MaximumResolution meets
+// the limits.
+bool ChooseFewestCells(const Sampled& s, const Domain& d, const DensityRequest& request,
+  LatticeBounds& bound, DensityChoice& choice)
+{
+  Surface::SecondDerivativeBound m{ 0.0, 0.0, 0.0 };
+  for (const auto& b : s.Second.M)
+    m = { std::max(m.Muu, b.Muu), std::max(m.Muv, b.Muv), std::max(m.Mvv, b.Mvv) };
+  double su2 = 0.0, sv2 = 0.0, suv = 0.0;
+  for (const auto& f : s.First)
+  {
+    su2 = std::max(su2, f.Su2);
+    sv2 = std::max(sv2, f.Sv2);
+    suv = std::max(suv, f.SuSv);
+  }
+  const double snap = request.NodeSnapFraction;
+  const double g2 = (1.0 + 2.0 * snap) * (1.0 + 2.0 * snap);
+  const double edgeMargin = 1.05 * (1.0 + snap);
+  const double width = d.u1 - d.u0, height = d.v1 - d.v0;
+  const int maxRes = std::max(1, request.MaximumResolution);
+  auto chordal = [&](double hu, double hv)
+  {
+    const double a = m.Muu * hu * hu + m.Muv * hu * hv;
+    const double c = m.Mvv * hv * hv + m.Muv * hu * hv;
+    return (a + c + (g2 - 1.0) * std::max(a, c)) / 8.0 + Kink(s, hu, hv, snap);
+  };
+  // Surfaces curved both ways (neither direction within the tolerance as one cell) keep
+  // square cells: the large thin triangles fewer cells give there can turn against the
+  // surface (seen on B-spline faces near collapsed sides).
+  if (request.ChordalTolerance > 0.0 && chordal(width, 1e-9 * height) > request.ChordalTolerance &&
+    chordal(1e-9 * width, height) > request.ChordalTolerance)
+    return false;
+  auto meetsGlobal = [&](double hu, double hv)
+  {
+    if (request.MaximumEdgeLength > 0.0 &&
+      edgeMargin * std::sqrt(su2 * hu * hu + 2.0 * suv * hu * hv + sv2 * hv * hv) >
+        request.MaximumEdgeLength)
+      return false;
+    return request.ChordalTolerance <= 0.0 || chordal(hu, hv) <= request.ChordalTolerance;
+  };
+  double bestCells = std::numeric_limits<double>::infinity(), bestSkew = 0.0;
+  int bestU = 0, bestV = 0;
+  for (int nu = 1; nu <= maxRes; nu = nu < 64 ? nu + 1 : static_cast<int>(std::ceil(nu * 1.03)))
+  {
+    const double hu = width / nu;
+    if (!meetsGlobal(hu, height / maxRes))
+      continue;
+    int lo = 0, hi = maxRes; // hi meets the limits, lo does not (or is 0)
+    while (hi - lo > 1)
+    {
+      const int mid = lo + (hi - lo) / 2;
+      (meetsGlobal(hu, height / mid) ? hi : lo) = mid;
+    }
+    const double cells = static_cast<double>(nu) * hi;
+    const double skew = std::abs(std::log(
+      std::max(1e-300, std::sqrt(su2) * hu) / std::max(1e-300, std::sqrt(sv2) * height / hi)));
+
+    if (cells < bestCells || (cells == bestCells && skew < bestSkew))
+    {
+      bestCells = cells;
+      bestSkew = skew;
+      bestU = nu;
+      bestV = hi;
+    }
+    if (hi == 1)
+      break; // more columns cannot mean fewer cells
+  }
+  if (bestU == 0)
+    return false;
+  choice.NU = bestU;
+  choice.NV = bestV;
+  if (request.ChordalTolerance > 0.0 && bestCells <= 4e6)
+  {
+    auto meets = [&](int nuCells, int nvCells)
+    {
+      const double hu = width / nuCells, hv = height / nvCells;
+      if (request.MaximumEdgeLength > 0.0 &&
+        EdgePerHv(s, hu / hv, snap) * hv > request.MaximumEdgeLength)
+        return false;
+      return bound(nuCells, nvCells) <= request.ChordalTolerance;
+    };
+    for (int axis = 0; axis < 2; ++axis)
+    {
+      int& n = axis == 0 ? choice.NV : choice.NU;
+      int lo = 0, hi = n;
+      while (hi - lo > 1)
+      {
+        const int mid = lo + (hi - lo) / 2;
+        (axis == 0 ? meets(choice.NU, mid) : meets(mid, choice.NV)) ? hi = mid : lo = mid;
+      }
+      n = hi;
+    }
+  }
+  choice.CellAspect = (width / choice.NU) / (height / choice.NV);
+  return true;
+}
+
 } // namespace
 
 DensityChoice ChooseDensity(
@@ -455,6 +558,16 @@ DensityChoice ChooseDensity(
   if (request.ChordalTolerance > 0.0 && !choice.Capped && cells <= 4e6 && choice.NV > 1)
   {
     Coarsen(s, domain, request, bound, choice);
+  }
+  DensityChoice fewest = choice;
+  if (request.CellShape == DensityRequest::Shape::FewestCells &&
+    (request.ChordalTolerance > 0.0 || request.MaximumEdgeLength > 0.0) &&
+    ChooseFewestCells(s, domain, request, bound, fewest) &&
+    (choice.Capped ||
+      static_cast<double>(fewest.NU) * fewest.NV < static_cast<double>(choice.NU) * choice.NV))
+  {
+    fewest.Capped = false;
+    choice = fewest;
   }
   const double hvChosen = height / choice.NV;
   choice.DeviationBound = bound(choice.NU, choice.NV);

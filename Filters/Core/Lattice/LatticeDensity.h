@@ -35,6 +35,18 @@ struct DensityRequest
   /// the safe side). Many small, simple faces (a CAD model) can do with less than one large one.
   int MinimumSamples = 64;
   double HeightPrecision = 1e-6;
+  /// How the cell sides are chosen. SquareIn3D: one aspect hu / hv for cells close to square in
+  /// 3D where the surface is stretched most. FewestCells: on a surface flat along a direction
+  /// (planes, cylinders, cones, extrusions), hu and hv each as large as the tolerance allows
+  /// (a plane gets one cell, a cylinder one row along its axis), for the fewest triangles;
+  /// surfaces curved both ways keep square cells. For a CAD model's faces, whose cut cells are
+  /// refined. Never more cells than SquareIn3D.
+  enum class Shape
+  {
+    SquareIn3D,
+    FewestCells
+  };
+  Shape CellShape = Shape::SquareIn3D;
 };
 
 struct DensityChoice
@@ -52,9 +64,9 @@ struct DensityChoice
   double CellAspect = 1.0;
 };
 
-/// Chooses the coarsest lattice (cell aspect fixed so that cells are close to square in 3D)
-/// that meets every positive limit of `request`. With neither limit set, returns 1 x 1.
-/// Derivative maxima are sampled on a grid (SuggestedSamples per direction, at least 64);
+/// Chooses the coarsest lattice (cells close to square in 3D, or the fewest cells, by
+/// request.CellShape) that meets every positive limit of `request`. With neither limit set, returns
+/// 1 x 1. Derivative maxima are sampled on a grid (SuggestedSamples per direction, at least 64);
 /// second-derivative bounds come from Surface::SecondDerivativeBounds when it gives them, else
 /// from the samples with a 10 % margin.
 DensityChoice ChooseDensity(
