@@ -122,6 +122,38 @@ TEST(MeshModel, BoxIsClosedWithSharedPointsAndWithPerFacePoints)
   }
 }
 
+// At a tolerance, a planar face needs no lattice line inside it and a straight edge no point
+// between its ends: a box of any proportions keeps its 8 corners as its only edge points, each
+// face one cell (refined cut cells; without refinement square cells stay). Closed and exact.
+TEST(MeshModel, PlanarFacesAndStraightEdgesCarryNoExtraPoints)
+{
+  for (double thin : { 1.0, 0.03, 1e-3 })
+    for (double angle : { 0.0, 20.0 })
+    {
+      const Model box = Box(1.0, 0.25, thin);
+      ModelMeshOptions o = Options(true);
+      o.RelativeTolerance = 1e-4;
+      o.Face.CutCellMinimumAngle = angle;
+      ModelMesh mesh;
+      ModelReport report;
+      ASSERT_TRUE(lattice::MeshModel(box, o, mesh, report));
+      if (angle > 0.0)
+      {
+        for (const auto& f : report.Faces)
+        {
+          EXPECT_EQ(f.NU, 1) << "face " << f.Id << ", thickness " << thin;
+          EXPECT_EQ(f.NV, 1) << "face " << f.Id << ", thickness " << thin;
+        }
+        EXPECT_EQ(report.EdgePoints, 8u) << "the corners only";
+      }
+      EXPECT_EQ(report.BoundaryEdges, 0u);
+      EXPECT_EQ(report.NonManifoldEdges, 0u);
+      const Measures m = Measure(mesh);
+      EXPECT_NEAR(m.Volume, 0.25 * thin, 1e-12);
+      EXPECT_GT(m.MinArea, 0.0);
+    }
+}
+
 TEST(MeshModel, ReversedFacesGiveOutwardTrianglesAndNormals)
 {
   ModelMeshOptions o = Options(false);

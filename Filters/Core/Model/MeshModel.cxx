@@ -4,6 +4,7 @@
 #include "LatticeDensity.h"
 #include "MeshTrimmedSurface.h"
 #include "Nurbs.h"
+#include "Predicates.h"
 #include "Tolerances.h"
 #include "TriangulateDomain.h"
 
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <tuple>
@@ -262,12 +264,17 @@ void SampleEdge(EdgeState& es, const std::vector<FaceState>& faces, double tol, 
     }
     return true;
   };
-  // 4 x 2^14 segments per initial piece at the most, whatever the tolerance.
-  std::vector<std::pair<double, double>> stack;
-  const NurbsCurve& first = faces[es.Uses[0].Face].Curves[es.Uses[0].Loop][es.Uses[0].Use];
-  const int spans =
-    std::max(1, first.Data().Basis.NumberOfControlPoints() - first.Data().Basis.Degree);
-  const int pieces = std::min(4096, std::max(8, 2 * spans));
+  // One initial piece per knot span of the most detailed use (two for a curved span, so
+  // that the midpoint tests see an S-shaped span), then halved until within the tolerance:
+  // a straight edge on planes keeps its two ends. 2^14 segments per piece at the most.
+  int pieces = 1;
+  for (const UseRef& r : es.Uses)
+  {
+    const BSplineBasis& basis = faces[r.Face].Curves[r.Loop][r.Use].Data().Basis;
+    const int spans = std::max(1, basis.NumberOfControlPoints() - basis.Degree);
+    pieces = std::max(pieces, basis.Degree > 1 ? std::max(2, spans) : spans);
+  }
+  pieces = std::min(4096, pieces);
   es.BaseT.push_back(es.T0);
   for (int k = 0; k < pieces; ++k)
   {
@@ -453,6 +460,125 @@ double SnapToLine(const Lattice& grid, bool alongU, double x, double tol)
 
 // Stage "mesh faces", one face: its loops from the shared edge samples, the planar stages,
 // the edge points recognised in the result, lifted through the surface.
+// Whether the lifted triangle (a, b, c) faces along the surface normals at its corners.
+bool FacesOutward(const FaceResult& out, std::int64_t a, std::int64_t b, std::int64_t c)
+{
+  const double* pa = &out.Points[3 * static_cast<std::size_t>(a)];
+  const double* pb = &out.Points[3 * static_cast<std::size_t>(b)];
+  const double* pc = &out.Points[3 * static_cast<std::size_t>(c)];
+  double e1[3], e2[3], nsum[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    e1[k] = pb[k] - pa[k];
+    e2[k] = pc[k] - pa[k];
+    nsum[k] = out.Normals[3 * static_cast<std::size_t>(a) + k] +
+      out.Normals[3 * static_cast<std::size_t>(b) + k] +
+      out.Normals[3 * static_cast<std::size_t>(c) + k];
+  }
+  const double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+    e1[0] * e2[1] - e1[1] * e2[0] };
+  return n[0] * nsum[0] + n[1] * nsum[1] + n[2] * nsum[2] > 0.0;
+}
+
+// Stage "unfold", one face: a triangle valid in (u,v) can still turn against the surface in
+// 3D, where it is thin and the surface bends across it (three consecutive points of a curved
+// edge, with no lattice node near). Such a triangle's diagonal with its neighbour in the same
+// lattice cell is flipped when both new triangles are valid in (u,v) and face outwards in 3D:
+// the pair covers the same part of the cell, so the mesh stays exact and within its cells.
+// `reversed`: the output triangles run clockwise in (u,v) (their corners b, c swapped).
+void UnfoldTriangles(
+  const std::vector<std::int64_t>& local, bool reversed, PlanarMesh& planar, FaceResult& out)
+{
+  const std::size_t nt = out.Kept.size();
+  auto side = [](std::int64_t x, std::int64_t y)
+  { return std::make_pair(std::min(x, y), std::max(x, y)); };
+  std::vector<std::size_t> inward;
+  for (std::size_t t = 0; t < nt; ++t)
+    if (!FacesOutward(
+          out, out.Triangles[3 * t], out.Triangles[3 * t + 1], out.Triangles[3 * t + 2]))
+      inward.push_back(t);
+  if (inward.empty())
+    return;
+  // Output triangles by their sides (planar point ids: seams keep their two sides apart).
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> bySide;
+  auto link = [&](std::size_t t, bool add)
+  {
+    const std::size_t q = out.Kept[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      auto& list = bySide[side(planar.Triangles[3 * q + k], planar.Triangles[3 * q + (k + 1) % 3])];
+      if (add)
+        list.push_back(t);
+      else
+        list.erase(std::remove(list.begin(), list.end(), t), list.end());
+    }
+  };
+  for (std::size_t t = 0; t < nt; ++t)
+    link(t, true);
+  for (std::size_t t : inward)
+  {
+    if (FacesOutward(out, out.Triangles[3 * t], out.Triangles[3 * t + 1], out.Triangles[3 * t + 2]))
+      continue; // unfolded as the neighbour of an earlier one
+    const std::size_t q = out.Kept[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      // Planar triangle (a, b, c) counter-clockwise, side (a, b) shared with (b, a, d).
+      const std::int64_t a = planar.Triangles[3 * q + k], b = planar.Triangles[3 * q + (k + 1) % 3],
+                         c = planar.Triangles[3 * q + (k + 2) % 3];
+      const auto& across = bySide[side(a, b)];
+      if (across.size() != 2)
+        continue;
+      const std::size_t u = across[0] == t ? across[1] : across[0];
+      const std::size_t r = out.Kept[u];
+      if (planar.TriangleCells[q] != planar.TriangleCells[r])
+        continue;
+      std::int64_t d = -1;
+      for (int m = 0; m < 3; ++m)
+      {
+        const std::int64_t x = planar.Triangles[3 * r + m];
+        if (x != a && x != b)
+          d = x;
+      }
+      // The new pair (c, a, d) and (d, b, c): both counter-clockwise in (u,v), both outward.
+      const Vec2 &pa = planar.Points[static_cast<std::size_t>(a)],
+                 &pb = planar.Points[static_cast<std::size_t>(b)],
+                 &pc = planar.Points[static_cast<std::size_t>(c)],
+                 &pd = planar.Points[static_cast<std::size_t>(d)];
+      if (d < 0 || !(RobustOrient(pc, pa, pd) > 0.0) || !(RobustOrient(pd, pb, pc) > 0.0))
+        continue;
+      auto lifted = [&](std::int64_t x, std::int64_t y, std::int64_t z)
+      {
+        std::array<std::int64_t, 3> l{ local[static_cast<std::size_t>(x)],
+          local[static_cast<std::size_t>(y)], local[static_cast<std::size_t>(z)] };
+        if (reversed)
+          std::swap(l[1], l[2]);
+        return l;
+      };
+      const auto first = lifted(c, a, d), second = lifted(d, b, c);
+      if (!FacesOutward(out, first[0], first[1], first[2]) ||
+        !FacesOutward(out, second[0], second[1], second[2]))
+        continue;
+      const std::int64_t planarNew[2][3] = { { c, a, d }, { d, b, c } };
+      const std::size_t where[2] = { t, u };
+      link(t, false);
+      link(u, false);
+      for (int w = 0; w < 2; ++w)
+      {
+        const std::size_t pq = out.Kept[where[w]];
+        const auto& l = w == 0 ? first : second;
+        for (int m = 0; m < 3; ++m)
+        {
+          planar.Triangles[3 * pq + m] = planarNew[w][m];
+          out.Triangles[3 * where[w] + m] = l[static_cast<std::size_t>(m)];
+        }
+      }
+      link(t, true);
+      link(u, true);
+      break;
+    }
+  }
+}
+
 bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
   const std::vector<EdgeState>& edges, const std::vector<std::array<double, 3>>& keyPositions,
   const MeshOptions& base, FaceResult& out)
@@ -514,8 +640,8 @@ bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
   options.Progress = {};
   options.Piece = 0; // a model's pieces are shares of its faces, each face whole
   options.NumberOfPieces = 1;
-  // The face's quality measure reads each triangle's cell; its points are matched by (u,v).
-  options.TriangleCells = options.TriangleCells || options.MinimumAngle;
+  // Unfolding and the quality measure read each triangle's cell; points are matched by (u,v).
+  options.TriangleCells = true;
   options.PlanarPoints = true;
   // The face's boundary is shared with its neighbours: refinement must not add points to it.
   options.SplitTrimSegments = false;
@@ -671,6 +797,7 @@ bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
       for (int c = 0; c < 3; ++c)
         out.Normals[3 * p + c] = -out.Normals[3 * p + c];
   }
+  UnfoldTriangles(local, face.Reversed, planar, out);
   if (base.MinimumAngle)
   {
     // In 3D, over the face's own (u,v) mesh; its trims are shared edges, never split.
@@ -1077,6 +1204,13 @@ bool MeshModel(
         // cell height to 0.1 % (the height found is on the safe side either way).
         request.MinimumSamples = 16;
         request.HeightPrecision = 1e-3;
+        // Each direction as coarse as the tolerance allows (a planar face needs no lattice
+        // line inside it, a cylinder none along its axis) where the constrained Delaunay
+        // triangulation meshes the large cut cells that gives; the ear clipper of unrefined
+        // cut cells (CutCellMinimumAngle 0) makes zero-area ears along collinear boundary
+        // runs of such cells, so it keeps square cells.
+        request.CellShape = base.CutCellMinimumAngle > 0.0 ? DensityRequest::Shape::FewestCells
+                                                           : DensityRequest::Shape::SquareIn3D;
         const DensityChoice choice = ChooseDensity(*fs.Surface, fs.Dom, request);
         fs.NU = choice.NU;
         fs.NV = choice.NV;
