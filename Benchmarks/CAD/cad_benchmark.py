@@ -1,38 +1,50 @@
 #!/usr/bin/env python3
-"""Our CAD meshes against BRepMesh, at the same tolerances, by the same independent check.
+"""Our CAD meshes beside OCCT's BRepMesh, at the same tolerances, by the same independent check.
 
-For every corpus model and relative tolerance R (of the model's bounding-box diagonal):
-  - ours:     lattice-triangulate --input M --relative-tolerance R --shared-points --stats -o T.vtp
-              --threads 1 (--threads N to change)
-              (meshing time from its --stats, reading excluded), then
-              lattice-cad-check M --mesh T.vtp --json
-  - BRepMesh: lattice-cad-check M --brepmesh --deflection R*diagonal --json (one thread, only
-              the BRepMesh_IncrementalMesh call timed; absolute deflection, because BRepMesh's
-              relative deflection is relative to each edge/face, not to the model)
-and prints a Markdown table side by side (ours / BRepMesh). Where our CLI cannot mesh the model
-(no CAD input yet, or it fails) its columns read n/a.
+For every model, relative tolerance R (of the model's exact bounding-box diagonal) and setting
+(`default`: our defaults; `plain`: --cut-cell-angle 0, no cut-cell refinement):
+  - ours:     lattice-triangulate --input M --relative-tolerance R --shared-points --stats
+              --threads 1 [--cut-cell-angle 0] -o T.vtp; read and meshing times from its --stats
+              (in the process), then lattice-cad-check M --mesh T.vtp --json
+  - BRepMesh: lattice-cad-check M --brepmesh --deflection R*diagonal --xcaf-read-time --json
+              (one thread; OCCT's XCAF read with names and colours timed first, then only the
+              BRepMesh_IncrementalMesh call)
+Prints a Markdown report: per setting and R the totals, medians and worst ratios (ours /
+OCCT) of triangles, read, mesh and read + mesh, the models that break a correctness rule (a
+face missing, deviation over the tolerance, a closed solid open, flipped or zero-area
+triangles), the ten worst models by each ratio; then one row per model.
 
-  Benchmarks/CAD/cad_benchmark.py [--build-dir build] [--corpus ../shared/corpus/cad]
-      [--models screw.step ...] [--tolerances 1e-3 1e-4] [--out results.md] [--json raw.json]
+  Benchmarks/CAD/cad_benchmark.py [--build-dir build] [--models FILE_OR_FOLDER ...]
+      [--sample N] [--seed S] [--tolerances 1e-3 1e-4] [--settings default plain]
+      [--jobs 1] [--timeout 900] [--out report.md] [--json raw.json]
+
+Folders are searched recursively for .step/.stp/.iges/.igs/.brep; --sample N takes N of them
+at random (--seed). The default models are ../shared/corpus/cad and its kicad/ folder. The whole
+KiCad library: apt-get install kicad-packages3d, then --models /usr/share/kicad/3dmodels.
 """
 import argparse
+import concurrent.futures
 import glob
 import json
 import os
+import random
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
+CORPUS = os.path.join(REPO, "..", "shared", "corpus", "cad")
 EXTENSIONS = (".stp", ".step", ".iges", ".igs", ".brep")
+SETTINGS = {"default": [], "plain": ["--cut-cell-angle", "0"]}
 
 
 def run(command, timeout):
     try:
         p = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                           timeout=timeout)
+                           errors="replace", timeout=timeout)
         return p.returncode, p.stdout, p.stderr
     except subprocess.TimeoutExpired:
         return -1, "", "timed out after %g s" % timeout
@@ -40,142 +52,266 @@ def run(command, timeout):
         return -1, "", str(e)
 
 
+def last_line(text, rc):
+    lines = [l for l in text.strip().splitlines() if l.strip()]
+    return lines[-1][:200] if lines else "exit status %d" % rc
+
+
 def check(checker, model, extra, timeout):
     rc, out, err = run([checker, model] + extra + ["--json"], timeout)
     if rc != 0:
-        return None, (err.strip().splitlines() or ["exit status %d" % rc])[-1]
+        return None, last_line(err, rc)
     try:
         return json.loads(out), None
     except ValueError as e:
         return None, "bad JSON from lattice-cad-check: %s" % e
 
 
-def ours(cli, checker, model, tolerance, threads, workdir, timeout):
-    """Our mesh's check report (with meshing_seconds from --stats), or (None, reason)."""
-    if not os.path.exists(cli):
-        return None, "no " + cli
+def stat(out, name):
+    m = re.search(r"^%s\s+([0-9.eE+-]+)" % re.escape(name), out, re.M)
+    return float(m.group(1)) if m else None
+
+
+def ours(cli, checker, model, tolerance, setting, workdir, timeout):
+    """Our mesh's check report with read and meshing seconds, or (None, reason)."""
     mesh = os.path.join(workdir, "ours.vtp")
     if os.path.exists(mesh):
         os.remove(mesh)
     rc, out, err = run([cli, "--input", model, "--relative-tolerance", repr(tolerance),
-                        "--shared-points", "--stats", "-o", mesh]
-                       + (["--threads", str(threads)] if threads is not None else []), timeout)
+                        "--shared-points", "--stats", "--threads", "1", "-o", mesh]
+                       + SETTINGS[setting], timeout)
     if rc != 0 or not os.path.exists(mesh):
-        lines = [l for l in (err + out).strip().splitlines() if l.strip()]
-        return None, lines[-1] if lines else "exit status %d" % rc
-    m = re.search(r"^time \(s\)\s+([0-9.eE+-]+)", out, re.M)
-    seconds = float(m.group(1)) if m else None
-    extra = ["--mesh", mesh] + (["--mesh-seconds", repr(seconds)] if seconds is not None else [])
-    report, error = check(checker, model, extra, timeout)
+        return None, last_line(err + out, rc)
+    seconds, read = stat(out, "time (s)"), stat(out, "read time (s)")
+    report, error = check(checker, model, ["--mesh", mesh], timeout)
     if report is not None:
         report["meshing_seconds"] = seconds
+        report["read_seconds"] = read
     return report, error
+
+
+def models_from(paths, sample, seed):
+    found = []
+    for p in paths:
+        if os.path.isdir(p):
+            for root, _, files in os.walk(p):
+                found += [os.path.join(root, f) for f in files if f.lower().endswith(EXTENSIONS)]
+        elif os.path.exists(p):
+            found.append(p)
+        else:
+            sys.exit("no such model or folder: %s" % p)
+    found = sorted(set(os.path.abspath(f) for f in found))
+    if sample and sample < len(found):
+        found = sorted(random.Random(seed).sample(found, sample))
+    return found
+
+
+def one_model(model, args, cli, checker):
+    """Every (R, setting) of one model: a list of result dicts (or one with an error)."""
+    name = os.path.relpath(model, args.root) if args.root else os.path.basename(model)
+    info, error = check(checker, model, ["--info"], args.timeout)
+    if info is None:
+        return [{"model": name, "error": "cannot be read: %s" % error}]
+    results = []
+    with tempfile.TemporaryDirectory(prefix="cad-benchmark-") as workdir:
+        for r in args.tolerances:
+            theirs, why_theirs = check(
+                checker, model, ["--brepmesh", "--deflection", repr(r * info["diagonal"]),
+                                 "--angular-deflection", repr(args.angular_deflection),
+                                 "--xcaf-read-time"], args.timeout)
+            for setting in args.settings:
+                mine, why = ours(cli, checker, model, r, setting, workdir, args.timeout)
+                results.append({"model": name, "faces": info["faces"], "tolerance": r,
+                                "setting": setting, "diagonal": info["diagonal"],
+                                "closed_shells": info.get("closed_shells"),
+                                "ours": mine, "ours_error": why,
+                                "brepmesh": theirs, "brepmesh_error": why_theirs})
+    return results
+
+
+def ratio(a, b):
+    return a / b if a is not None and b else None
+
+
+def derived(row):
+    """Ratios and rule checks of one result row (ours / BRepMesh)."""
+    o, b = row.get("ours"), row.get("brepmesh")
+    d = {}
+    if o is None:
+        return d
+    d["triangles"] = ratio(o["triangles"], b and b["triangles"])
+    oread, omesh = o.get("read_seconds"), o.get("meshing_seconds")
+    bread = b and b.get("xcaf_read_seconds")
+    bmesh = b and b.get("meshing_seconds")
+    d["read"] = ratio(oread, bread)
+    d["mesh"] = ratio(omesh, bmesh)
+    d["read+mesh"] = ratio((oread or 0) + (omesh or 0) if oread is not None else None,
+                           (bread or 0) + (bmesh or 0) if bread is not None else None)
+    tol = row["tolerance"]
+    d["deviation"] = o["deviation"]["max_relative"] / tol
+    d["brep_deviation"] = b["deviation"]["max_relative"] / tol if b else None
+    d["under10"] = o["min_angle"]["under_10_percent"]
+    d["brep_under10"] = b["min_angle"]["under_10_percent"] if b else None
+    broken = []
+    if o["missing_faces"]:
+        broken.append("%d faces missing" % len(o["missing_faces"]))
+    if d["deviation"] > 1.0:
+        broken.append("deviation %.2f x tolerance" % d["deviation"])
+    if o.get("closed_shells_closed_in_mesh", 0) < o.get("closed_shells", 0):
+        broken.append("%d of %d closed shells open" % (
+            o["closed_shells"] - o["closed_shells_closed_in_mesh"], o["closed_shells"]))
+    if o.get("flipped_triangles"):
+        broken.append("%d flipped" % o["flipped_triangles"])
+    if o.get("degenerate_triangles"):
+        broken.append("%d zero-area" % o["degenerate_triangles"])
+    d["broken"] = broken
+    return d
 
 
 def fmt(value, spec):
     return "n/a" if value is None else format(value, spec)
 
 
-def pair(a, b, spec):
-    return "%s / %s" % (fmt(a, spec), fmt(b, spec))
+def summary(rows, tolerance, setting):
+    chosen = [r for r in rows if r.get("tolerance") == tolerance and r.get("setting") == setting]
+    ok = [r for r in chosen if r.get("ours") and r.get("brepmesh")]
+    lines = ["### R = %g, %s" % (tolerance, setting), ""]
+    failed = [r for r in chosen if not r.get("ours")]
+    if not ok:
+        return lines + ["no model meshed by both", ""]
+    total_ours = sum(r["ours"]["triangles"] for r in ok)
+    total_brep = sum(r["brepmesh"]["triangles"] for r in ok)
+    lines += ["| ratio ours / OCCT | total | median | worst |", "| --- | --- | --- | --- |"]
+    for key, total in (("triangles", total_ours / total_brep), ("read", None), ("mesh", None),
+                       ("read+mesh", None)):
+        values = [r["d"][key] for r in ok if r["d"].get(key) is not None]
+        if key != "triangles" and values:
+            num = sum((r["ours"].get("read_seconds") or 0) * (key != "mesh") +
+                      (r["ours"].get("meshing_seconds") or 0) * (key != "read") for r in ok)
+            den = sum((r["brepmesh"].get("xcaf_read_seconds") or 0) * (key != "mesh") +
+                      (r["brepmesh"].get("meshing_seconds") or 0) * (key != "read") for r in ok)
+            total = num / den if den else None
+        lines.append("| %s | %s | %s | %s |" % (
+            key, fmt(total, ".2f"), fmt(statistics.median(values) if values else None, ".2f"),
+            fmt(max(values) if values else None, ".2f")))
+    dev = [r["d"]["deviation"] for r in ok]
+    within = [r["d"]["deviation"] for r in ok]
+    under = [r["d"]["under10"] for r in ok]
+    bunder = [r["d"]["brep_under10"] for r in ok if r["d"]["brep_under10"] is not None]
+    lines += ["", "%d models (%d meshed by both); max deviation / tolerance: median %.2f, worst "
+              "%.2f (BRepMesh worst %.2f); %% triangles under 10 degrees: median %.1f (BRepMesh %.1f)"
+              % (len(chosen), len(ok), statistics.median(within), max(dev),
+                 max(r["d"]["brep_deviation"] for r in ok), statistics.median(under),
+                 statistics.median(bunder) if bunder else float("nan")), ""]
+    broken = [r for r in ok if r["d"]["broken"]]
+    lines.append("Correctness: %d of %d models break a rule%s" % (
+        len(broken), len(ok), ":" if broken else "."))
+    for r in broken:
+        lines.append("- %s: %s" % (r["model"], "; ".join(r["d"]["broken"])))
+    for r in failed:
+        lines.append("- %s: ours failed: %s" % (r["model"], r.get("ours_error")))
+    for key in ("triangles", "read+mesh"):
+        worst = sorted((r for r in ok if r["d"].get(key) is not None),
+                       key=lambda r: -r["d"][key])[:10]
+        lines += ["", "Ten worst by %s ratio: " % key + ", ".join(
+            "%s %.2f" % (r["model"], r["d"][key]) for r in worst)]
+    return lines + [""]
 
 
-def field(report, *keys):
-    value = report
-    for k in keys:
-        if value is None:
-            return None
-        value = value.get(k) if isinstance(value, dict) else None
-    return value
-
-
-def rate(report):
-    if report is None or not report.get("meshing_seconds"):
-        return None
-    return report["triangles"] / report["meshing_seconds"]
+def table(rows):
+    header = ("| model | faces | R | setting | triangles (ours / OCCT) | ratio | read s (ours / "
+              "XCAF) | mesh s (ours / BRepMesh) | read+mesh ratio | deviation / tol (ours / "
+              "BRepMesh) | % < 10° (ours / BRepMesh) | closed shells (ours / BRepMesh / model) "
+              "| broken |")
+    out = [header, "|" + "|".join([" --- "] * (header.count("|") - 1)) + "|"]
+    for r in rows:
+        o, b, d = r.get("ours"), r.get("brepmesh"), r.get("d", {})
+        if "error" in r:
+            out.append("| %s | | | | %s | | | | | | | | |" % (r["model"], r["error"]))
+            continue
+        out.append("| %s | %d | %g | %s | %s / %s | %s | %s / %s | %s / %s | %s | %s / %s | "
+                   "%s / %s | %s / %s / %s | %s |" % (
+                       r["model"], r["faces"], r["tolerance"], r["setting"],
+                       fmt(o and o["triangles"], "d"), fmt(b and b["triangles"], "d"),
+                       fmt(d.get("triangles"), ".2f"),
+                       fmt(o and o.get("read_seconds"), ".3f"),
+                       fmt(b and b.get("xcaf_read_seconds"), ".3f"),
+                       fmt(o and o.get("meshing_seconds"), ".3f"),
+                       fmt(b and b.get("meshing_seconds"), ".3f"),
+                       fmt(d.get("read+mesh"), ".2f"),
+                       fmt(d.get("deviation"), ".2f"), fmt(d.get("brep_deviation"), ".2f"),
+                       fmt(d.get("under10"), ".1f"), fmt(d.get("brep_under10"), ".1f"),
+                       fmt(o and o.get("closed_shells_closed_in_mesh"), "d"),
+                       fmt(b and b.get("closed_shells_closed_in_mesh"), "d"),
+                       fmt(r.get("closed_shells"), "d"),
+                       "; ".join(d.get("broken", [])) if o else (r.get("ours_error") or "")))
+    return out
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build-dir", default=os.path.join(REPO, "build"))
-    parser.add_argument("--corpus", default=os.path.join(REPO, "..", "shared", "corpus", "cad"))
-    parser.add_argument("--models", nargs="*", help="file names in the corpus (default: all)")
+    parser.add_argument("--models", nargs="*",
+                        default=[os.path.join(CORPUS, f) for f in sorted(os.listdir(CORPUS))
+                                 if f.lower().endswith(EXTENSIONS)]
+                        + [os.path.join(CORPUS, "kicad")] if os.path.isdir(CORPUS) else [])
+    parser.add_argument("--root", help="show model paths relative to this folder")
+    parser.add_argument("--sample", type=int, default=0, help="this many models at random")
+    parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--tolerances", nargs="*", type=float, default=[1e-3, 1e-4])
+    parser.add_argument("--settings", nargs="*", choices=sorted(SETTINGS),
+                        default=["default", "plain"])
     parser.add_argument("--angular-deflection", type=float, default=0.5,
                         help="BRepMesh angular deflection (radians)")
-    parser.add_argument("--threads", type=int, default=1,
-                        help="threads of our mesher (default 1, as BRepMesh; 0 = all cores)")
+    parser.add_argument("--jobs", type=int, default=1,
+                        help="models at once (each one thread); times are fairest with 1")
     parser.add_argument("--timeout", type=float, default=900, help="seconds per command")
-    parser.add_argument("--out", help="also write the Markdown table to this file")
+    parser.add_argument("--out", help="also write the Markdown report to this file")
     parser.add_argument("--json", help="write the raw check reports to this file")
     args = parser.parse_args()
 
     cli = os.path.join(args.build_dir, "bin", "lattice-triangulate")
     checker = os.path.join(args.build_dir, "bin", "lattice-cad-check")
-    if not os.path.exists(checker):
-        sys.exit("no %s: build the target lattice-cad-check" % checker)
-    if args.models:
-        models = [m if os.path.isabs(m) else os.path.join(args.corpus, m) for m in args.models]
-    else:
-        models = sorted(p for p in glob.glob(os.path.join(args.corpus, "*"))
-                        if p.lower().endswith(EXTENSIONS))
+    for tool in (cli, checker):
+        if not os.path.exists(tool):
+            sys.exit("no %s: build the targets lattice-triangulate and lattice-cad-check" % tool)
+    models = models_from(args.models, args.sample, args.seed)
     if not models:
-        sys.exit("no CAD models in %s" % args.corpus)
+        sys.exit("no CAD models in %s" % " ".join(args.models))
 
-    header = ("| model | faces | R | triangles (ours / BRepMesh) | meshing s (ours / BRepMesh) "
-              "| triangles/s (ours / BRepMesh) | max deviation / diagonal (ours / BRepMesh) "
-              "| % min angle < 10° (ours / BRepMesh) | boundary edges (ours / BRepMesh) "
-              "| missing faces (ours / BRepMesh) |")
-    rows = [header, "|" + "|".join([" --- "] * (header.count("|") - 1)) + "|"]
-    notes, raw = [], []
-    with tempfile.TemporaryDirectory(prefix="cad-benchmark-") as workdir:
-        for model in models:
-            name = os.path.basename(model)
-            info, error = check(checker, model, ["--info"], args.timeout)
-            if info is None:
-                notes.append("%s: cannot be read: %s" % (name, error))
-                continue
-            for r in args.tolerances:
-                print("%s at %g ..." % (name, r), file=sys.stderr, flush=True)
-                mine, why = ours(cli, checker, model, r, args.threads, workdir, args.timeout)
-                if mine is None:
-                    notes.append("%s at %g, ours: n/a (%s)" % (name, r, why))
-                theirs, why = check(checker, model,
-                                    ["--brepmesh", "--deflection", repr(r * info["diagonal"]),
-                                     "--angular-deflection", repr(args.angular_deflection)],
-                                    args.timeout)
-                if theirs is None:
-                    notes.append("%s at %g, BRepMesh: %s" % (name, r, why))
-                raw.append({"model": name, "tolerance": r, "diagonal": info["diagonal"],
-                            "ours": mine, "brepmesh": theirs})
-                missing = [None if x is None else len(x["missing_faces"]) for x in (mine, theirs)]
-                rows.append("| %s | %d | %g | %s | %s | %s | %s | %s | %s | %s |" % (
-                    name, info["faces"], r,
-                    pair(field(mine, "triangles"), field(theirs, "triangles"), "d"),
-                    pair(field(mine, "meshing_seconds"), field(theirs, "meshing_seconds"), ".3f"),
-                    pair(rate(mine), rate(theirs), ".0f"),
-                    pair(field(mine, "deviation", "max_relative"),
-                         field(theirs, "deviation", "max_relative"), ".2e"),
-                    pair(field(mine, "min_angle", "under_10_percent"),
-                         field(theirs, "min_angle", "under_10_percent"), ".1f"),
-                    pair(field(mine, "edges", "boundary"), field(theirs, "edges", "boundary"),
-                         "d"),
-                    pair(missing[0], missing[1], "d")))
-    text = "\n".join(rows) + "\n"
-    if notes:
-        text += "\n" + "\n".join("- " + n for n in notes) + "\n"
-    text += ("\nR: tolerance relative to the bounding-box diagonal (BRepBndLib::AddOptimal); "
-             "BRepMesh: BRepMesh_IncrementalMesh with the absolute deflection R x diagonal, "
-             "angular deflection %g, one thread; ours with --threads %d. Times exclude reading. Deviation, angles and "
-             "edges (after merging identical points) measured by lattice-cad-check, 12 samples "
-             "per triangle.\n" % (args.angular_deflection, args.threads))
-    print(text, end="")
+    rows = []
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        futures = {pool.submit(one_model, m, args, cli, checker): m for m in models}
+        for k, future in enumerate(concurrent.futures.as_completed(futures)):
+            print("[%d/%d] %s" % (k + 1, len(models), os.path.basename(futures[future])),
+                  file=sys.stderr, flush=True)
+            rows += future.result()
+    rows.sort(key=lambda r: (r["model"], r.get("tolerance", 0), r.get("setting", "")))
+    for r in rows:
+        if "error" not in r:
+            r["d"] = derived(r)
+
+    text = ["# CAD benchmark: ours beside OCCT", "",
+            "%d models; R relative to the exact bounding-box diagonal; BRepMesh_IncrementalMesh "
+            "at the absolute deflection R x diagonal, angular %g, one thread; OCCT's read: XCAF "
+            "with names and colours. Ours: lattice-triangulate --threads 1 --shared-points, read "
+            "and meshing in the process (--stats). All meshes checked by lattice-cad-check "
+            "(12 samples per triangle). Settings: default; plain = --cut-cell-angle 0."
+            % (len(models), args.angular_deflection), ""]
+    for r in [r for r in rows if "error" in r]:
+        text.append("- %s: %s" % (r["model"], r["error"]))
+    for tolerance in args.tolerances:
+        for setting in args.settings:
+            text += summary(rows, tolerance, setting)
+    text += ["## Per model", ""] + table(rows)
+    report = "\n".join(text) + "\n"
+    print(report, end="")
     if args.out:
         with open(args.out, "w") as f:
-            f.write(text)
+            f.write(report)
     if args.json:
         with open(args.json, "w") as f:
-            json.dump(raw, f, indent=1)
+            json.dump(rows, f, indent=1)
 
 
 if __name__ == "__main__":

@@ -53,10 +53,16 @@
 #include <gp_Sphere.hxx>
 #include <gp_Torus.hxx>
 
+#include <BRep_Builder.hxx>
 #ifdef LT_CAD_CHECK_USE_CADSHAPE
 #include "CADShape.h"
+
+#include <IFSelect_ReturnStatus.hxx>
+#include <IGESCAFControl_Reader.hxx>
+#include <STEPCAFControl_Reader.hxx>
+#include <TDocStd_Document.hxx>
+#include <XCAFApp_Application.hxx>
 #else
-#include <BRep_Builder.hxx>
 #include <IGESControl_Reader.hxx>
 #include <STEPControl_Reader.hxx>
 #include <ShapeFix_Shape.hxx>
@@ -81,6 +87,62 @@ namespace
 {
 
 constexpr double Degrees = 57.29577951308232;
+
+// The reference reading time: OCCT's own XCAF reader with names and colours (ReadFile and
+// Transfer into a document), as a CAD viewer reads; BRepTools::Read for BREP. < 0 on failure.
+double XcafReadSeconds(const std::string& path)
+{
+#ifdef LT_CAD_CHECK_USE_CADSHAPE
+  std::string ext = path.substr(path.find_last_of('.') + 1);
+  std::transform(
+    ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const auto start = std::chrono::steady_clock::now();
+  try
+  {
+    if (ext == "brep" || ext == "brp")
+    {
+      TopoDS_Shape shape;
+      BRep_Builder builder;
+      if (!BRepTools::Read(shape, path.c_str(), builder))
+        return -1.0;
+    }
+    else
+    {
+      Handle(XCAFApp_Application) application = XCAFApp_Application::GetApplication();
+      Handle(TDocStd_Document) doc;
+      application->NewDocument("MDTV-XCAF", doc);
+      bool ok = false;
+      auto read = [&](auto& reader)
+      {
+        reader.SetColorMode(Standard_True);
+        reader.SetNameMode(Standard_True);
+        ok = reader.ReadFile(path.c_str()) == IFSelect_RetDone && reader.Transfer(doc);
+      };
+      if (ext == "step" || ext == "stp")
+      {
+        STEPCAFControl_Reader reader;
+        read(reader);
+      }
+      else
+      {
+        IGESCAFControl_Reader reader;
+        read(reader);
+      }
+      application->Close(doc);
+      if (!ok)
+        return -1.0;
+    }
+  }
+  catch (const Standard_Failure&)
+  {
+    return -1.0;
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+#else
+  (void)path;
+  return -1.0;
+#endif
+}
 
 // ---------------------------------------------------------------------------------------
 // Loading. With the project's reader (IO/CAD) this is lattice::cad::LoadShape, so that the
@@ -821,8 +883,9 @@ struct Report
   double Deflection = 0.0;
   bool RelativeDeflection = false;
   double AngularDeflection = 0.0;
-  double MeshingSeconds = -1.0; // < 0: unknown
-  double OwnDeflection = -1.0;  // largest Poly_Triangulation::Deflection (< 0: not BRepMesh)
+  double MeshingSeconds = -1.0;  // < 0: unknown
+  double XcafReadSeconds = -1.0; // < 0: not measured
+  double OwnDeflection = -1.0;   // largest Poly_Triangulation::Deflection (< 0: not BRepMesh)
   double CheckSeconds = 0.0;
   int Samples = 12;
   bool GenericProjection = false;
@@ -1143,6 +1206,8 @@ void PrintJson(const ModelInfo& model, const Report& r, bool perFace, std::ostre
       << ",\n  \"fanned_cells\": " << r.FannedCells << ",\n  \"skipped_cells\": " << r.SkippedCells
       << ",\n  \"degenerate_triangles\": " << r.DegenerateTriangles
       << ",\n  \"meshing_seconds\": " << (r.MeshingSeconds >= 0 ? Num(r.MeshingSeconds) : "null")
+      << ",\n  \"xcaf_read_seconds\": "
+      << (r.XcafReadSeconds >= 0 ? Num(r.XcafReadSeconds) : "null")
       << ",\n  \"triangles_per_second\": "
       << (r.MeshingSeconds > 0 ? Num(static_cast<double>(r.Triangles) / r.MeshingSeconds) : "null")
       << ",\n  \"samples_per_triangle\": " << r.Samples
@@ -1290,6 +1355,8 @@ void PrintTable(const ModelInfo& model, const Report& r, bool perFace, std::ostr
           << std::setw(13) << Num(model.Faces[k].Area) << "  " << std::setw(13)
           << Num(r.Faces[k].Area) << "\n";
   }
+  if (r.XcafReadSeconds >= 0)
+    row("OCCT XCAF read (s)", Num(r.XcafReadSeconds));
   row("check time (s)", Num(r.CheckSeconds));
 }
 
@@ -1320,6 +1387,7 @@ const char* Usage =
   "          | --brepmesh (--deflection ABS | --relative-deflection R) [--angular-deflection A]]\n"
   "         [--samples N] [--generic-projection] [--per-face] [--json] [--write-mesh OUT.vtp] "
   "[--info]\n"
+  "         [--xcaf-read-time]\n"
   "  --mesh FILE            check this mesh (cell array FaceId required)\n"
   "  --mesh-seconds S       its meshing time, for the report\n"
   "  --brepmesh             mesh with BRepMesh_IncrementalMesh (one thread; only that call is "
@@ -1334,7 +1402,9 @@ const char* Usage =
   "  --per-face             per-face deviation and area\n"
   "  --json                 one JSON object instead of the table\n"
   "  --write-mesh FILE      write the checked mesh as .vtp with FaceId (points not merged)\n"
-  "  --info                 only load the model and print faces, shells, solids, diagonal\n";
+  "  --info                 only load the model and print faces, shells, solids, diagonal\n"
+  "  --xcaf-read-time       also time OCCT's XCAF reader on the file (names and colours;\n"
+  "                         BRepTools::Read for BREP), first thing: xcaf_read_seconds\n";
 
 } // namespace
 
@@ -1342,6 +1412,7 @@ int main(int argc, char* argv[])
 {
   std::string modelPath, meshPath, writePath;
   bool brepmesh = false, json = false, perFace = false, info = false, generic = false;
+  bool timeXcafRead = false;
   double deflection = -1.0, relativeDeflection = -1.0, angular = 0.5, meshSeconds = -1.0;
   int samples = 12;
   for (int i = 1; i < argc; ++i)
@@ -1390,6 +1461,8 @@ int main(int argc, char* argv[])
       generic = true;
     else if (a == "--info")
       info = true;
+    else if (a == "--xcaf-read-time")
+      timeXcafRead = true;
     else if (a == "--write-mesh")
       writePath = value("a file");
     else if (a == "-h" || a == "--help")
@@ -1433,6 +1506,8 @@ int main(int argc, char* argv[])
   messenger->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
   messenger->AddPrinter(new Message_PrinterOStream("cerr", false, Message_Warning));
 
+  // First, before this process has read anything (as a viewer opening the file would).
+  const double xcafRead = timeXcafRead ? XcafReadSeconds(modelPath) : -1.0;
   std::string error;
   TopoDS_Shape shape;
   if (!LoadModel(modelPath, shape, error))
@@ -1450,6 +1525,7 @@ int main(int argc, char* argv[])
 
   Report report;
   report.ModelPath = modelPath;
+  report.XcafReadSeconds = xcafRead;
   report.Samples = samples;
   report.GenericProjection = generic;
   TriMesh mesh;
