@@ -245,6 +245,7 @@ struct Settings
   bool SharedPoints = false;
   bool FeatureEdges = false;
   bool NoHeal = false;
+  bool CADWarningDetails = false;
   std::string SaveGeometryPath;
   int MaxResolution = parameters::MaximumResolution.Default;
   bool SinglePrecision = false;
@@ -366,6 +367,10 @@ const std::vector<Option>& Options()
       Flag(&Settings::FeatureEdges) },
     { { "--no-heal" }, "", "CAD files: skip OCCT's shape healing (on by default)",
       Flag(&Settings::NoHeal) },
+    { { "--cad-warning-details" }, "",
+      "CAD files: warn about each tolerance fact of the file (an edge whose faces disagree, an "
+      "approximated surface or curve), not only one line per kind with the count and the worst",
+      Flag(&Settings::CADWarningDetails) },
     { { "--save-geometry" }, "FILE.vtm",
       "CAD files: write the exact geometry read (the model format) to FILE.vtm, which meshes "
       "later without OCCT",
@@ -649,6 +654,7 @@ int ReadInput(const Settings& s, ErrorCollector& errors, vtkSmartPointer<vtkData
     auto r = vtkSmartPointer<vtkCADReader>::New();
     r->SetFileName(path.c_str());
     r->SetHeal(!s.NoHeal);
+    r->SetDetailedWarnings(s.CADWarningDetails);
     reader = r;
 #else
     return Fail("input file '" + path +

@@ -19,6 +19,13 @@
         <BooleanDomain name="bool"/>
         <Documentation>Heal the shape with ShapeFix_Shape before converting it.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="DetailedWarnings" command="SetDetailedWarnings"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Warn about each of the file's tolerance facts (an edge whose faces
+          disagree beyond its tolerance, an approximated surface or curve), not only one line
+          per kind with how many and the worst.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="HealingFixes" command="GetHealingFixes" information_only="1"
                          number_of_elements="1" default_values="0">
         <SimpleIntInformationHelper/>

@@ -899,9 +899,59 @@ std::string SurfaceTypeName(const TopoDS_Shape& face)
 namespace
 {
 
+// The file's tolerance facts, by kind (edges whose faces disagree, approximated surfaces and
+// curves, ...): a file can have one per edge, so by default each kind is one warning line
+// with how many there are and the worst; FactReport::Details adds a line for each.
+class ToleranceFacts
+{
+public:
+  ToleranceFacts(FactReport report, Diagnostics& diagnostics)
+    : Details(report == FactReport::Details)
+    , Out(diagnostics)
+  {
+  }
+
+  // `kind` reads "<kind>: N <unit>s"; `size` ranks the facts of a kind (the worst is shown).
+  void Add(const char* kind, const char* unit, double size, std::string line)
+  {
+    auto k = std::find_if(
+      this->Kinds.begin(), this->Kinds.end(), [&](const Kind& x) { return x.What == kind; });
+    if (k == this->Kinds.end())
+      k = this->Kinds.insert(k, Kind{ kind, unit, 0, size, line });
+    ++k->Count;
+    if (size > k->Worst)
+    {
+      k->Worst = size;
+      k->WorstLine = line;
+    }
+    if (this->Details)
+      this->Out.Warnings.push_back(std::move(line));
+  }
+
+  void Summarise() const
+  {
+    for (const Kind& k : this->Kinds)
+      this->Out.Warnings.push_back(k.What + ": " + std::to_string(k.Count) + " " + k.Unit +
+        (k.Count == 1 ? "" : "s") + (k.Count == 1 ? ": " : ", the worst: ") + k.WorstLine +
+        (k.Count == 1 ? "" : " (detailed warnings list each)"));
+  }
+
+private:
+  struct Kind
+  {
+    std::string What, Unit;
+    int Count;
+    double Worst;
+    std::string WorstLine;
+  };
+  bool Details;
+  Diagnostics& Out;
+  std::vector<Kind> Kinds; // in the order first seen
+};
+
 // ShapeToModel, with OCCT's signals already turned into exceptions.
 bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnostics,
-  const std::function<void(double)>& progress)
+  const std::function<void(double)>& progress, ToleranceFacts& facts)
 {
   model = Model();
   model.SourceFile = loaded.SourceFile;
@@ -988,7 +1038,7 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     const TopoDS_Shape m = modified(edges(i));
     if (m.IsNull() || m.ShapeType() != TopAbs_EDGE)
     {
-      diagnostics.Warnings.push_back(
+      facts.Add("edges lost by the NURBS conversion", "edge", 0.0,
         "edge " + std::to_string(i) + ": not found after the NURBS conversion");
       continue;
     }
@@ -1053,19 +1103,20 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
       gap = measure(curveGap, curveAt);
       const std::string edgeTolerance = Number(BRep_Tool::Tolerance(TopoDS::Edge(edges(i))));
       if (gap > tolerance)
-        diagnostics.Warnings.push_back("edge " + std::to_string(i) +
-          ": its faces disagree at the same parameter by " + Number(gap) + " at t = " + Number(at) +
-          " (edge tolerance " + edgeTolerance + "; before BRepLib::SameParameter " +
-          Number(before) + ")");
+        facts.Add("edges whose faces disagree beyond the edge tolerance", "edge", gap,
+          "edge " + std::to_string(i) + ": its faces disagree at the same parameter by " +
+            Number(gap) + " at t = " + Number(at) + " (edge tolerance " + edgeTolerance +
+            "; before BRepLib::SameParameter " + Number(before) + ")");
       else if (curveGap > tolerance)
-        diagnostics.Warnings.push_back("edge " + std::to_string(i) +
-          ": its (u,v) curves through their surfaces are " + Number(curveGap) +
-          " off its 3D curve at t = " + Number(curveAt) + " (edge tolerance " + edgeTolerance +
-          "; before BRepLib::SameParameter " + Number(curveBefore) + ")");
+        facts.Add("edges whose (u,v) curves are off their 3D curve beyond the edge tolerance",
+          "edge", curveGap,
+          "edge " + std::to_string(i) + ": its (u,v) curves through their surfaces are " +
+            Number(curveGap) + " off its 3D curve at t = " + Number(curveAt) + " (edge tolerance " +
+            edgeTolerance + "; before BRepLib::SameParameter " + Number(curveBefore) + ")");
     }
     catch (const Standard_Failure& failure)
     {
-      diagnostics.Warnings.push_back(
+      facts.Add("edges whose same-parameter check failed", "edge", 0.0,
         "edge " + std::to_string(i) + ": same-parameter check failed: " + FailureText(failure));
     }
   }
@@ -1097,7 +1148,8 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
         double f, l;
         const Handle(Geom_Curve) curve = BRep_Tool::Curve(e, f, l);
         if (curve.IsNull())
-          diagnostics.Warnings.push_back("edge " + std::to_string(i) + ": no 3D curve");
+          facts.Add(
+            "edges without a 3D curve", "edge", 0.0, "edge " + std::to_string(i) + ": no 3D curve");
         else
         {
           const Handle(Geom_BSplineCurve) b = Curve3ToBSpline(curve, f, l);
@@ -1107,7 +1159,7 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
       }
       catch (const Standard_Failure& failure)
       {
-        diagnostics.Warnings.push_back(
+        facts.Add("edges without a NURBS 3D curve", "edge", 0.0,
           "edge " + std::to_string(i) + ": no NURBS 3D curve: " + FailureText(failure));
       }
     }
@@ -1175,16 +1227,18 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
         if (!approx.HasResult())
           throw Standard_Failure("its surface has no NURBS form");
         nurbs = approx.Surface();
-        diagnostics.Warnings.push_back(label + ": surface kept by the NURBS conversion (" +
-          surface->DynamicType()->Name() + "), approximated");
+        facts.Add("surfaces kept by the NURBS conversion, approximated", "face", 0.0,
+          label + ": surface kept by the NURBS conversion (" + surface->DynamicType()->Name() +
+            "), approximated");
       }
       double shiftU = 0.0, shiftV = 0.0;
       std::string note;
       const Handle(Geom_BSplineSurface) asConverted = nurbs;
       CoverDomain(nurbs, u0, u1, v0, v1, shiftU, shiftV, note);
       if (!note.empty())
-        diagnostics.Warnings.push_back(label + ": " + note + " (face range [" + Number(u0) + ", " +
-          Number(u1) + "] x [" + Number(v0) + ", " + Number(v1) + "])");
+        facts.Add("faces whose trim curves leave the surface's range", "face", 0.0,
+          label + ": " + note + " (face range [" + Number(u0) + ", " + Number(u1) + "] x [" +
+            Number(v0) + ", " + Number(v1) + "])");
       std::string why;
       if (!SurfaceData(nurbs, mf.Surface, why))
         throw Standard_Failure(("bad NURBS surface: " + why).c_str());
@@ -1227,9 +1281,9 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
             largest = std::max(largest, analysis.Gap());
           }
         mf.ApproximationError = std::max(largest, 1e-300);
-        diagnostics.Warnings.push_back(label + ": " + mf.SurfaceType +
-          " surface approximated by NURBS, largest distance " + Number(largest) +
-          " at 20 x 20 points");
+        facts.Add("surfaces approximated by NURBS", "face", largest,
+          label + ": " + mf.SurfaceType + " surface approximated by NURBS, largest distance " +
+            Number(largest) + " at 20 x 20 points");
       }
 
       // Loops: the outer wire first, each wire's edges in order.
@@ -1262,9 +1316,10 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
               ("edge " + std::to_string(use.Edge) + " has no (u,v) curve").c_str());
           if (std::abs(f - me.T0) > 1e-9 * std::max(1.0, std::abs(me.T1 - me.T0)) ||
             std::abs(l - me.T1) > 1e-9 * std::max(1.0, std::abs(me.T1 - me.T0)))
-            diagnostics.Warnings.push_back(label + ": edge " + std::to_string(use.Edge) +
-              ": (u,v) curve range [" + Number(f) + ", " + Number(l) +
-              "] differs from the edge range; restricted to the edge range");
+            facts.Add("(u,v) curves whose range differs from their edge's", "edge use",
+              std::max(std::abs(f - me.T0), std::abs(l - me.T1)),
+              label + ": edge " + std::to_string(use.Edge) + ": (u,v) curve range [" + Number(f) +
+                ", " + Number(l) + "] differs from the edge range; restricted to the edge range");
           double error = 0.0;
           bool approximated = false;
           const Handle(Geom2d_BSplineCurve) b =
@@ -1273,9 +1328,10 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
             throw Standard_Failure(
               ("edge " + std::to_string(use.Edge) + ": no B-spline (u,v) curve").c_str());
           if (approximated)
-            diagnostics.Warnings.push_back(label + ": edge " + std::to_string(use.Edge) +
-              ": (u,v) curve (" + std::string(pc->DynamicType()->Name()) +
-              ") approximated in its own parameter, error " + Number(error));
+            facts.Add("(u,v) curves approximated by B-splines", "edge use", error,
+              label + ": edge " + std::to_string(use.Edge) + ": (u,v) curve (" +
+                std::string(pc->DynamicType()->Name()) +
+                ") approximated in its own parameter, error " + Number(error));
           // A (u,v) curve leaving the surface's knot range: OCCT extrapolates the surface
           // there, evaluators that clamp to the range (the core's NurbsSurface) do not.
           {
@@ -1303,10 +1359,12 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
             // Harmless within the edge tolerance.
             if (outside > 0.0 &&
               apart > std::max(BRep_Tool::Tolerance(TopoDS::Edge(edges(use.Edge))), 1e-9 * size))
-              diagnostics.Warnings.push_back(label + ": edge " + std::to_string(use.Edge) +
-                ": its (u,v) curve leaves the surface's parameter range by " + Number(outside) +
-                " (OCCT extrapolates the surface there; clamped to the range the points move by " +
-                Number(apart) + ")");
+              facts.Add("(u,v) curves leaving their surface's parameter range", "edge use", apart,
+                label + ": edge " + std::to_string(use.Edge) +
+                  ": its (u,v) curve leaves the surface's parameter range by " + Number(outside) +
+                  " (OCCT extrapolates the surface there; clamped to the range the points move "
+                  "by " +
+                  Number(apart) + ")");
           }
           CurveData(b, use.Curve);
           loop.Uses.push_back(std::move(use));
@@ -1327,6 +1385,7 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
         label + ": left out: " + (text && *text ? std::string(text) : FailureText(failure)));
     }
   }
+  facts.Summarise();
   if (progress)
     progress(1.0);
   return true;
@@ -1335,13 +1394,14 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
 } // namespace
 
 bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnostics,
-  const std::function<void(double)>& progress)
+  const std::function<void(double)>& progress, FactReport report)
 {
   const OcctSignalScope signals;
+  ToleranceFacts facts(report, diagnostics);
   try
   {
     OCC_CATCH_SIGNALS
-    return ConvertShape(loaded, model, diagnostics, progress);
+    return ConvertShape(loaded, model, diagnostics, progress, facts);
   }
   catch (const Standard_Failure& failure)
   {

@@ -69,15 +69,24 @@ bool LoadShape(
 /// Whether the extension of `path` is one LoadShape reads.
 bool IsCADFileName(const std::string& path);
 
+/// How ShapeToModel reports the file's tolerance facts (edges whose faces disagree at the same
+/// parameter beyond the edge tolerance, surfaces and (u,v) curves approximated, (u,v) curves
+/// leaving their surface's range, ...), which a file can have on every edge.
+enum class FactReport
+{
+  Summary, ///< one warning per kind: "<kind>: N <unit>s, the worst: <its line>"
+  Details  ///< that, after one warning per fact ("edge K: ...", "face K (name): ...")
+};
+
 /// Converts the shape to NURBS (BRepBuilderAPI_NurbsConvert of the whole shape, so shared
 /// edges stay shared) and fills `model`: vertices, edges (ranges, end vertices, 3D curves) and
 /// faces (NURBS surface, loops of edge uses with their (u,v) curves, ids, type, name, colour).
 /// A face that cannot be converted is left out with a warning "face K (name): ..."; edges whose
-/// faces disagree at the same parameter by more than the edge tolerance are warned about
-/// ("edge K: ..."). False (with an error in `diagnostics`) only when the shape cannot be
-/// converted at all. `progress`, when set, is called with the fraction done in [0,1].
+/// faces disagree at the same parameter by more than the edge tolerance are tolerance facts,
+/// reported as `report` says. False (with an error in `diagnostics`) only when the shape
+/// cannot be converted at all. `progress`, when set, is called with the fraction done in [0,1].
 bool ShapeToModel(const LoadedShape& loaded, Model& model, Diagnostics& diagnostics,
-  const std::function<void(double)>& progress = {});
+  const std::function<void(double)>& progress = {}, FactReport report = FactReport::Summary);
 
 /// The name of the type of a face's surface, as in ModelFace::SurfaceType ("Plane",
 /// "Cylinder", "Cone", "Sphere", "Torus", "SurfaceOfRevolution", "SurfaceOfExtrusion",

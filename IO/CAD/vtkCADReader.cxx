@@ -58,7 +58,8 @@ int vtkCADReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
   lattice::Model model;
   lattice::Diagnostics diagnostics;
   const bool converted = lattice::cad::ShapeToModel(
-    loaded, model, diagnostics, [this](double f) { this->UpdateProgress(0.4 + 0.5 * f); });
+    loaded, model, diagnostics, [this](double f) { this->UpdateProgress(0.4 + 0.5 * f); },
+    this->DetailedWarnings ? lattice::cad::FactReport::Details : lattice::cad::FactReport::Summary);
   this->NumberOfWarnings = static_cast<int>(diagnostics.Warnings.size());
   for (const std::string& warning : diagnostics.Warnings)
     vtkWarningMacro(<< this->FileName << ": " << warning);
@@ -86,6 +87,7 @@ void vtkCADReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "Heal: " << (this->Heal ? "on" : "off") << "\n";
+  os << indent << "DetailedWarnings: " << (this->DetailedWarnings ? "on" : "off") << "\n";
   os << indent << "HealingFixes: " << this->HealingFixes << "\n";
   os << indent << "NumberOfFaces: " << this->NumberOfFaces << " (left out "
      << this->NumberOfFacesLeftOut << ")\n";

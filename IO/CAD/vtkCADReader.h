@@ -37,6 +37,15 @@ public:
   vtkBooleanMacro(Heal, bool);
   ///@}
 
+  ///@{
+  /// Warn about each of the file's tolerance facts (an edge whose faces disagree beyond its
+  /// tolerance, an approximated surface or (u,v) curve, ...) as well as one line per kind with
+  /// how many and the worst (default off: the summary lines only).
+  vtkSetMacro(DetailedWarnings, bool);
+  vtkGetMacro(DetailedWarnings, bool);
+  vtkBooleanMacro(DetailedWarnings, bool);
+  ///@}
+
   /// Fixes the last healing made (0 when it changed nothing or was off).
   int GetHealingFixes() const { return this->HealingFixes; }
   ///@{
@@ -60,6 +69,7 @@ protected:
 
   char* FileName = nullptr;
   bool Heal = true;
+  bool DetailedWarnings = false;
   int HealingFixes = 0;
   int NumberOfFaces = 0;
   int NumberOfFacesLeftOut = 0;

@@ -96,6 +96,30 @@ TEST(CADReader, ReadsACorpusModel)
   EXPECT_GT(named, 0);
 }
 
+// An offset surface's edges (their (u,v) curves approximated) are tolerance facts: one warning
+// per kind by default, and each one with DetailedWarnings.
+TEST(CADReader, ToleranceFactsAreOneLinePerKindUnlessDetailed)
+{
+  const std::string path = std::string(LT_CAD_GENERATED_DIR) + "/offset-patch.brep";
+  vtkNew<vtkCADReader> reader;
+  vtkNew<Messages> summary, details;
+  reader->SetFileName(path.c_str());
+  EXPECT_FALSE(reader->GetDetailedWarnings());
+  const unsigned long tag = reader->AddObserver(vtkCommand::WarningEvent, summary);
+  reader->Update();
+  const int summaryLines = reader->GetNumberOfWarnings();
+  reader->RemoveObserver(tag);
+  reader->AddObserver(vtkCommand::WarningEvent, details);
+  reader->DetailedWarningsOn();
+  reader->Update();
+  EXPECT_NE(summary->Warnings.find(", the worst: "), std::string::npos) << summary->Warnings;
+  EXPECT_NE(summary->Warnings.find("(detailed warnings list each)"), std::string::npos);
+  EXPECT_GT(reader->GetNumberOfWarnings(), summaryLines) << details->Warnings;
+  EXPECT_EQ(summary->Warnings.find(path + ": edge "), std::string::npos)
+    << "a per-edge line without DetailedWarnings: " << summary->Warnings;
+  EXPECT_NE(details->Warnings.find(path + ": edge "), std::string::npos) << details->Warnings;
+}
+
 TEST(CADReader, BadFilesAreErrors)
 {
   const fs::path dir = fs::temp_directory_path() / ("lt-cad-reader-" + std::to_string(::getpid()));

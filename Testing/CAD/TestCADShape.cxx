@@ -39,6 +39,8 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -110,7 +112,8 @@ const Loaded& Load(const std::string& name)
   l.LoadSeconds = std::chrono::duration<double>(t1 - t0).count();
   if (!l.Ok)
     return l;
-  l.Converted = lattice::cad::ShapeToModel(l.Shape, l.Model, l.Diagnostics);
+  l.Converted = lattice::cad::ShapeToModel(
+    l.Shape, l.Model, l.Diagnostics, {}, lattice::cad::FactReport::Details);
   l.ConvertSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   TopExp::MapShapes(l.Shape.Shape, TopAbs_FACE, l.Faces);
   TopExp::MapShapes(l.Shape.Shape, TopAbs_EDGE, l.Edges);
@@ -499,6 +502,42 @@ TEST_P(CADModel, ClosedSolidsHavePositiveVolume)
   }
   std::printf("[ volume   ] %s: %d closed solids checked of %d\n", this->GetParam().c_str(),
     checked, solids.Extent());
+}
+
+// The summary of the file's tolerance facts: the detailed warnings less one line per fact,
+// one line per kind whose counts add up to the facts left out and whose worst is one of them.
+TEST_P(CADModel, ToleranceFactsAreSummarisedByKind)
+{
+  lattice::Model model;
+  lattice::Diagnostics summary;
+  ASSERT_TRUE(lattice::cad::ShapeToModel(this->L->Shape, model, summary));
+  const std::vector<std::string>& details = this->L->Diagnostics.Warnings;
+  const std::regex line(
+    "([^:]+): ([0-9]+) (edge use|edge|face)s?(, the worst: |: )(.*?)( \\(detailed warnings list "
+    "each\\))?");
+  std::multiset<std::string> facts(details.begin(), details.end());
+  std::vector<std::string> worst;
+  std::set<std::string> kinds;
+  int counted = 0;
+  for (const std::string& w : summary.Warnings)
+  {
+    auto in = facts.find(w);
+    ASSERT_NE(in, facts.end()) << "summary line not among the detailed warnings: " << w;
+    facts.erase(in);
+    std::smatch m;
+    if (!std::regex_match(w, m, line))
+      continue; // not a fact (a face left out, a wire out of order)
+    EXPECT_TRUE(kinds.insert(m[1]).second) << "two lines of one kind: " << w;
+    const int n = std::stoi(m[2]);
+    counted += n;
+    EXPECT_EQ(m[4] == ": ", n == 1) << w;
+    EXPECT_EQ(m[6].matched, n > 1) << w;
+    worst.push_back(m[5]);
+  }
+  EXPECT_EQ(counted, static_cast<int>(facts.size())) << "facts counted by the summary lines";
+  for (const std::string& w : worst)
+    EXPECT_EQ(facts.count(w), 1u) << "the worst fact is not a detailed warning: " << w;
+  EXPECT_LE(summary.Warnings.size(), details.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, CADModel, ::testing::ValuesIn(ModelNames()), TestName);

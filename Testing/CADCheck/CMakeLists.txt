@@ -39,13 +39,28 @@ set_tests_properties(CADCheck.ClosedFormsAgree PROPERTIES LABELS cad TIMEOUT 60
   SKIP_RETURN_CODE 77)
 
 # Our CAD meshes of the whole corpus, by the independent check, at relative tolerances 1e-3
-# and 1e-4 of the diagonal: no face missing, closed shells closed, deviation within the
-# tolerance, area, volume.
-foreach (tolerance IN ITEMS 1e-3 1e-4)
-  add_test(NAME CADCorpusOurMesh.${tolerance}
-    COMMAND "${Python3_EXECUTABLE}" "${_lt_cad_check_test}" ours $<TARGET_FILE:lattice-triangulate>
-      $<TARGET_FILE:lattice-cad-check> "${LT_CAD_CHECK_CORPUS_DIR}" ${tolerance}
-      "${CMAKE_CURRENT_BINARY_DIR}/ours-${tolerance}")
-  set_tests_properties(CADCorpusOurMesh.${tolerance} PROPERTIES LABELS cad TIMEOUT 600
-    SKIP_RETURN_CODE 77)
+# and 1e-4 of the diagonal, with cut-cell refinement (the default) and without it
+# (".plain": --cut-cell-angle 0): no face missing, closed shells closed, deviation within the
+# tolerance, no flipped or zero-area triangle, area, volume.
+# The same over the 30 KiCad component models (CADKiCadOurMesh).
+foreach (corpus IN ITEMS CADCorpusOurMesh CADKiCadOurMesh)
+  set(_lt_dir "${LT_CAD_CHECK_CORPUS_DIR}")
+  if (corpus STREQUAL "CADKiCadOurMesh")
+    set(_lt_dir "${LT_CAD_CHECK_CORPUS_DIR}/kicad")
+  endif ()
+  foreach (tolerance IN ITEMS 1e-3 1e-4)
+    foreach (setting IN ITEMS default plain)
+      set(_lt_name ${corpus}.${tolerance})
+      set(_lt_options)
+      if (setting STREQUAL "plain")
+        set(_lt_name ${_lt_name}.plain)
+        set(_lt_options --cut-cell-angle 0)
+      endif ()
+      add_test(NAME ${_lt_name}
+        COMMAND "${Python3_EXECUTABLE}" "${_lt_cad_check_test}" ours
+          $<TARGET_FILE:lattice-triangulate> $<TARGET_FILE:lattice-cad-check> "${_lt_dir}"
+          ${tolerance} "${CMAKE_CURRENT_BINARY_DIR}/${_lt_name}" ${_lt_options})
+      set_tests_properties(${_lt_name} PROPERTIES LABELS cad TIMEOUT 900 SKIP_RETURN_CODE 77)
+    endforeach ()
+  endforeach ()
 endforeach ()

@@ -642,6 +642,9 @@ bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
   options.NumberOfPieces = 1;
   // Unfolding and the quality measure read each triangle's cell; points are matched by (u,v).
   options.TriangleCells = true;
+  // Unrefined cut cells too (CutCellMinimumAngle 0): no zero-area triangle where a face's edge
+  // points run along a straight cell side.
+  options.DelaunayPlainCells = true;
   options.PlanarPoints = true;
   // The face's boundary is shared with its neighbours: refinement must not add points to it.
   options.SplitTrimSegments = false;
@@ -1205,12 +1208,9 @@ bool MeshModel(
         request.MinimumSamples = 16;
         request.HeightPrecision = 1e-3;
         // Each direction as coarse as the tolerance allows (a planar face needs no lattice
-        // line inside it, a cylinder none along its axis) where the constrained Delaunay
-        // triangulation meshes the large cut cells that gives; the ear clipper of unrefined
-        // cut cells (CutCellMinimumAngle 0) makes zero-area ears along collinear boundary
-        // runs of such cells, so it keeps square cells.
-        request.CellShape = base.CutCellMinimumAngle > 0.0 ? DensityRequest::Shape::FewestCells
-                                                           : DensityRequest::Shape::SquareIn3D;
+        // line inside it, a cylinder none along its axis): the large cut cells that gives are
+        // meshed by the constrained Delaunay triangulation (DelaunayPlainCells), refined or not.
+        request.CellShape = DensityRequest::Shape::FewestCells;
         const DensityChoice choice = ChooseDensity(*fs.Surface, fs.Dom, request);
         fs.NU = choice.NU;
         fs.NV = choice.NV;

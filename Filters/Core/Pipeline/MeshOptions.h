@@ -41,6 +41,11 @@ struct MeshOptions
   double CutCellMinimumAngle = parameters::CutCellMinimumAngle.Default;
   double CutCellPointsPerVertex = parameters::CutCellPointsPerVertex.Default;
   bool SplitTrimSegments = true;
+  /// Without refinement (CutCellMinimumAngle 0), triangulate the cut cells by the constrained
+  /// Delaunay triangulation with no Steiner point instead of ear clipping: the same number of
+  /// triangles, none of zero area where a cell polygon has collinear points (a B-rep face's
+  /// edge points along a straight cell side). Off: ear clipping, the fastest.
+  bool DelaunayPlainCells = false;
   /// How much longer the surface is along v than along u at a (u,v) point (|S_v| / |S_u|):
   /// refinement then measures angles in a cut cell stretched by the nearest power of two of
   /// it, so that its triangles are good on the surface rather than in (u,v) (a power of two

@@ -353,7 +353,7 @@ public:
     , Nodes(nodes)
     , Options(options)
     , Clipper(traced, nodes, sides)
-    , UseCdt(options.CutCellMinimumAngle > 0.0)
+    , UseCdt(options.CutCellMinimumAngle > 0.0 || options.DelaunayPlainCells)
   {
     const Lattice& grid = traced.Grid();
     this->Refinement.MinimumAngle = options.CutCellMinimumAngle;
