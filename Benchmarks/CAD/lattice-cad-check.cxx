@@ -43,6 +43,7 @@
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopLoc_Location.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
@@ -218,6 +219,9 @@ struct FaceInfo
 struct ShellInfo
 {
   bool Closed = false; // in the model: no free edges
+  // B-rep edges of the shell with more than two faces (a shell touching itself along an
+  // edge): the mesh edges along them are rightly non-manifold.
+  int NonManifoldEdges = 0;
   std::vector<int> Faces;
 };
 
@@ -297,6 +301,10 @@ void DescribeModel(const TopoDS_Shape& shape, ModelInfo& model)
   {
     ShellInfo s;
     s.Closed = BRep_Tool::IsClosed(shells(k));
+    TopTools_IndexedDataMapOfShapeListOfShape edgeFaces;
+    TopExp::MapShapesAndUniqueAncestors(shells(k), TopAbs_EDGE, TopAbs_FACE, edgeFaces);
+    for (int e = 1; e <= edgeFaces.Extent(); ++e)
+      s.NonManifoldEdges += edgeFaces(e).Extent() > 2 ? 1 : 0;
     TopTools_IndexedMapOfShape own;
     TopExp::MapShapes(shells(k), TopAbs_FACE, own);
     for (int j = 1; j <= own.Extent(); ++j)
@@ -866,6 +874,7 @@ struct FaceReport
 struct ShellReport
 {
   bool ClosedInModel = false;
+  int ModelNonManifoldEdges = 0;
   long long Triangles = 0;
   EdgeStats Edges;
 };
@@ -1082,6 +1091,7 @@ void Analyse(const ModelInfo& model, const TriMesh& mesh, Report& r)
   {
     ShellReport sr;
     sr.ClosedInModel = shell.Closed;
+    sr.ModelNonManifoldEdges = shell.NonManifoldEdges;
     std::vector<int> which;
     for (int f : shell.Faces)
       if (f >= 1)
@@ -1156,7 +1166,8 @@ double RelativeError(double value, double reference)
 struct Summary
 {
   long long ClosedShells = 0, ClosedShellsClosedInMesh = 0, ClosedShellBoundary = 0,
-            ClosedShellNonManifold = 0, ClosedSolids = 0, NegativeVolumes = 0;
+            ClosedShellNonManifold = 0, ClosedSolids = 0, NegativeVolumes = 0,
+            NonManifoldInModel = 0;
   double MaxVolumeError = 0.0;
 };
 
@@ -1167,9 +1178,12 @@ Summary Summarise(const Report& r)
     if (sh.ClosedInModel)
     {
       ++s.ClosedShells;
+      // Non-manifold mesh edges count only where the B-rep shell is manifold.
+      const bool manifold = sh.ModelNonManifoldEdges == 0;
+      s.NonManifoldInModel += manifold ? 0 : 1;
       s.ClosedShellBoundary += sh.Edges.Boundary;
-      s.ClosedShellNonManifold += sh.Edges.NonManifold;
-      if (sh.Triangles > 0 && sh.Edges.Boundary == 0 && sh.Edges.NonManifold == 0)
+      s.ClosedShellNonManifold += manifold ? sh.Edges.NonManifold : 0;
+      if (sh.Triangles > 0 && sh.Edges.Boundary == 0 && (sh.Edges.NonManifold == 0 || !manifold))
         ++s.ClosedShellsClosedInMesh;
     }
   for (const SolidReport& so : r.Solids)
@@ -1232,6 +1246,7 @@ void PrintJson(const ModelInfo& model, const Report& r, bool perFace, std::ostre
       << ",\n  \"closed_shells_closed_in_mesh\": " << s.ClosedShellsClosedInMesh
       << ",\n  \"closed_shell_boundary_edges\": " << s.ClosedShellBoundary
       << ",\n  \"closed_shell_non_manifold_edges\": " << s.ClosedShellNonManifold
+      << ",\n  \"closed_shells_non_manifold_in_model\": " << s.NonManifoldInModel
       << ",\n  \"shells\": [";
   for (std::size_t i = 0; i < r.Shells.size(); ++i)
   {
@@ -1241,6 +1256,7 @@ void PrintJson(const ModelInfo& model, const Report& r, bool perFace, std::ostre
         << ", \"faces\": " << model.Shells[i].Faces.size() << ", \"triangles\": " << sh.Triangles
         << ", \"boundary_edges\": " << sh.Edges.Boundary
         << ", \"non_manifold_edges\": " << sh.Edges.NonManifold
+        << ", \"model_non_manifold_edges\": " << sh.ModelNonManifoldEdges
         << ", \"orientation_inconsistent_edges\": " << sh.Edges.Inconsistent << "}";
   }
   out << "],\n  \"closed_solids\": " << s.ClosedSolids
@@ -1330,7 +1346,8 @@ void PrintTable(const ModelInfo& model, const Report& r, bool perFace, std::ostr
   row("closed shells closed in mesh",
     std::to_string(s.ClosedShellsClosedInMesh) + " of " + std::to_string(s.ClosedShells) +
       " (boundary edges " + std::to_string(s.ClosedShellBoundary) + ", non-manifold " +
-      std::to_string(s.ClosedShellNonManifold) + ")");
+      std::to_string(s.ClosedShellNonManifold) + "; " + std::to_string(s.NonManifoldInModel) +
+      " non-manifold in the model, whose non-manifold edges are not counted)");
   row("area model / mesh",
     Num(r.ModelArea) + " / " + Num(r.MeshArea) + " (relative error " +
       Num(RelativeError(r.MeshArea, r.ModelArea)) + ")");

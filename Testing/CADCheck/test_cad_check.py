@@ -202,8 +202,6 @@ FOLDING_SURFACES = {"surf114.igs"}
 KNOWN = {
     # OCCT's whole-shape NURBS conversion fails on its torus (Convert_TorusToBSplineSurface).
     "L_Axial_L16.0mm_D9.5mm_P5.08mm_Vertical_Vishay_IM-10-37.step": {"read"},
-    # One closed shell open along one face (BRepMesh's is open too).
-    "HDMI_A_Molex_208658-1001_Horizontal.step": {"closed"},
     # Thin triangles along a bent edge facing inward without refinement.
     "Altech_AK300_1x10_P5.00mm_45-Degree.step": {"flipped"},
 }
