@@ -54,6 +54,47 @@ void SetBlock(vtkMultiBlockDataSet* parent, unsigned int k, vtkDataObject* block
   parent->GetMetaData(k)->Set(vtkCompositeDataSet::NAME(), name);
 }
 
+// The model format's version (root field data LatticeModel): 2 adds analytic faces (face
+// field data AnalyticSurface, ...); files of version 1 read as they are.
+constexpr int FormatVersion = 2;
+
+// An analytic face's surface block: one point, its frame's origin (the face's field data
+// holds the surface; readers of format 1 reject the face instead of misreading it).
+vtkSmartPointer<vtkStructuredGrid> AnalyticGrid(const AnalyticSurfaceData& a)
+{
+  auto grid = vtkSmartPointer<vtkStructuredGrid>::New();
+  grid->SetDimensions(1, 1, 1);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->InsertNextPoint(a.Origin.data());
+  grid->SetPoints(points);
+  return grid;
+}
+
+void AddAnalytic(vtkFieldData* fd, const AnalyticSurfaceData& a)
+{
+  AddString(fd, "AnalyticSurface", AnalyticKindName(a.Type));
+  auto frame = NamedArray<vtkDoubleArray>("AnalyticFrame", 12);
+  double f[12];
+  for (int k = 0; k < 3; ++k)
+  {
+    f[k] = a.Origin[static_cast<std::size_t>(k)];
+    f[3 + k] = a.XAxis[static_cast<std::size_t>(k)];
+    f[6 + k] = a.YAxis[static_cast<std::size_t>(k)];
+    f[9 + k] = a.ZAxis[static_cast<std::size_t>(k)];
+  }
+  frame->InsertNextTuple(f);
+  fd->AddArray(frame);
+  auto sizes = NamedArray<vtkDoubleArray>("AnalyticSizes", 3);
+  const double s[3] = { a.Radius, a.MinorRadius, a.SemiAngle };
+  sizes->InsertNextTuple(s);
+  fd->AddArray(sizes);
+  auto range = NamedArray<vtkDoubleArray>("AnalyticRange", 4);
+  const double r[4] = { a.Range.u0, a.Range.u1, a.Range.v0, a.Range.v1 };
+  range->InsertNextTuple(r);
+  fd->AddArray(range);
+}
+
 vtkSmartPointer<vtkStructuredGrid> SurfaceGrid(const NurbsSurfaceData& s)
 {
   const int nu = s.U.NumberOfControlPoints();
@@ -257,6 +298,41 @@ bool ReadSurface(vtkStructuredGrid* grid, NurbsSurfaceData& s, std::string& erro
   return true;
 }
 
+bool ReadAnalytic(
+  vtkFieldData* fd, const std::string& kind, AnalyticSurfaceData& a, std::string& error)
+{
+  a.Type = AnalyticKindFromName(kind);
+  vtkDataArray* frame = fd->GetArray("AnalyticFrame");
+  vtkDataArray* sizes = fd->GetArray("AnalyticSizes");
+  vtkDataArray* range = fd->GetArray("AnalyticRange");
+  if (a.Type == AnalyticSurfaceData::Kind::None)
+  {
+    error = "AnalyticSurface '" + kind + "' is not Plane, Cylinder, Cone, Sphere or Torus";
+    return false;
+  }
+  if (!frame || frame->GetNumberOfComponents() != 12 || frame->GetNumberOfTuples() < 1 || !sizes ||
+    sizes->GetNumberOfComponents() != 3 || sizes->GetNumberOfTuples() < 1 || !range ||
+    range->GetNumberOfComponents() != 4 || range->GetNumberOfTuples() < 1)
+  {
+    error = "an analytic face needs field data AnalyticFrame (12 components), AnalyticSizes (3) "
+            "and AnalyticRange (4)";
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    a.Origin[static_cast<std::size_t>(k)] = frame->GetComponent(0, k);
+    a.XAxis[static_cast<std::size_t>(k)] = frame->GetComponent(0, 3 + k);
+    a.YAxis[static_cast<std::size_t>(k)] = frame->GetComponent(0, 6 + k);
+    a.ZAxis[static_cast<std::size_t>(k)] = frame->GetComponent(0, 9 + k);
+  }
+  a.Radius = sizes->GetComponent(0, 0);
+  a.MinorRadius = sizes->GetComponent(0, 1);
+  a.SemiAngle = sizes->GetComponent(0, 2);
+  a.Range = { range->GetComponent(0, 0), range->GetComponent(0, 1), range->GetComponent(0, 2),
+    range->GetComponent(0, 3) };
+  return true;
+}
+
 bool ReadTrimCurves(vtkPolyData* pd, int faceId, ModelFace& face, std::string& error)
 {
   vtkCellData* cd = pd->GetCellData();
@@ -332,7 +408,7 @@ void ModelToBlocks(const Model& model, vtkMultiBlockDataSet* out)
 {
   out->Initialize();
   vtkFieldData* fd = out->GetFieldData();
-  AddInt(fd, "LatticeModel", 1);
+  AddInt(fd, "LatticeModel", FormatVersion);
   AddInt(fd, "HealingFixes", model.HealingFixes);
   if (!model.SourceFile.empty())
     AddString(fd, "SourceFile", model.SourceFile);
@@ -356,7 +432,9 @@ void ModelToBlocks(const Model& model, vtkMultiBlockDataSet* out)
     const ModelFace& face = model.Faces[f];
     vtkNew<vtkMultiBlockDataSet> block;
     block->SetNumberOfBlocks(2);
-    SetBlock(block, 0, SurfaceGrid(face.Surface), "Surface");
+    const bool analytic = face.Analytic.Type != AnalyticSurfaceData::Kind::None;
+    SetBlock(
+      block, 0, analytic ? AnalyticGrid(face.Analytic) : SurfaceGrid(face.Surface), "Surface");
     vtkSmartPointer<vtkPolyData> curves = TrimCurvePolyData(face);
     SetBlock(block, 1, curves, "TrimCurves");
     // The face's attributes on its TrimCurves leaf: VTK's XML multiblock files keep the field
@@ -368,6 +446,8 @@ void ModelToBlocks(const Model& model, vtkMultiBlockDataSet* out)
     AddInt(ffd, "PartId", face.PartId);
     AddInt(ffd, "Reversed", face.Reversed ? 1 : 0);
     AddString(ffd, "SurfaceType", face.SurfaceType);
+    if (analytic)
+      AddAnalytic(ffd, face.Analytic);
     auto error = NamedArray<vtkDoubleArray>("ApproximationError");
     error->InsertNextValue(face.ApproximationError);
     ffd->AddArray(error);
@@ -410,6 +490,13 @@ bool ModelFromBlocks(vtkMultiBlockDataSet* blocks, Model& model, std::string& er
   vtkFieldData* fd = blocks->GetFieldData();
   model.HealingFixes = IntValue(fd->GetArray("HealingFixes"), 0);
   model.SourceFile = StringValue(fd, "SourceFile");
+  const int version = IntValue(fd->GetArray("LatticeModel"), 0, 1);
+  if (version < 1 || version > FormatVersion)
+  {
+    error = "model format version " + std::to_string(version) +
+      " is not one this reader knows (1 to " + std::to_string(FormatVersion) + ")";
+    return false;
+  }
   for (vtkIdType k = 0; k < vertices->GetNumberOfPoints(); ++k)
   {
     std::array<double, 3> p;
@@ -507,7 +594,16 @@ bool ModelFromBlocks(vtkMultiBlockDataSet* blocks, Model& model, std::string& er
       }
     }
     std::string why;
-    if (!ReadSurface(grid, face.Surface, why))
+    const std::string analytic = StringValue(ffd, "AnalyticSurface");
+    if (!analytic.empty())
+    {
+      if (!ReadAnalytic(ffd, analytic, face.Analytic, why))
+      {
+        error = "face " + std::to_string(face.Id) + ": " + why;
+        return false;
+      }
+    }
+    else if (!ReadSurface(grid, face.Surface, why))
     {
       error = "face " + std::to_string(face.Id) + ": " + why;
       return false;

@@ -23,6 +23,7 @@ add_library(LatticeTriangulationCore STATIC
   Cells/LoopTracer.cxx
   Cells/NodeSnapper.cxx
   Cells/PolygonTriangulator.cxx
+  Surface/AnalyticSurface.cxx
   Surface/MeshMeasures.cxx
   Surface/Nurbs.cxx
   Surface/NurbsShapes.cxx
@@ -32,6 +33,7 @@ add_library(LatticeTriangulationCore STATIC
   Pipeline/MeshOptions.cxx
   Pipeline/MeshTrimmedSurface.cxx
   Pipeline/TriangulateDomain.cxx
+  Model/FaceSurface.cxx
   Model/MeshModel.cxx)
 add_library(LatticeTriangulation::Core ALIAS LatticeTriangulationCore)
 foreach (folder IN LISTS _lt_core_folders)

@@ -4,9 +4,10 @@
   <ProxyGroup name="sources">
     <SourceProxy name="CADReader" label="CAD model reader (OCCT)" class="vtkCADReader">
       <Documentation short_help="Reads STEP, IGES and BREP files as a B-rep model."
-                     long_help="Reads a CAD model through Open CASCADE into the B-rep model multiblock (faces as trimmed NURBS surfaces sharing edges).">
+                     long_help="Reads a CAD model through Open CASCADE into the B-rep model multiblock (faces as trimmed analytic or NURBS surfaces sharing edges).">
         STEP and IGES files are read with names, colours and assemblies; the shape is healed
-        (ShapeFix) when Heal is on, converted to NURBS, and written as blocks Vertices, Edges
+        (ShapeFix) when Heal is on, converted (planes, cylinders, cones, spheres and tori stay
+        analytic, other surfaces become NURBS), and written as blocks Vertices, Edges
         and Faces (docs/model-format.md). Faces that cannot be converted are left out with a
         warning.
       </Documentation>

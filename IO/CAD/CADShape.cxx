@@ -16,6 +16,7 @@
 #include <Geom2dConvert_ApproxCurve.hxx>
 #include <Geom2d_BSplineCurve.hxx>
 #include <Geom2d_BezierCurve.hxx>
+#include <Geom2d_Curve.hxx>
 #include <Geom2d_Line.hxx>
 #include <Geom2d_TrimmedCurve.hxx>
 #include <GeomConvert.hxx>
@@ -81,6 +82,7 @@
 #include <XCAFDoc_ShapeTool.hxx>
 #include <gp_Trsf.hxx>
 
+#include <limits>
 #include <map>
 
 #include <algorithm>
@@ -586,21 +588,101 @@ std::string TypeName(const Handle(Geom_Surface) & s)
 }
 
 // Whether GeomConvert turns the surface into a NURBS exactly (no approximation).
-bool ConvertsExactly(const Handle(Geom_Surface) & s)
+// The wire's edges in loop order on the face. BRepTools_WireExplorer chains by vertices and
+// can lose edges where a wire runs along seams of a doubly periodic face (a torus between two
+// circles: 4 edges, 1 found); then the edges are chained by their (u,v) ends instead.
+std::vector<TopoDS_Edge> WireEdgesInOrder(
+  const TopoDS_Wire& wire, const TopoDS_Face& face, int inWire)
 {
-  if (s->IsKind(STANDARD_TYPE(Geom_ElementarySurface)) ||
-    s->IsKind(STANDARD_TYPE(Geom_BSplineSurface)) || s->IsKind(STANDARD_TYPE(Geom_BezierSurface)))
-    return true;
-  Handle(Geom_Curve) basis;
-  if (s->IsKind(STANDARD_TYPE(Geom_SweptSurface)))
-    basis = BasisCurve(Handle(Geom_SweptSurface)::DownCast(s)->BasisCurve());
-  if (basis.IsNull())
+  std::vector<TopoDS_Edge> order;
+  for (BRepTools_WireExplorer we(wire, face); we.More(); we.Next())
+    order.push_back(we.Current());
+  if (static_cast<int>(order.size()) == inWire)
+    return order;
+  std::vector<TopoDS_Edge> all;
+  std::vector<gp_Pnt2d> starts, ends;
+  for (TopoDS_Iterator it(wire); it.More(); it.Next())
+  {
+    if (it.Value().ShapeType() != TopAbs_EDGE)
+      continue;
+    const TopoDS_Edge edge = TopoDS::Edge(it.Value());
+    double f, l;
+    const Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(edge, face, f, l);
+    if (pc.IsNull())
+      return order;
+    const bool reversed = edge.Orientation() == TopAbs_REVERSED;
+    all.push_back(edge);
+    starts.push_back(pc->Value(reversed ? l : f));
+    ends.push_back(pc->Value(reversed ? f : l));
+  }
+  std::vector<TopoDS_Edge> chained;
+  std::vector<bool> used(all.size(), false);
+  std::size_t at = 0;
+  for (std::size_t n = 0; n < all.size(); ++n)
+  {
+    used[at] = true;
+    chained.push_back(all[at]);
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t next = all.size();
+    for (std::size_t k = 0; k < all.size(); ++k)
+      if (!used[k] && ends[at].SquareDistance(starts[k]) < best)
+      {
+        best = ends[at].SquareDistance(starts[k]);
+        next = k;
+      }
+    if (next == all.size())
+      break;
+    at = next;
+  }
+  return chained.size() > order.size() ? chained : order;
+}
+
+std::array<double, 3> Xyz(const gp_XYZ& v)
+{
+  return { { v.X(), v.Y(), v.Z() } };
+}
+
+// An elementary surface (plane, cylinder, cone, sphere, torus) as the core's analytic
+// surface, in the same parameters (ElSLib's); false for other surfaces. Range left to the
+// caller.
+bool AnalyticData(const Handle(Geom_Surface) & s, AnalyticSurfaceData& a)
+{
+  using Kind = AnalyticSurfaceData::Kind;
+  const auto* elementary = dynamic_cast<const Geom_ElementarySurface*>(s.get());
+  if (!elementary)
     return false;
-  return basis->IsKind(STANDARD_TYPE(Geom_Line)) || basis->IsKind(STANDARD_TYPE(Geom_Circle)) ||
-    basis->IsKind(STANDARD_TYPE(Geom_Ellipse)) || basis->IsKind(STANDARD_TYPE(Geom_Hyperbola)) ||
-    basis->IsKind(STANDARD_TYPE(Geom_Parabola)) ||
-    basis->IsKind(STANDARD_TYPE(Geom_BSplineCurve)) ||
-    basis->IsKind(STANDARD_TYPE(Geom_BezierCurve));
+  if (dynamic_cast<const Geom_Plane*>(elementary))
+    a.Type = Kind::Plane;
+  else if (const auto* cylinder = dynamic_cast<const Geom_CylindricalSurface*>(elementary))
+  {
+    a.Type = Kind::Cylinder;
+    a.Radius = cylinder->Radius();
+  }
+  else if (const auto* cone = dynamic_cast<const Geom_ConicalSurface*>(elementary))
+  {
+    a.Type = Kind::Cone;
+    a.Radius = cone->RefRadius();
+    a.SemiAngle = cone->SemiAngle();
+  }
+  else if (const auto* sphere = dynamic_cast<const Geom_SphericalSurface*>(elementary))
+  {
+    a.Type = Kind::Sphere;
+    a.Radius = sphere->Radius();
+  }
+  else if (const auto* torus = dynamic_cast<const Geom_ToroidalSurface*>(elementary))
+  {
+    a.Type = Kind::Torus;
+    a.Radius = torus->MajorRadius();
+    a.MinorRadius = torus->MinorRadius();
+  }
+  else
+    return false;
+  const gp_Ax3& frame = elementary->Position();
+  a.Origin = Xyz(frame.Location().XYZ());
+  a.XAxis = Xyz(frame.XDirection().XYZ());
+  a.YAxis = Xyz(frame.YDirection().XYZ());
+  a.ZAxis = Xyz(frame.Direction().XYZ());
+  return true;
 }
 
 void Knots(const TColStd_Array1OfReal& flat, BSplineBasis& basis)
@@ -992,29 +1074,28 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     }
   faceSolid[0] = faceShell[0] = 0;
 
-  // The whole shape to NURBS at once, so that shared edges stay shared.
-  // The converter keeps the edges whose curves need no conversion, and the same-parameter
-  // repair below changes edges in place: convert a deep copy, so that `loaded` stays as it is.
+  // Faces keep their surfaces and (u,v) curves (elementary surfaces stay analytic, B-splines
+  // stay as they are; only other surfaces are approximated, in their own parameters), so that
+  // every face of an edge uses its one parameter t. The same-parameter repair below changes
+  // edges in place: work on a deep copy, so that `loaded` stays as it is.
   std::unique_ptr<BRepBuilderAPI_Copy> copier;
-  std::unique_ptr<BRepBuilderAPI_NurbsConvert> converter;
   TopoDS_Shape converted;
   try
   {
     OCC_CATCH_SIGNALS
     copier = std::make_unique<BRepBuilderAPI_Copy>(shape, Standard_True, Standard_False);
-    converter = std::make_unique<BRepBuilderAPI_NurbsConvert>(copier->Shape());
-    if (converter->IsDone())
-      converted = converter->Shape();
+    if (copier->IsDone())
+      converted = copier->Shape();
   }
   catch (const Standard_Failure& failure)
   {
     diagnostics.Errors.push_back(
-      "cannot convert " + loaded.SourceFile + " to NURBS: " + FailureText(failure));
+      "cannot copy the shape of " + loaded.SourceFile + ": " + FailureText(failure));
     return false;
   }
   if (converted.IsNull())
   {
-    diagnostics.Errors.push_back("cannot convert " + loaded.SourceFile + " to NURBS");
+    diagnostics.Errors.push_back("cannot copy the shape of " + loaded.SourceFile);
     return false;
   }
   auto modified = [&](const TopoDS_Shape& s) -> TopoDS_Shape
@@ -1022,7 +1103,7 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     try
     {
       OCC_CATCH_SIGNALS
-      return converter->ModifiedShape(copier->ModifiedShape(s));
+      return copier->ModifiedShape(s);
     }
     catch (const Standard_Failure&)
     {
@@ -1038,8 +1119,8 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     const TopoDS_Shape m = modified(edges(i));
     if (m.IsNull() || m.ShapeType() != TopAbs_EDGE)
     {
-      facts.Add("edges lost by the NURBS conversion", "edge", 0.0,
-        "edge " + std::to_string(i) + ": not found after the NURBS conversion");
+      facts.Add("edges lost by the copy", "edge", 0.0,
+        "edge " + std::to_string(i) + ": not found in the copy of the shape");
       continue;
     }
     convertedEdges[static_cast<std::size_t>(i)] = TopoDS::Edge(m);
@@ -1208,82 +1289,87 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
       OCC_CATCH_SIGNALS
       const TopoDS_Shape m = modified(original);
       if (m.IsNull() || m.ShapeType() != TopAbs_FACE)
-        throw Standard_Failure("not found after the NURBS conversion");
+        throw Standard_Failure("not found in the copy of the shape");
       const TopoDS_Face face = TopoDS::Face(m.Oriented(TopAbs_FORWARD));
       Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
       if (surface.IsNull())
         throw Standard_Failure("no surface");
-      Handle(Geom_BSplineSurface) nurbs =
-        Handle(Geom_BSplineSurface)::DownCast(BasisSurface(surface));
+      const Handle(Geom_Surface) basis = BasisSurface(surface);
       double u0, u1, v0, v1;
       BRepTools::UVBounds(face, u0, u1, v0, v1);
-      const bool keptByConverter = nurbs.IsNull();
-      if (nurbs.IsNull())
-      {
-        // Not converted (kept as it was): approximate in the same parameters over the face.
-        GeomConvert_ApproxSurface approx(
-          new Geom_RectangularTrimmedSurface(surface, u0, u1, v0, v1), 1e-6, GeomAbs_C2, GeomAbs_C2,
-          9, 9, 64, 0);
-        if (!approx.HasResult())
-          throw Standard_Failure("its surface has no NURBS form");
-        nurbs = approx.Surface();
-        facts.Add("surfaces kept by the NURBS conversion, approximated", "face", 0.0,
-          label + ": surface kept by the NURBS conversion (" + surface->DynamicType()->Name() +
-            "), approximated");
-      }
       double shiftU = 0.0, shiftV = 0.0;
-      std::string note;
-      const Handle(Geom_BSplineSurface) asConverted = nurbs;
-      CoverDomain(nurbs, u0, u1, v0, v1, shiftU, shiftV, note);
-      if (!note.empty())
-        facts.Add("faces whose trim curves leave the surface's range", "face", 0.0,
-          label + ": " + note + " (face range [" + Number(u0) + ", " + Number(u1) + "] x [" +
-            Number(v0) + ", " + Number(v1) + "])");
-      std::string why;
-      if (!SurfaceData(nurbs, mf.Surface, why))
-        throw Standard_Failure(("bad NURBS surface: " + why).c_str());
-      for (double& knot : mf.Surface.U.Knots)
-        knot += shiftU;
-      for (double& knot : mf.Surface.V.Knots)
-        knot += shiftV;
-      if (shiftU != 0.0 || shiftV != 0.0 || asConverted->IsUPeriodic() ||
-        asConverted->IsVPeriodic() || asConverted->NbUKnots() != nurbs->NbUKnots() ||
-        asConverted->NbVKnots() != nurbs->NbVKnots())
+      Handle(Geom_BSplineSurface) nurbs;
+      bool approximatedSurface = false;
+      if (AnalyticData(basis, mf.Analytic))
+        mf.Analytic.Range = { u0, u1, v0, v1 };
+      else
       {
-        // The re-cut surface must be the converted one, at the same (u,v).
-        double largest = 0.0;
-        for (int j = 0; j <= 4; ++j)
-          for (int i = 0; i <= 4; ++i)
-          {
-            const double u = u0 + (u1 - u0) * i / 4.0, v = v0 + (v1 - v0) * j / 4.0;
-            largest = std::max(
-              largest, asConverted->Value(u, v).Distance(nurbs->Value(u - shiftU, v - shiftV)));
-          }
-        if (largest > 1e-9 * size)
-          throw Standard_Failure(
-            ("its periodic surface could not be cut to the face's range (off by " +
-              Number(largest) + ")")
-              .c_str());
-      }
-
-      // Approximated conversions: measure the NURBS against the original surface.
-      if (!ConvertsExactly(originalSurface) || keptByConverter)
-      {
-        const Handle(Geom_Surface) located = BRep_Tool::Surface(original);
-        ShapeAnalysis_Surface analysis(located);
-        double largest = 0.0;
-        for (int j = 0; j < 20; ++j)
-          for (int i = 0; i < 20; ++i)
-          {
-            const gp_Pnt p =
-              nurbs->Value(u0 + (u1 - u0) * (i + 0.5) / 20.0, v0 + (v1 - v0) * (j + 0.5) / 20.0);
-            analysis.ValueOfUV(p, 1e-9);
-            largest = std::max(largest, analysis.Gap());
-          }
-        mf.ApproximationError = std::max(largest, 1e-300);
-        facts.Add("surfaces approximated by NURBS", "face", largest,
-          label + ": " + mf.SurfaceType + " surface approximated by NURBS, largest distance " +
-            Number(largest) + " at 20 x 20 points");
+        nurbs = Handle(Geom_BSplineSurface)::DownCast(basis);
+        if (nurbs.IsNull() && basis->IsKind(STANDARD_TYPE(Geom_BezierSurface)))
+          nurbs = GeomConvert::SurfaceToBSplineSurface(basis);
+        approximatedSurface = nurbs.IsNull();
+        if (approximatedSurface)
+        {
+          // Revolutions, extrusions, offsets, ...: approximated in the same parameters over the
+          // face, so that its (u,v) curves hold.
+          GeomConvert_ApproxSurface approx(
+            new Geom_RectangularTrimmedSurface(surface, u0, u1, v0, v1), 1e-6, GeomAbs_C2,
+            GeomAbs_C2, 9, 9, 64, 0);
+          if (!approx.HasResult())
+            throw Standard_Failure("its surface has no NURBS form");
+          nurbs = approx.Surface();
+        }
+        std::string note;
+        const Handle(Geom_BSplineSurface) asRead = nurbs;
+        CoverDomain(nurbs, u0, u1, v0, v1, shiftU, shiftV, note);
+        if (!note.empty())
+          facts.Add("faces whose trim curves leave the surface's range", "face", 0.0,
+            label + ": " + note + " (face range [" + Number(u0) + ", " + Number(u1) + "] x [" +
+              Number(v0) + ", " + Number(v1) + "])");
+        std::string why;
+        if (!SurfaceData(nurbs, mf.Surface, why))
+          throw Standard_Failure(("bad NURBS surface: " + why).c_str());
+        for (double& knot : mf.Surface.U.Knots)
+          knot += shiftU;
+        for (double& knot : mf.Surface.V.Knots)
+          knot += shiftV;
+        if (shiftU != 0.0 || shiftV != 0.0 || asRead->IsUPeriodic() || asRead->IsVPeriodic() ||
+          asRead->NbUKnots() != nurbs->NbUKnots() || asRead->NbVKnots() != nurbs->NbVKnots())
+        {
+          // The re-cut surface must be the one read, at the same (u,v).
+          double largest = 0.0;
+          for (int j = 0; j <= 4; ++j)
+            for (int i = 0; i <= 4; ++i)
+            {
+              const double u = u0 + (u1 - u0) * i / 4.0, v = v0 + (v1 - v0) * j / 4.0;
+              largest = std::max(
+                largest, asRead->Value(u, v).Distance(nurbs->Value(u - shiftU, v - shiftV)));
+            }
+          if (largest > 1e-9 * size)
+            throw Standard_Failure(
+              ("its periodic surface could not be cut to the face's range (off by " +
+                Number(largest) + ")")
+                .c_str());
+        }
+        if (approximatedSurface)
+        {
+          // Measure the NURBS against the surface read, its border included (where an
+          // approximation strays most).
+          ShapeAnalysis_Surface analysis(surface);
+          double largest = 0.0;
+          for (int j = 0; j <= 20; ++j)
+            for (int i = 0; i <= 20; ++i)
+            {
+              const gp_Pnt p = nurbs->Value(
+                u0 + (u1 - u0) * i / 20.0 - shiftU, v0 + (v1 - v0) * j / 20.0 - shiftV);
+              analysis.ValueOfUV(p, 1e-9);
+              largest = std::max(largest, analysis.Gap());
+            }
+          mf.ApproximationError = std::max(largest, 1e-300);
+          facts.Add("surfaces approximated by NURBS", "face", largest,
+            label + ": " + mf.SurfaceType + " surface approximated by NURBS, largest distance " +
+              Number(largest) + " at 21 x 21 points");
+        }
       }
 
       // Loops: the outer wire first, each wire's edges in order.
@@ -1300,9 +1386,8 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
         int inWire = 0;
         for (TopoDS_Iterator it(wire); it.More(); it.Next())
           ++inWire;
-        for (BRepTools_WireExplorer we(wire, face); we.More(); we.Next())
+        for (const TopoDS_Edge& edge : WireEdgesInOrder(wire, face, inWire))
         {
-          const TopoDS_Edge& edge = we.Current();
           if (!edgeIds.IsBound(edge))
             throw Standard_Failure("an edge of its loops is not in the shape's edge map");
           EdgeUse use;
@@ -1334,6 +1419,8 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
                 ") approximated in its own parameter, error " + Number(error));
           // A (u,v) curve leaving the surface's knot range: OCCT extrapolates the surface
           // there, evaluators that clamp to the range (the core's NurbsSurface) do not.
+          // Analytic surfaces have no such range.
+          if (!nurbs.IsNull())
           {
             double su0, su1, sv0, sv1;
             nurbs->Bounds(su0, su1, sv0, sv1);
@@ -1365,6 +1452,24 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
                   " (OCCT extrapolates the surface there; clamped to the range the points move "
                   "by " +
                   Number(apart) + ")");
+          }
+          if (approximatedSurface)
+          {
+            // Along the face's border the approximation strays most: measure it there too.
+            double off = 0.0;
+            for (int sample = 0; sample <= 32; ++sample)
+            {
+              const gp_Pnt2d uv = b->Value(me.T0 + (me.T1 - me.T0) * sample / 32.0);
+              off = std::max(off,
+                surface->Value(uv.X(), uv.Y())
+                  .Distance(nurbs->Value(uv.X() - shiftU, uv.Y() - shiftV)));
+            }
+            mf.ApproximationError = std::max(mf.ApproximationError, off);
+            if (off > std::max(BRep_Tool::Tolerance(TopoDS::Edge(edges(use.Edge))), 1e-9 * size))
+              facts.Add("edges of approximated surfaces off their edge beyond its tolerance",
+                "edge use", off,
+                label + ": edge " + std::to_string(use.Edge) + ": the approximated surface is " +
+                  Number(off) + " off the edge's (u,v) curve on the surface read");
           }
           CurveData(b, use.Curve);
           loop.Uses.push_back(std::move(use));

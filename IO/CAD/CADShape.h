@@ -78,9 +78,12 @@ enum class FactReport
   Details  ///< that, after one warning per fact ("edge K: ...", "face K (name): ...")
 };
 
-/// Converts the shape to NURBS (BRepBuilderAPI_NurbsConvert of the whole shape, so shared
-/// edges stay shared) and fills `model`: vertices, edges (ranges, end vertices, 3D curves) and
-/// faces (NURBS surface, loops of edge uses with their (u,v) curves, ids, type, name, colour).
+/// Fills `model` from the shape: vertices, edges (ranges, end vertices, 3D curves as
+/// B-splines) and faces (surface, loops of edge uses with their (u,v) curves, ids, type, name,
+/// colour). Every face keeps its own parameters, so that the file's (u,v) curves and the one
+/// parameter of each edge hold: planes, cylinders, cones, spheres and tori stay analytic
+/// (ModelFace::Analytic), B-spline and Bezier surfaces are kept exactly, others (revolutions,
+/// extrusions, offsets) are approximated in their own parameters (ApproximationError).
 /// A face that cannot be converted is left out with a warning "face K (name): ..."; edges whose
 /// faces disagree at the same parameter by more than the edge tolerance are tolerance facts,
 /// reported as `report` says. False (with an error in `diagnostics`) only when the shape

@@ -2,11 +2,12 @@
  * @class vtkCADReader
  * @brief Reads a CAD model (STEP, IGES, BREP) through Open CASCADE into the B-rep model
  * multiblock of docs/model-format.md: blocks Vertices, Edges and Faces (each face a trimmed
- * NURBS surface whose trim curves refer to shared edges).
+ * analytic or NURBS surface whose trim curves refer to shared edges).
  *
  * The file is read (STEP and IGES with names, colours and assemblies), healed when Heal is on
- * (GetHealingFixes() says how many fixes that made), converted to NURBS and written out with
- * lattice::input::ModelToBlocks. Faces that cannot be converted are left out with a warning;
+ * (GetHealingFixes() says how many fixes that made), converted (lattice::cad::ShapeToModel:
+ * elementary surfaces stay analytic, others become NURBS in their own parameters) and written out
+ * with lattice::input::ModelToBlocks. Faces that cannot be converted are left out with a warning;
  * a missing, unreadable or empty file is an error (RequestData fails, the output is empty).
  */
 #ifndef vtkCADReader_h

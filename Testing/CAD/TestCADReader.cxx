@@ -96,11 +96,12 @@ TEST(CADReader, ReadsACorpusModel)
   EXPECT_GT(named, 0);
 }
 
-// An offset surface's edges (their (u,v) curves approximated) are tolerance facts: one warning
-// per kind by default, and each one with DetailedWarnings.
+// The hole's circles of a box (their (u,v) curves on the two planar faces approximated by
+// B-splines) are tolerance facts: one warning per kind by default, each one with
+// DetailedWarnings.
 TEST(CADReader, ToleranceFactsAreOneLinePerKindUnlessDetailed)
 {
-  const std::string path = std::string(LT_CAD_GENERATED_DIR) + "/offset-patch.brep";
+  const std::string path = std::string(LT_CAD_GENERATED_DIR) + "/box-with-hole.brep";
   vtkNew<vtkCADReader> reader;
   vtkNew<Messages> summary, details;
   reader->SetFileName(path.c_str());
@@ -115,9 +116,10 @@ TEST(CADReader, ToleranceFactsAreOneLinePerKindUnlessDetailed)
   EXPECT_NE(summary->Warnings.find(", the worst: "), std::string::npos) << summary->Warnings;
   EXPECT_NE(summary->Warnings.find("(detailed warnings list each)"), std::string::npos);
   EXPECT_GT(reader->GetNumberOfWarnings(), summaryLines) << details->Warnings;
-  EXPECT_EQ(summary->Warnings.find(path + ": edge "), std::string::npos)
-    << "a per-edge line without DetailedWarnings: " << summary->Warnings;
-  EXPECT_NE(details->Warnings.find(path + ": edge "), std::string::npos) << details->Warnings;
+  for (const char* each : { ": edge ", ": face " })
+    EXPECT_EQ(summary->Warnings.find(path + each), std::string::npos)
+      << "a line per fact without DetailedWarnings: " << summary->Warnings;
+  EXPECT_NE(details->Warnings.find(path + ": face "), std::string::npos) << details->Warnings;
 }
 
 TEST(CADReader, BadFilesAreErrors)

@@ -2,7 +2,8 @@
 // ../shared/corpus/cad, skipped when missing) loads, converts face by face, and its NURBS data
 // agrees with the original OCCT geometry, checked independently of the converter:
 //  - face numbering: the model's faces and TopExp::MapShapes' faces of the loaded shape;
-//  - each NURBS surface (evaluated by the core's NurbsSurface) lies on the original surface;
+//  - each surface (evaluated by the core: AnalyticSurface or NurbsSurface) lies on the
+//    original surface;
 //  - each trim curve, lifted through its surface, lies on the original edge; its start is at
 //    the edge's start vertex and each use ends where the next one of its loop starts;
 //  - the faces of an edge give the same 3D point at the same t (or a warning names the edge);
@@ -10,6 +11,7 @@
 //    over the trimmed NURBS faces, against BRepGProp);
 //  - bad files are clear errors.
 #include "CADShape.h"
+#include "FaceSurface.h"
 #include "Nurbs.h"
 
 #include <BRepBndLib.hxx>
@@ -167,7 +169,7 @@ std::string TestName(const ::testing::TestParamInfo<std::string>& info)
   return s;
 }
 
-P3 Lift(const lattice::NurbsSurface& s, Vec2 uv)
+P3 Lift(const lattice::Surface& s, Vec2 uv)
 {
   double p[3], du[3], dv[3];
   s.Evaluate(uv.u, uv.v, p, du, dv);
@@ -244,9 +246,10 @@ TEST_P(CADModel, SurfacesLieOnTheOriginalSurfaces)
   const Loaded& l = *this->L;
   for (const lattice::ModelFace& f : l.Model.Faces)
   {
-    lattice::NurbsSurface surface(f.Surface);
-    ASSERT_TRUE(surface.Error().empty()) << "face " << f.Id << ": " << surface.Error();
-    const lattice::Domain d = surface.ParameterDomain();
+    const lattice::FaceSurface evaluator = lattice::MakeFaceSurface(f);
+    const lattice::Surface& surface = *evaluator.Surface;
+    ASSERT_TRUE(evaluator.Error.empty()) << "face " << f.Id << ": " << evaluator.Error;
+    const lattice::Domain d = evaluator.Natural;
     const Handle(Geom_Surface) original = BRep_Tool::Surface(TopoDS::Face(l.Faces(f.Id)));
     const double allowed = f.ApproximationError + 1e-7 * l.Size;
     double largest = 0.0;
@@ -270,7 +273,8 @@ TEST_P(CADModel, TrimCurvesLieOnTheirEdgesAndChain)
   int offEdge = 0, uses = 0;
   for (const lattice::ModelFace& f : l.Model.Faces)
   {
-    lattice::NurbsSurface surface(f.Surface);
+    const lattice::FaceSurface evaluator = lattice::MakeFaceSurface(f);
+    const lattice::Surface& surface = *evaluator.Surface;
     for (std::size_t li = 0; li < f.Loops.size(); ++li)
     {
       const lattice::ModelLoop& loop = f.Loops[li];
@@ -282,7 +286,9 @@ TEST_P(CADModel, TrimCurvesLieOnTheirEdgesAndChain)
         ASSERT_LE(use.Edge, l.Edges.Extent());
         const lattice::ModelEdge& me = l.Model.Edges[static_cast<std::size_t>(use.Edge - 1)];
         const TopoDS_Edge edge = TopoDS::Edge(l.Edges(use.Edge));
-        const double tolerance = BRep_Tool::Tolerance(edge) + 1e-7 * l.Size;
+        // An approximated surface is off the original by up to its ApproximationError.
+        const double tolerance =
+          BRep_Tool::Tolerance(edge) + f.ApproximationError + 1e-7 * l.Size;
         const std::string where = "face " + std::to_string(f.Id) + " loop " + std::to_string(li) +
           " edge " + std::to_string(use.Edge);
         lattice::NurbsCurve curve(use.Curve);
@@ -355,7 +361,8 @@ TEST_P(CADModel, SharedEdgesHaveOneParameter)
   std::map<int, std::vector<Image>> images;
   for (const lattice::ModelFace& f : l.Model.Faces)
   {
-    lattice::NurbsSurface surface(f.Surface);
+    const lattice::FaceSurface evaluator = lattice::MakeFaceSurface(f);
+    const lattice::Surface& surface = *evaluator.Surface;
     for (const lattice::ModelLoop& loop : f.Loops)
       for (const lattice::EdgeUse& use : loop.Uses)
       {
@@ -405,8 +412,9 @@ namespace
 // polygons in (u,v); rows at the midpoints of 96 strips in v; along u composite Gauss.
 double VolumeShare(const lattice::ModelFace& f, const lattice::Model& model)
 {
-  lattice::NurbsSurface surface(f.Surface);
-  const lattice::Domain d = surface.ParameterDomain();
+  const lattice::FaceSurface evaluator = lattice::MakeFaceSurface(f);
+  const lattice::Surface& surface = *evaluator.Surface;
+  const lattice::Domain d = evaluator.Natural;
   std::vector<std::vector<Vec2>> rings;
   for (const lattice::ModelLoop& loop : f.Loops)
   {

@@ -204,6 +204,9 @@ KNOWN = {
     "L_Axial_L16.0mm_D9.5mm_P5.08mm_Vertical_Vishay_IM-10-37.step": {"read"},
     # Thin triangles along a bent edge facing inward without refinement.
     "Altech_AK300_1x10_P5.00mm_45-Degree.step": {"flipped"},
+    # Without refinement at 1e-3: one sliver of three consecutive points of a circular edge,
+    # standing perpendicular to its sphere face (its normal . the face's is -1e-18).
+    "nist_ftc_06_asme1_rd.stp": {"flipped"},
 }
 
 

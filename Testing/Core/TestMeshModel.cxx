@@ -371,3 +371,67 @@ TEST(MeshModel, QualityReportCountsTheFacesTriangles)
   }
   EXPECT_LE(notForced[1], notForced[0]);
 }
+
+// The unit cube with its faces as analytic planes in the same parameters (each bilinear face
+// is O + u X + v Y over [0,1]^2): the same closed mesh as with its NURBS faces.
+TEST(MeshModel, AnalyticFacesMeshAsTheirNurbsTwins)
+{
+  const Model nurbs = Box(1.0, 1.0, 1.0);
+  Model analytic = nurbs;
+  for (lattice::ModelFace& f : analytic.Faces)
+  {
+    const std::vector<double>& p = f.Surface.Points; // corners (0,0) (1,0) (0,1) (1,1)
+    lattice::AnalyticSurfaceData& a = f.Analytic;
+    a.Type = lattice::AnalyticSurfaceData::Kind::Plane;
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      a.Origin[k] = p[k];
+      a.XAxis[k] = p[3 + k] - p[k];
+      a.YAxis[k] = p[6 + k] - p[k];
+    }
+    a.ZAxis = { a.XAxis[1] * a.YAxis[2] - a.XAxis[2] * a.YAxis[1],
+      a.XAxis[2] * a.YAxis[0] - a.XAxis[0] * a.YAxis[2],
+      a.XAxis[0] * a.YAxis[1] - a.XAxis[1] * a.YAxis[0] };
+    a.Range = { 0.0, 1.0, 0.0, 1.0 };
+    f.Surface = lattice::NurbsSurfaceData(); // not to be used
+  }
+  for (double edge : { 0.0, 0.3 })
+  {
+    ModelMeshOptions o = Options(true);
+    o.Face.MaximumEdgeLength = edge;
+    ModelMesh a, b;
+    ModelReport ra, rb;
+    ASSERT_TRUE(lattice::MeshModel(nurbs, o, a, ra));
+    ASSERT_TRUE(lattice::MeshModel(analytic, o, b, rb)) << rb.Messages.Warnings.size();
+    EXPECT_EQ(rb.FacesMeshed, 6u);
+    ASSERT_EQ(a.NumberOfTriangles(), b.NumberOfTriangles()) << "edge length " << edge;
+    ASSERT_EQ(a.NumberOfPoints(), b.NumberOfPoints());
+    for (std::size_t k = 0; k < a.Points.size(); ++k)
+      EXPECT_NEAR(a.Points[k], b.Points[k], 1e-12);
+    const Measures m = Measure(b);
+    EXPECT_EQ(m.OpenEdgesByPosition, 0u);
+    EXPECT_NEAR(m.Area, 6.0, 1e-12);
+    EXPECT_NEAR(m.Volume, 1.0, 1e-12);
+  }
+}
+
+// A face whose tolerance needs more than MaximumResolution cells per direction keeps its work
+// bounded: at most 4 sqrt(MaximumResolution) per direction, with a warning that says so.
+TEST(MeshModel, FacesOutOfReachOfTheToleranceAreBounded)
+{
+  ModelMeshOptions o = Options(true);
+  o.RelativeTolerance = 1e-9;
+  o.Face.MaximumResolution = 400; // at most 80 cells per direction
+  ModelMesh mesh;
+  ModelReport report;
+  ASSERT_TRUE(lattice::MeshModel(Sphere(1.0, false), o, mesh, report));
+  ASSERT_EQ(report.Faces.size(), 1u);
+  EXPECT_LE(report.Faces[0].NU, 80);
+  EXPECT_LE(report.Faces[0].NV, 80);
+  EXPECT_GE(std::max(report.Faces[0].NU, report.Faces[0].NV), 40);
+  bool warned = false;
+  for (const std::string& w : report.Messages.Warnings)
+    warned = warned || w.find("capped at") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_EQ(Measure(mesh).OpenEdgesByPosition, 0u);
+}

@@ -13,6 +13,7 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -84,6 +85,27 @@ std::pair<int, int> OpenEdges(vtkPolyData* mesh)
   return { boundary, nonManifold };
 }
 
+vtkSmartPointer<vtkMultiBlockDataSet> Blocks(const lattice::Model& model);
+
+// The model written to a .vtm file (in the test's temporary folder) and read back; null when
+// the file could not be written.
+vtkSmartPointer<vtkMultiBlockDataSet> ThroughVtm(const lattice::Model& model, const char* name)
+{
+  const std::string path = testing::TempDir() + name;
+  vtkNew<vtkXMLMultiBlockDataWriter> writer;
+  writer->SetInputData(Blocks(model));
+  writer->SetFileName(path.c_str());
+  if (!writer->Write())
+    return nullptr;
+  vtkNew<vtkXMLMultiBlockDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkMultiBlockDataSet> read =
+    vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  std::remove(path.c_str());
+  return read;
+}
+
 vtkSmartPointer<vtkMultiBlockDataSet> Blocks(const lattice::Model& model)
 {
   auto blocks = vtkSmartPointer<vtkMultiBlockDataSet>::New();
@@ -100,15 +122,7 @@ TEST(ModelInput, FormatRoundTripsThroughVtm)
   box.Faces[2].Color = { { 1.0, 0.5, 0.0 } };
   box.HealingFixes = 3;
   box.Faces[1].Reversed = true;
-  const std::string path = testing::TempDir() + "lt-box-model.vtm";
-  vtkNew<vtkXMLMultiBlockDataWriter> writer;
-  writer->SetInputData(Blocks(box));
-  writer->SetFileName(path.c_str());
-  ASSERT_TRUE(writer->Write());
-  vtkNew<vtkXMLMultiBlockDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  auto* read = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  const vtkSmartPointer<vtkMultiBlockDataSet> read = ThroughVtm(box, "lt-box-model.vtm");
   ASSERT_TRUE(lattice::input::IsModel(read));
   lattice::Model back;
   std::string error;
@@ -149,7 +163,57 @@ TEST(ModelInput, FormatRoundTripsThroughVtm)
       }
     }
   }
-  std::remove(path.c_str());
+}
+
+// Format 2: an analytic face (a torus here, every field set) round-trips bitwise; a file of a
+// later version is refused with the version named.
+TEST(ModelInput, AnalyticFacesRoundTripAndVersionsAreChecked)
+{
+  lattice::Model box = test_models::Box(1.0, 1.0, 1.0);
+  lattice::AnalyticSurfaceData& a = box.Faces[3].Analytic;
+  a.Type = lattice::AnalyticSurfaceData::Kind::Torus;
+  a.Origin = { { 0.1, 0.2, 0.3 } };
+  a.XAxis = { { 0.0, 1.0, 0.0 } };
+  a.YAxis = { { 0.0, 0.0, 1.0 } };
+  a.ZAxis = { { 1.0, 0.0, 0.0 } };
+  a.Radius = 2.5;
+  a.MinorRadius = 0.75;
+  a.SemiAngle = 0.125;
+  a.Range = { -0.5, 1.5, 0.25, 3.0 };
+  const vtkSmartPointer<vtkMultiBlockDataSet> read = ThroughVtm(box, "lt-analytic-model.vtm");
+  ASSERT_TRUE(read);
+  lattice::Model back;
+  std::string error;
+  ASSERT_TRUE(lattice::input::ModelFromBlocks(read, back, error)) << error;
+  ASSERT_EQ(back.Faces.size(), box.Faces.size());
+  const lattice::AnalyticSurfaceData& b = back.Faces[3].Analytic;
+  EXPECT_EQ(b.Type, a.Type);
+  EXPECT_EQ(b.Origin, a.Origin);
+  EXPECT_EQ(b.XAxis, a.XAxis);
+  EXPECT_EQ(b.YAxis, a.YAxis);
+  EXPECT_EQ(b.ZAxis, a.ZAxis);
+  EXPECT_EQ(b.Radius, a.Radius);
+  EXPECT_EQ(b.MinorRadius, a.MinorRadius);
+  EXPECT_EQ(b.SemiAngle, a.SemiAngle);
+  EXPECT_EQ(b.Range.u0, a.Range.u0);
+  EXPECT_EQ(b.Range.u1, a.Range.u1);
+  EXPECT_EQ(b.Range.v0, a.Range.v0);
+  EXPECT_EQ(b.Range.v1, a.Range.v1);
+  for (std::size_t f = 0; f < box.Faces.size(); ++f)
+    if (f != 3)
+    {
+      EXPECT_EQ(back.Faces[f].Analytic.Type, lattice::AnalyticSurfaceData::Kind::None);
+      EXPECT_EQ(back.Faces[f].Surface.Points, box.Faces[f].Surface.Points);
+    }
+
+  auto later = Blocks(box);
+  vtkIntArray::SafeDownCast(later->GetFieldData()->GetArray("LatticeModel"))->SetValue(0, 99);
+  EXPECT_FALSE(lattice::input::ModelFromBlocks(later, back, error));
+  EXPECT_NE(error.find("version 99"), std::string::npos) << error;
+  // Version 1 (no analytic faces) still reads.
+  auto first = Blocks(test_models::Box(1.0, 1.0, 1.0));
+  vtkIntArray::SafeDownCast(first->GetFieldData()->GetArray("LatticeModel"))->SetValue(0, 1);
+  EXPECT_TRUE(lattice::input::ModelFromBlocks(first, back, error)) << error;
 }
 
 TEST(ModelInput, TriangulatorMeshesAClosedModel)

@@ -1,5 +1,6 @@
 #include "MeshModel.h"
 
+#include "FaceSurface.h"
 #include "Lattice.h"
 #include "LatticeDensity.h"
 #include "MeshTrimmedSurface.h"
@@ -44,7 +45,9 @@ struct UseRef
 struct FaceState
 {
   const ModelFace* Face = nullptr;
-  std::unique_ptr<NurbsSurface> Surface;
+  std::unique_ptr<lattice::Surface> Surface;   // analytic or NURBS (ModelFace::Analytic)
+  const NurbsSurface* Nurbs = nullptr;         // Surface, when NURBS (its fast point evaluation)
+  Domain Natural;                              // the surface's own parameter domain or range
   std::vector<std::vector<NurbsCurve>> Curves; // per loop, per use
   bool Ok = true;
   Domain Dom;
@@ -83,9 +86,15 @@ std::string FaceLabel(const ModelFace& face)
   return s;
 }
 
-void SurfacePoint(const NurbsSurface& s, const Vec2& uv, double p[3])
+void SurfacePoint(const FaceState& fs, const Vec2& uv, double p[3])
 {
-  s.Evaluate2(uv.u, uv.v, p, nullptr, nullptr, nullptr, nullptr, nullptr);
+  if (fs.Nurbs)
+  {
+    fs.Nurbs->Evaluate2(uv.u, uv.v, p, nullptr, nullptr, nullptr, nullptr, nullptr);
+    return;
+  }
+  double du[3], dv[3];
+  fs.Surface->Evaluate(uv.u, uv.v, p, du, dv);
 }
 
 Vec2 CurvePoint(const NurbsCurve& c, double t)
@@ -110,8 +119,11 @@ void CheckModel(const Model& model, std::vector<FaceState>& faces, std::vector<E
   {
     FaceState& fs = faces[f];
     fs.Face = &model.Faces[f];
-    fs.Surface = std::make_unique<NurbsSurface>(model.Faces[f].Surface);
-    std::string why = fs.Surface->Error();
+    FaceSurface surface = MakeFaceSurface(*fs.Face);
+    std::string why = surface.Error;
+    fs.Natural = surface.Natural;
+    fs.Nurbs = surface.Nurbs;
+    fs.Surface = std::move(surface.Surface);
     for (std::size_t l = 0; l < fs.Face->Loops.size() && why.empty(); ++l)
     {
       fs.Curves.emplace_back();
@@ -193,7 +205,7 @@ double ModelDiagonal(const Model& model, const std::vector<FaceState>& faces)
         {
           const Vec2 uv = CurvePoint(c, c.First() + (c.Last() - c.First()) * k / 16.0);
           double p[3];
-          SurfacePoint(*fs.Surface, uv, p);
+          SurfacePoint(fs, uv, p);
           add(p);
           loops.back().push_back(uv);
           box = { std::min(box.u0, uv.u), std::max(box.u1, uv.u), std::min(box.v0, uv.v),
@@ -217,7 +229,7 @@ double ModelDiagonal(const Model& model, const std::vector<FaceState>& faces)
         if (inside)
         {
           double p[3];
-          SurfacePoint(*fs.Surface, x, p);
+          SurfacePoint(fs, x, p);
           add(p);
         }
       }
@@ -245,8 +257,8 @@ void SampleEdge(EdgeState& es, const std::vector<FaceState>& faces, double tol, 
       const Vec2 ca = CurvePoint(c, a);
       const Vec2 cb = CurvePoint(c, b);
       double pa[3], pb[3];
-      SurfacePoint(*fs.Surface, ca, pa);
-      SurfacePoint(*fs.Surface, cb, pb);
+      SurfacePoint(fs, ca, pa);
+      SurfacePoint(fs, cb, pb);
       if (maxLength > 0.0 && Distance3(pa, pb) > maxLength)
         return false;
       for (double s : { 0.25, 0.5, 0.75 })
@@ -256,8 +268,8 @@ void SampleEdge(EdgeState& es, const std::vector<FaceState>& faces, double tol, 
         if (std::hypot(onCurve.u - onChord.u, onCurve.v - onChord.v) > fs.UvTolerance)
           return false;
         double p[3], q[3];
-        SurfacePoint(*fs.Surface, onCurve, p);
-        SurfacePoint(*fs.Surface, onChord, q);
+        SurfacePoint(fs, onCurve, p);
+        SurfacePoint(fs, onChord, q);
         if (Distance3(p, q) > tol)
           return false;
       }
@@ -1147,7 +1159,7 @@ bool MeshModel(
   {
     if (!fs.Ok)
       continue;
-    const Domain d = fs.Surface->ParameterDomain();
+    const Domain d = fs.Natural;
     fs.UvTolerance = tolerance::TrimCurveParametric * std::hypot(d.u1 - d.u0, d.v1 - d.v0);
   }
   std::vector<std::ptrdiff_t> protoOf, edgeProto;
@@ -1187,7 +1199,7 @@ bool MeshModel(
         FaceState& fs = faces[f];
         if (!fs.Ok || protoOf[f] >= 0)
           continue;
-        fs.Dom = fs.Face->Loops.empty() ? fs.Surface->ParameterDomain() : boxes[f];
+        fs.Dom = fs.Face->Loops.empty() ? fs.Natural : boxes[f];
         if (!(fs.Dom.u1 > fs.Dom.u0 && fs.Dom.v1 > fs.Dom.v0 &&
               std::isfinite(fs.Dom.u1 - fs.Dom.u0) && std::isfinite(fs.Dom.v1 - fs.Dom.v0)))
         {
@@ -1216,10 +1228,21 @@ bool MeshModel(
         fs.NV = choice.NV;
         if (choice.Capped)
         {
+          // The tolerance is out of reach: keep the face's work bounded too (a broken file's
+          // surface thrown 1e13 away asks for 16384 x 16384 cells): at most
+          // 4 sqrt(MaximumResolution) cells per direction (512 for 16384).
+          DensityRequest capped = request;
+          capped.MaximumResolution = std::min(base.MaximumResolution,
+            4 * static_cast<int>(std::ceil(std::sqrt(base.MaximumResolution))));
+          const DensityChoice bounded = ChooseDensity(*fs.Surface, fs.Dom, capped);
+          fs.NU = bounded.NU;
+          fs.NV = bounded.NV;
           std::ostringstream msg;
           msg << "the tolerance needs more than MaximumResolution = " << base.MaximumResolution
-              << " cells per direction: capped at " << choice.NU << " x " << choice.NV
-              << ", where the deviation bound is " << choice.DeviationBound;
+              << " cells per direction: capped at " << fs.NU << " x " << fs.NV
+              << " (a face the tolerance is out of reach for gets at most 4 sqrt("
+                 "MaximumResolution) per direction), where the deviation bound is "
+              << bounded.DeviationBound;
           fs.Messages.Warnings.push_back(msg.str());
         }
       }
@@ -1284,7 +1307,7 @@ bool MeshModel(
         [&](const std::pair<UseRef, Vec2>& o) { return o.first == es.Uses[r]; });
       const Vec2 uv = own != s.OnLine.end() ? own->second : InterpolateUV(es, r, s.T);
       std::array<double, 3> p;
-      SurfacePoint(*fs.Surface, uv, p.data());
+      SurfacePoint(fs, uv, p.data());
       keyPositions.push_back(p);
     }
   }

@@ -4,6 +4,7 @@
 #ifndef LatticeTriangulation_Model_h
 #define LatticeTriangulation_Model_h
 
+#include "AnalyticSurface.h"
 #include "Nurbs.h"
 
 #include <array>
@@ -53,6 +54,9 @@ struct ModelFace
   int ShellId = 0;
   int PartId = 0;
   bool Reversed = false; // outward normal is -(S_u x S_v)
+  /// The surface: Analytic when its Type is not None (a plane, cylinder, cone, sphere or
+  /// torus in its own parameters), else the NURBS Surface.
+  AnalyticSurfaceData Analytic;
   NurbsSurfaceData Surface;
   std::vector<ModelLoop> Loops;
   std::string SurfaceType;         // original type, e.g. "Plane", "BSpline"
