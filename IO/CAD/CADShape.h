@@ -1,6 +1,7 @@
-// Reading CAD files (STEP, IGES, BREP) with Open CASCADE and converting the B-rep into a
-// lattice::Model (docs/model-format.md). Plain C++ and OCCT, no VTK: vtkCADReader and other
-// tools link the static library LatticeTriangulationCADShape.
+// Reading CAD files (STEP, IGES, BREP) with Open CASCADE (CADRead.cxx: LoadShape) and
+// converting the B-rep into a lattice::Model (CADConvert.cxx: ShapeToModel;
+// docs/model-format.md). Plain C++ and OCCT, no VTK: vtkCADReader and other tools link the
+// static library LatticeTriangulationCADShape.
 //
 // Numbering: face k, edge k and vertex k of the model are the k-th (1-based) entries of
 // TopExp::MapShapes(LoadedShape::Shape, TopAbs_FACE / TopAbs_EDGE / TopAbs_VERTEX) of the

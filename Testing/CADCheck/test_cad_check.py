@@ -200,8 +200,6 @@ FOLDING_SURFACES = {"surf114.igs"}
 # Open problems (issue 21), reported as "known" instead of failing: the rules each model still
 # breaks. Remove an entry once its model passes.
 KNOWN = {
-    # OCCT's whole-shape NURBS conversion fails on its torus (Convert_TorusToBSplineSurface).
-    "L_Axial_L16.0mm_D9.5mm_P5.08mm_Vertical_Vishay_IM-10-37.step": {"read"},
     # Thin triangles along a bent edge facing inward without refinement.
     "Altech_AK300_1x10_P5.00mm_45-Degree.step": {"flipped"},
     # Without refinement at 1e-3: one sliver of three consecutive points of a circular edge,
