@@ -1276,8 +1276,10 @@ bool MeshModel(
       for (EdgeSample& x : edges[e].Samples)
         x.OnLine.clear();
     }
-  // Keys: vertices first, then each edge's inner samples, in edge order. Edge points lie
-  // where the lowest-numbered face along the edge puts them.
+  // Keys: vertices first, then each edge's inner samples, in edge order. Edge points lie on
+  // the edge's curve as the lowest-numbered face along the edge gives it (at the sample's t:
+  // a lattice crossing lies on its face's polyline in (u,v), whose chords cut inside a
+  // curved edge by up to the tolerance; its neighbours' triangles must not add to that).
   std::vector<std::array<double, 3>> keyPositions(model.Vertices.begin(), model.Vertices.end());
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
@@ -1303,9 +1305,8 @@ bool MeshModel(
     for (std::size_t k = 1; k + 1 < es.Samples.size(); ++k)
     {
       const EdgeSample& s = es.Samples[k];
-      auto own = std::find_if(s.OnLine.begin(), s.OnLine.end(),
-        [&](const std::pair<UseRef, Vec2>& o) { return o.first == es.Uses[r]; });
-      const Vec2 uv = own != s.OnLine.end() ? own->second : InterpolateUV(es, r, s.T);
+      const UseRef& use = es.Uses[r];
+      const Vec2 uv = CurvePoint(fs.Curves[use.Loop][use.Use], s.T);
       std::array<double, 3> p;
       SurfacePoint(fs, uv, p.data());
       keyPositions.push_back(p);
