@@ -200,8 +200,6 @@ FOLDING_SURFACES = {"surf114.igs"}
 # Open problems (issue 21), reported as "known" instead of failing: the rules each model still
 # breaks. Remove an entry once its model passes.
 KNOWN = {
-    # Thin triangles along a bent edge facing inward without refinement.
-    "Altech_AK300_1x10_P5.00mm_45-Degree.step": {"flipped"},
     # Without refinement at 1e-3: one sliver of three consecutive points of a circular edge,
     # standing perpendicular to its sphere face (its normal . the face's is -1e-18).
     "nist_ftc_06_asme1_rd.stp": {"flipped"},
