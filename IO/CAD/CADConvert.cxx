@@ -45,7 +45,6 @@
 #include <Geom_SweptSurface.hxx>
 #include <Geom_ToroidalSurface.hxx>
 #include <Geom_TrimmedCurve.hxx>
-#include <ShapeAnalysis_Surface.hxx>
 #include <Standard_ErrorHandler.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
@@ -901,15 +900,14 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
         {
           // Measure the NURBS against the surface read, its border included (where an
           // approximation strays most).
-          ShapeAnalysis_Surface analysis(surface);
+          // At the same (u,v): the face's (u,v) curves must hold on the approximation.
           double largest = 0.0;
           for (int j = 0; j <= 20; ++j)
             for (int i = 0; i <= 20; ++i)
             {
-              const gp_Pnt p = nurbs->Value(
-                u0 + (u1 - u0) * i / 20.0 - shiftU, v0 + (v1 - v0) * j / 20.0 - shiftV);
-              analysis.ValueOfUV(p, 1e-9);
-              largest = std::max(largest, analysis.Gap());
+              const double u = u0 + (u1 - u0) * i / 20.0, v = v0 + (v1 - v0) * j / 20.0;
+              largest = std::max(
+                largest, nurbs->Value(u - shiftU, v - shiftV).Distance(surface->Value(u, v)));
             }
           mf.ApproximationError = std::max(largest, 1e-300);
           facts.Add("surfaces approximated by NURBS", "face", largest,
