@@ -5,8 +5,6 @@
 #include "OcctSignals.h"
 #include "OcctText.h"
 
-#include "OcctSignals.h"
-
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepLib.hxx>
@@ -132,7 +130,6 @@ std::string TypeName(const Handle(Geom_Surface) & s)
   return name;
 }
 
-// Whether GeomConvert turns the surface into a NURBS exactly (no approximation).
 // The wire's edges in loop order on the face. BRepTools_WireExplorer chains by vertices and
 // can lose edges where a wire runs along seams of a doubly periodic face (a torus between two
 // circles: 4 edges, 1 found); then the edges are chained by their (u,v) ends instead.
@@ -180,6 +177,22 @@ std::vector<TopoDS_Edge> WireEdgesInOrder(
     at = next;
   }
   return chained.size() > order.size() ? chained : order;
+}
+
+// The largest distance between `reference` at (u,v) and `nurbs` at (u - shiftU, v - shiftV),
+// on an (n + 1) x (n + 1) grid over [u0, u1] x [v0, v1] (borders included).
+double LargestGap(const Handle(Geom_Surface) & reference, const Handle(Geom_BSplineSurface) & nurbs,
+  double shiftU, double shiftV, double u0, double u1, double v0, double v1, int n)
+{
+  double largest = 0.0;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+    {
+      const double u = u0 + (u1 - u0) * i / n, v = v0 + (v1 - v0) * j / n;
+      largest =
+        std::max(largest, reference->Value(u, v).Distance(nurbs->Value(u - shiftU, v - shiftV)));
+    }
+  return largest;
 }
 
 std::array<double, 3> Xyz(const gp_XYZ& v)
@@ -624,13 +637,13 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
   // every face of an edge uses its one parameter t. The same-parameter repair below changes
   // edges in place: work on a deep copy, so that `loaded` stays as it is.
   std::unique_ptr<BRepBuilderAPI_Copy> copier;
-  TopoDS_Shape converted;
+  TopoDS_Shape copied;
   try
   {
     OCC_CATCH_SIGNALS
     copier = std::make_unique<BRepBuilderAPI_Copy>(shape, Standard_True, Standard_False);
     if (copier->IsDone())
-      converted = copier->Shape();
+      copied = copier->Shape();
   }
   catch (const Standard_Failure& failure)
   {
@@ -638,7 +651,7 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
       "cannot copy the shape of " + loaded.SourceFile + ": " + FailureText(failure));
     return false;
   }
-  if (converted.IsNull())
+  if (copied.IsNull())
   {
     diagnostics.Errors.push_back("cannot copy the shape of " + loaded.SourceFile);
     return false;
@@ -656,8 +669,8 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     }
   };
 
-  // Converted edges, and which original edge each one is.
-  std::vector<TopoDS_Edge> convertedEdges(static_cast<std::size_t>(edges.Extent()) + 1);
+  // Copied edges, and which original edge each one is.
+  std::vector<TopoDS_Edge> copiedEdges(static_cast<std::size_t>(edges.Extent()) + 1);
   TopTools_DataMapOfShapeInteger edgeIds;
   for (int i = 1; i <= edges.Extent(); ++i)
   {
@@ -668,19 +681,19 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
         "edge " + std::to_string(i) + ": not found in the copy of the shape");
       continue;
     }
-    convertedEdges[static_cast<std::size_t>(i)] = TopoDS::Edge(m);
+    copiedEdges[static_cast<std::size_t>(i)] = TopoDS::Edge(m);
     edgeIds.Bind(m, i);
   }
   Bnd_Box box;
   BRepBndLib::Add(shape, box);
   const double size = box.IsVoid() ? 1.0 : std::sqrt(box.SquareExtent());
   TopTools_IndexedDataMapOfShapeListOfShape edgeFaces;
-  TopExp::MapShapesAndAncestors(converted, TopAbs_EDGE, TopAbs_FACE, edgeFaces);
+  TopExp::MapShapesAndAncestors(copied, TopAbs_EDGE, TopAbs_FACE, edgeFaces);
 
   // Same parameter: the faces of an edge must give the same 3D point at the same t.
   for (int i = 1; i <= edges.Extent(); ++i)
   {
-    const TopoDS_Edge& edge = convertedEdges[static_cast<std::size_t>(i)];
+    const TopoDS_Edge& edge = copiedEdges[static_cast<std::size_t>(i)];
     if (edge.IsNull() || BRep_Tool::Degenerated(edge) || !edgeFaces.Contains(edge))
       continue;
     double t0, t1;
@@ -688,7 +701,7 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     std::vector<double> ts;
     for (int k = 0; k <= 8; ++k)
       ts.push_back(t0 + (t1 - t0) * k / 8.0);
-    // The edge tolerance, plus rounding of the conversion (1e-9 of the model size).
+    // The edge tolerance, plus rounding (1e-9 of the model size).
     const double tolerance = BRep_Tool::Tolerance(TopoDS::Edge(edges(i))) + 1e-9 * size;
     std::vector<std::vector<gp_Pnt>> images;
     double at = t0;
@@ -762,7 +775,7 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
     const TopoDS_Vertex v1 = TopExp::LastVertex(original);
     me.StartVertex = v0.IsNull() ? 0 : vertices.FindIndex(v0);
     me.EndVertex = v1.IsNull() ? 0 : vertices.FindIndex(v1);
-    const TopoDS_Edge& ce = convertedEdges[static_cast<std::size_t>(i)];
+    const TopoDS_Edge& ce = copiedEdges[static_cast<std::size_t>(i)];
     const TopoDS_Edge& e = ce.IsNull() ? original : ce;
     BRep_Tool::Range(e, me.T0, me.T1);
     me.Degenerated = BRep_Tool::Degenerated(e);
@@ -882,14 +895,7 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
           asRead->NbUKnots() != nurbs->NbUKnots() || asRead->NbVKnots() != nurbs->NbVKnots())
         {
           // The re-cut surface must be the one read, at the same (u,v).
-          double largest = 0.0;
-          for (int j = 0; j <= 4; ++j)
-            for (int i = 0; i <= 4; ++i)
-            {
-              const double u = u0 + (u1 - u0) * i / 4.0, v = v0 + (v1 - v0) * j / 4.0;
-              largest = std::max(
-                largest, asRead->Value(u, v).Distance(nurbs->Value(u - shiftU, v - shiftV)));
-            }
+          const double largest = LargestGap(asRead, nurbs, shiftU, shiftV, u0, u1, v0, v1, 4);
           if (largest > 1e-9 * size)
             throw Standard_Failure(
               ("its periodic surface could not be cut to the face's range (off by " +
@@ -898,17 +904,9 @@ bool ConvertShape(const LoadedShape& loaded, Model& model, Diagnostics& diagnost
         }
         if (approximatedSurface)
         {
-          // Measure the NURBS against the surface read, its border included (where an
-          // approximation strays most).
-          // At the same (u,v): the face's (u,v) curves must hold on the approximation.
-          double largest = 0.0;
-          for (int j = 0; j <= 20; ++j)
-            for (int i = 0; i <= 20; ++i)
-            {
-              const double u = u0 + (u1 - u0) * i / 20.0, v = v0 + (v1 - v0) * j / 20.0;
-              largest = std::max(
-                largest, nurbs->Value(u - shiftU, v - shiftV).Distance(surface->Value(u, v)));
-            }
+          // Against the surface read at the same (u,v), as the face's (u,v) curves use it,
+          // its border included (where an approximation strays most).
+          const double largest = LargestGap(surface, nurbs, shiftU, shiftV, u0, u1, v0, v1, 20);
           mf.ApproximationError = std::max(largest, 1e-300);
           facts.Add("surfaces approximated by NURBS", "face", largest,
             label + ": " + mf.SurfaceType + " surface approximated by NURBS, largest distance " +

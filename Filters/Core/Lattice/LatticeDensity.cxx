@@ -145,6 +145,15 @@ void SlidingMax(
 // that a triangle touching that one may also reach (it lies in a lattice cell, or f past it),
 // the cross term split evenly between the u and v parts, and the part along which a snapped
 // node reaches past the cell widened by (1 + 2 f)^2.
+// What a flat triangle strays from the surface within a cell hu x hv with the given second-
+// derivative bounds, its nodes moved up to `snap` of a cell (g2 = (1 + 2 snap)^2).
+double FlatCellDeviation(double muu, double muv, double mvv, double hu, double hv, double g2)
+{
+  const double a = muu * hu * hu + muv * hu * hv;
+  const double c = mvv * hv * hv + muv * hu * hv;
+  return (a + c + (g2 - 1.0) * std::max(a, c)) / 8.0;
+}
+
 double DeviationPerHv2(const Sampled& s, double rho, double hv, double snap)
 {
   const auto& g = s.Second;
@@ -166,11 +175,7 @@ double DeviationPerHv2(const Sampled& s, double rho, double hv, double snap)
   const double g2 = (1.0 + 2.0 * snap) * (1.0 + 2.0 * snap);
   double worst = 0.0;
   for (std::size_t k = 0; k < nu * nv; ++k)
-  {
-    const double a = m[3 * k] * rho * rho + m[3 * k + 1] * rho;
-    const double c = m[3 * k + 2] + m[3 * k + 1] * rho;
-    worst = std::max(worst, (a + c + (g2 - 1.0) * std::max(a, c)) / 8.0);
-  }
+    worst = std::max(worst, FlatCellDeviation(m[3 * k], m[3 * k + 1], m[3 * k + 2], rho, 1.0, g2));
   return worst;
 }
 
@@ -458,11 +463,7 @@ bool ChooseFewestCells(const Sampled& s, const Domain& d, const DensityRequest& 
   const double width = d.u1 - d.u0, height = d.v1 - d.v0;
   const int maxRes = std::max(1, request.MaximumResolution);
   auto chordal = [&](double hu, double hv)
-  {
-    const double a = m.Muu * hu * hu + m.Muv * hu * hv;
-    const double c = m.Mvv * hv * hv + m.Muv * hu * hv;
-    return (a + c + (g2 - 1.0) * std::max(a, c)) / 8.0 + Kink(s, hu, hv, snap);
-  };
+  { return FlatCellDeviation(m.Muu, m.Muv, m.Mvv, hu, hv, g2) + Kink(s, hu, hv, snap); };
   // Surfaces curved both ways (neither direction within the tolerance as one cell) keep
   // square cells: the large thin triangles fewer cells give there can turn against the
   // surface (seen on B-spline faces near collapsed sides).

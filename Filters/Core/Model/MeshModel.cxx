@@ -470,8 +470,6 @@ double SnapToLine(const Lattice& grid, bool alongU, double x, double tol)
   return x;
 }
 
-// Stage "mesh faces", one face: its loops from the shared edge samples, the planar stages,
-// the edge points recognised in the result, lifted through the surface.
 // Whether the lifted triangle (a, b, c) faces along the surface normals at its corners.
 bool FacesOutward(const FaceResult& out, std::int64_t a, std::int64_t b, std::int64_t c)
 {
@@ -591,6 +589,8 @@ void UnfoldTriangles(
   }
 }
 
+// Stage "mesh faces", one face: its loops from the shared edge samples, the planar stages,
+// the edge points recognised in the result, lifted through the surface.
 bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
   const std::vector<EdgeState>& edges, const std::vector<std::array<double, 3>>& keyPositions,
   const MeshOptions& base, FaceResult& out)
