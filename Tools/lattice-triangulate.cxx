@@ -245,6 +245,7 @@ struct Settings
   bool SharedPoints = false;
   bool FeatureEdges = false;
   bool NoHeal = false;
+  bool HealWholeShape = false;
   bool CADWarningDetails = false;
   std::string SaveGeometryPath;
   int MaxResolution = parameters::MaximumResolution.Default;
@@ -365,8 +366,13 @@ const std::vector<Option>& Options()
     { { "--feature-edges" }, "",
       "CAD models: also output the B-rep edges as lines (cell data EdgeId)",
       Flag(&Settings::FeatureEdges) },
-    { { "--no-heal" }, "", "CAD files: skip OCCT's shape healing (on by default)",
+    { { "--no-heal" }, "",
+      "CAD files: skip OCCT's shape healing (on by default: the faces and shells that fail the "
+      "conversion's checks)",
       Flag(&Settings::NoHeal) },
+    { { "--heal-whole-shape" }, "",
+      "CAD files: heal the whole shape (ShapeFix_Shape; slower than reading most files)",
+      Flag(&Settings::HealWholeShape) },
     { { "--cad-warning-details" }, "",
       "CAD files: warn about each tolerance fact of the file (an edge whose faces disagree, an "
       "approximated surface or curve), not only one line per kind with the count and the worst",
@@ -654,6 +660,7 @@ int ReadInput(const Settings& s, ErrorCollector& errors, vtkSmartPointer<vtkData
     auto r = vtkSmartPointer<vtkCADReader>::New();
     r->SetFileName(path.c_str());
     r->SetHeal(!s.NoHeal);
+    r->SetHealWholeShape(s.HealWholeShape);
     r->SetDetailedWarnings(s.CADWarningDetails);
     reader = r;
 #else
@@ -693,8 +700,9 @@ int ReadInput(const Settings& s, ErrorCollector& errors, vtkSmartPointer<vtkData
                            : vtkPolyData::SafeDownCast(read) != nullptr;
   if (errors.Count > 0 || !right)
     return Fail("could not read " + what + " '" + path + "'");
-  input = vtkSmartPointer<vtkDataObject>::Take(read->NewInstance());
-  input->ShallowCopy(read);
+  // The reader's own output, kept alive past the reader: a copy of a model's multiblock tree
+  // costs as much as building it.
+  input = read;
   return 0;
 }
 

@@ -1,10 +1,10 @@
-// Reading and healing CAD files with OCCT (CADShape.h: LoadShape, IsCADFileName).
+// Reading CAD files with OCCT, healing what fails CADHeal.h's checks (CADShape.h: LoadShape,
+// IsCADFileName).
 #include "CADShape.h"
 
+#include "CADHeal.h"
 #include "OcctSignals.h"
 #include "OcctText.h"
-
-#include "OcctSignals.h"
 
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
@@ -38,12 +38,11 @@
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 
-#include <map>
-
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -283,6 +282,42 @@ void Assign(const Attributed& from, const TopoDS_Shape& shape,
   }
 }
 
+// ShapeFix_Shape on the whole shape; HealingFixes counts the messages it recorded (at least 1
+// when it reports any change).
+TopoDS_Shape HealWholeShape(
+  const TopoDS_Shape& shape, Handle(ShapeBuild_ReShape) & context, LoadedShape& out)
+{
+  Handle(ShapeFix_Shape) fixer = new ShapeFix_Shape(shape);
+  Handle(ShapeExtend_MsgRegistrator) messages = new ShapeExtend_MsgRegistrator;
+  fixer->SetMsgRegistrator(messages);
+  fixer->Perform();
+  int fixes = 0;
+  for (ShapeExtend_DataMapOfShapeListOfMsg::Iterator it(messages->MapShape()); it.More(); it.Next())
+    fixes += it.Value().Extent();
+  for (ShapeExtend_DataMapOfTransientListOfMsg::Iterator it(messages->MapTransient()); it.More();
+       it.Next())
+    fixes += it.Value().Extent();
+  if (fixes == 0 && fixer->Status(ShapeExtend_DONE))
+    fixes = 1;
+  out.HealingFixes = fixes;
+  context = fixer->Context();
+  return fixer->Shape();
+}
+
+// ShapeFix on the faces and shells that fail HealFaults' checks; HealingFixes counts those that
+// pass them afterwards.
+TopoDS_Shape HealOnlyFaults(
+  const TopoDS_Shape& shape, Handle(ShapeBuild_ReShape) & context, LoadedShape& out)
+{
+  HealReport report;
+  TopoDS_Shape healed = HealFaults(shape, context, report);
+  out.HealingFixes = report.FacesHealed + report.ShellsHealed;
+  const std::string summary = report.Summary();
+  if (!summary.empty())
+    out.Warnings.push_back(summary);
+  return healed;
+}
+
 // LoadShape, with OCCT's signals already turned into exceptions.
 bool ReadAndHeal(
   const std::string& path, const LoadOptions& options, LoadedShape& out, std::string& error)
@@ -375,35 +410,22 @@ bool ReadAndHeal(
     try
     {
       OCC_CATCH_SIGNALS
-      Handle(ShapeFix_Shape) fixer = new ShapeFix_Shape(shape);
-      Handle(ShapeExtend_MsgRegistrator) messages = new ShapeExtend_MsgRegistrator;
-      fixer->SetMsgRegistrator(messages);
-      fixer->Perform();
-      TopoDS_Shape healed = fixer->Shape();
-      int fixes = 0;
-      for (ShapeExtend_DataMapOfShapeListOfMsg::Iterator it(messages->MapShape()); it.More();
-           it.Next())
-        fixes += it.Value().Extent();
-      for (ShapeExtend_DataMapOfTransientListOfMsg::Iterator it(messages->MapTransient());
-           it.More(); it.Next())
-        fixes += it.Value().Extent();
-      if (fixes == 0 && fixer->Status(ShapeExtend_DONE))
-        fixes = 1;
+      TopoDS_Shape healed = options.HealWholeShape ? HealWholeShape(shape, context, out)
+                                                   : HealOnlyFaults(shape, context, out);
       if (healed.IsNull() || CountFaces(healed) == 0)
       {
         out.Warnings.push_back("shape healing gave an empty shape; the shape is used as read");
+        out.HealingFixes = 0;
+        context.Nullify();
       }
       else
-      {
-        out.HealingFixes = fixes;
-        context = fixer->Context();
         shape = healed;
-      }
     }
     catch (const Standard_Failure& failure)
     {
       out.Warnings.push_back(
         "shape healing failed (" + FailureText(failure) + "); the shape is used as read");
+      out.HealingFixes = 0;
       context.Nullify();
     }
   }

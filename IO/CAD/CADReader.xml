@@ -5,8 +5,8 @@
     <SourceProxy name="CADReader" label="CAD model reader (OCCT)" class="vtkCADReader">
       <Documentation short_help="Reads STEP, IGES and BREP files as a B-rep model."
                      long_help="Reads a CAD model through Open CASCADE into the B-rep model multiblock (faces as trimmed analytic or NURBS surfaces sharing edges).">
-        STEP and IGES files are read with names, colours and assemblies; the shape is healed
-        (ShapeFix) when Heal is on, converted (planes, cylinders, cones, spheres and tori stay
+        STEP and IGES files are read with names, colours and assemblies; the faces and shells
+        that fail the conversion's checks are healed (ShapeFix) when Heal is on, converted (planes, cylinders, cones, spheres and tori stay
         analytic, other surfaces become NURBS), and written as blocks Vertices, Edges
         and Faces (docs/model-format.md). Faces that cannot be converted are left out with a
         warning.
@@ -18,7 +18,15 @@
       </StringVectorProperty>
       <IntVectorProperty name="Heal" command="SetHeal" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Heal the shape with ShapeFix_Shape before converting it.</Documentation>
+        <Documentation>Heal with OCCT's ShapeFix the faces and shells that fail the checks
+          the conversion relies on (an edge without a curve, edges that do not chain, (u,v)
+          curves that do not meet, a face of a shell turned over).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="HealWholeShape" command="SetHealWholeShape" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>With Heal on, heal the whole shape with ShapeFix_Shape instead (slower
+          than reading most files).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="DetailedWarnings" command="SetDetailedWarnings"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">

@@ -26,8 +26,12 @@ namespace cad
 
 struct LoadOptions
 {
-  /// Run ShapeFix_Shape on the shape read (LoadedShape::HealingFixes counts what it did).
+  /// Heal what OCCT's shape healing can: by default only the faces and shells that fail the
+  /// checks the conversion relies on (CADHeal.h: HealFaults), with HealWholeShape the whole
+  /// shape (ShapeFix_Shape: slower than reading most files). LoadedShape::HealingFixes counts
+  /// what it changed.
   bool Heal = true;
+  bool HealWholeShape = false;
   /// Read names, colours and assemblies through an XCAF document (STEP, IGES); when off, the
   /// plain STEPControl_Reader / IGESControl_Reader is used.
   bool UseXCAF = true;
@@ -48,10 +52,11 @@ struct LoadedShape
   std::string SourceFile;
   std::string Format; // "STEP", "IGES" or "BREP"
   bool FromXCAF = false;
-  /// The number of fixes ShapeFix_Shape made: the messages it recorded (one per change to a
-  /// sub-shape: an edge added, removed or reordered in a wire, a missing pcurve or 3D curve
-  /// built, a tolerance or orientation fixed, a wire or shell rebuilt, ...), at least 1 when
-  /// it reports any DONE status. 0: healing changed nothing (or was off).
+  /// What healing changed: the faces and shells it fixed (by default), or with HealWholeShape
+  /// the messages ShapeFix_Shape recorded (one per change to a sub-shape: an edge added,
+  /// removed or reordered in a wire, a missing pcurve or 3D curve built, a tolerance or
+  /// orientation fixed, a wire or shell rebuilt, ...; at least 1 when it reports any DONE
+  /// status). 0: healing changed nothing (or was off).
   int HealingFixes = 0;
   std::vector<std::string> Warnings;
   std::vector<FaceAttributes> Faces; // per face of Shape (FaceId - 1); empty without XCAF data

@@ -2,14 +2,15 @@
 # is found and LT_WITH_CAD is on (top-level CMakeLists.txt). OCCT stays in this folder: the
 # Filters module never sees it.
 #
-# LatticeTriangulationCADShape: plain C++ + OCCT, no VTK (CADShape.h: CADRead.cxx reads and
-# heals, CADConvert.cxx converts into a lattice::Model; OcctSignals.h), a static PIC library
-# that the module and other tools link. OCCT headers are SYSTEM includes (they raise warnings
+# LatticeTriangulationCADShape: plain C++ + OCCT, no VTK (CADShape.h: CADRead.cxx reads,
+# CADHeal.cxx heals what fails its checks, CADConvert.cxx converts into a lattice::Model;
+# OcctSignals.h), a static PIC library that the module and other tools link. OCCT headers are SYSTEM includes (they raise warnings
 # under -Wall -Wextra -Wshadow).
 set(LT_CAD_OCCT_LIBRARIES TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo
   TKShHealing TKXSBase TKSTEP TKIGES TKLCAF TKCAF TKXCAF TKXDESTEP TKXDEIGES)
 add_library(LatticeTriangulationCADShape STATIC "${CMAKE_CURRENT_SOURCE_DIR}/CADRead.cxx"
-  "${CMAKE_CURRENT_SOURCE_DIR}/CADConvert.cxx" "${CMAKE_CURRENT_SOURCE_DIR}/OcctSignals.cxx")
+  "${CMAKE_CURRENT_SOURCE_DIR}/CADHeal.cxx" "${CMAKE_CURRENT_SOURCE_DIR}/CADConvert.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/OcctSignals.cxx")
 add_library(LatticeTriangulation::CADShape ALIAS LatticeTriangulationCADShape)
 set_target_properties(LatticeTriangulationCADShape PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(LatticeTriangulationCADShape

@@ -45,6 +45,7 @@ int vtkCADReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
   this->UpdateProgress(0.0);
   lattice::cad::LoadOptions options;
   options.Heal = this->Heal;
+  options.HealWholeShape = this->HealWholeShape;
   lattice::cad::LoadedShape loaded;
   std::string error;
   if (!lattice::cad::LoadShape(this->FileName, options, loaded, error))
@@ -87,6 +88,7 @@ void vtkCADReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "Heal: " << (this->Heal ? "on" : "off") << "\n";
+  os << indent << "HealWholeShape: " << (this->HealWholeShape ? "on" : "off") << "\n";
   os << indent << "DetailedWarnings: " << (this->DetailedWarnings ? "on" : "off") << "\n";
   os << indent << "HealingFixes: " << this->HealingFixes << "\n";
   os << indent << "NumberOfFaces: " << this->NumberOfFaces << " (left out "

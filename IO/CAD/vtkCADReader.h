@@ -5,7 +5,8 @@
  * analytic or NURBS surface whose trim curves refer to shared edges).
  *
  * The file is read (STEP and IGES with names, colours and assemblies), healed when Heal is on
- * (GetHealingFixes() says how many fixes that made), converted (lattice::cad::ShapeToModel:
+ * (the faces and shells that fail the conversion's checks; with HealWholeShape the whole shape;
+ * GetHealingFixes() says how many fixes that made), converted (lattice::cad::ShapeToModel:
  * elementary surfaces stay analytic, others become NURBS in their own parameters) and written out
  * with lattice::input::ModelToBlocks. Faces that cannot be converted are left out with a warning;
  * a missing, unreadable or empty file is an error (RequestData fails, the output is empty).
@@ -32,10 +33,20 @@ public:
   ///@}
 
   ///@{
-  /// Heal the shape with ShapeFix_Shape before converting it (default on).
+  /// Heal with OCCT's ShapeFix the faces and shells that fail the checks the conversion relies
+  /// on (an edge without a curve, edges that do not chain, (u,v) curves that do not meet, a
+  /// face of a shell turned over: lattice::cad::HealFaults) before converting (default on).
   vtkSetMacro(Heal, bool);
   vtkGetMacro(Heal, bool);
   vtkBooleanMacro(Heal, bool);
+  ///@}
+
+  ///@{
+  /// With Heal on, heal the whole shape with ShapeFix_Shape instead (default off: it rebuilds
+  /// every wire, which takes longer than reading most files).
+  vtkSetMacro(HealWholeShape, bool);
+  vtkGetMacro(HealWholeShape, bool);
+  vtkBooleanMacro(HealWholeShape, bool);
   ///@}
 
   ///@{
@@ -70,6 +81,7 @@ protected:
 
   char* FileName = nullptr;
   bool Heal = true;
+  bool HealWholeShape = false;
   bool DetailedWarnings = false;
   int HealingFixes = 0;
   int NumberOfFaces = 0;
