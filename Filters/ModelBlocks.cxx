@@ -59,16 +59,16 @@ void SetBlock(vtkMultiBlockDataSet* parent, unsigned int k, vtkDataObject* block
 constexpr int FormatVersion = 2;
 
 // An analytic face's surface block: one point, its frame's origin (the face's field data
-// holds the surface; readers of format 1 reject the face instead of misreading it).
-vtkSmartPointer<vtkStructuredGrid> AnalyticGrid(const AnalyticSurfaceData& a)
+// holds the surface; readers of format 1 reject the face instead of misreading it). Polydata,
+// not a structured grid: building one of those costs seven times as much, on every face.
+vtkSmartPointer<vtkPolyData> AnalyticPoint(const AnalyticSurfaceData& a)
 {
-  auto grid = vtkSmartPointer<vtkStructuredGrid>::New();
-  grid->SetDimensions(1, 1, 1);
+  auto point = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->InsertNextPoint(a.Origin.data());
-  grid->SetPoints(points);
-  return grid;
+  point->SetPoints(points);
+  return point;
 }
 
 void AddAnalytic(vtkFieldData* fd, const AnalyticSurfaceData& a)
@@ -433,8 +433,10 @@ void ModelToBlocks(const Model& model, vtkMultiBlockDataSet* out)
     vtkNew<vtkMultiBlockDataSet> block;
     block->SetNumberOfBlocks(2);
     const bool analytic = face.Analytic.Type != AnalyticSurfaceData::Kind::None;
-    SetBlock(
-      block, 0, analytic ? AnalyticGrid(face.Analytic) : SurfaceGrid(face.Surface), "Surface");
+    if (analytic)
+      SetBlock(block, 0, AnalyticPoint(face.Analytic), "Surface");
+    else
+      SetBlock(block, 0, SurfaceGrid(face.Surface), "Surface");
     vtkSmartPointer<vtkPolyData> curves = TrimCurvePolyData(face);
     SetBlock(block, 1, curves, "TrimCurves");
     // The face's attributes on its TrimCurves leaf: VTK's XML multiblock files keep the field
@@ -555,12 +557,12 @@ bool ModelFromBlocks(vtkMultiBlockDataSet* blocks, Model& model, std::string& er
     auto* block = vtkMultiBlockDataSet::SafeDownCast(faces->GetBlock(f));
     ModelFace face;
     face.Id = static_cast<int>(f) + 1;
-    auto* grid = block ? vtkStructuredGrid::SafeDownCast(Named(block, "Surface")) : nullptr;
+    vtkDataObject* surface = block ? Named(block, "Surface") : nullptr;
     auto* curves = block ? vtkPolyData::SafeDownCast(Named(block, "TrimCurves")) : nullptr;
-    if (!grid || !curves)
+    if (!surface || !curves)
     {
-      error = "face block " + std::to_string(f) +
-        " needs blocks Surface (vtkStructuredGrid) and TrimCurves (vtkPolyData)";
+      error =
+        "face block " + std::to_string(f) + " needs blocks Surface and TrimCurves (vtkPolyData)";
       return false;
     }
     vtkFieldData* ffd = curves->GetFieldData();
@@ -603,7 +605,13 @@ bool ModelFromBlocks(vtkMultiBlockDataSet* blocks, Model& model, std::string& er
         return false;
       }
     }
-    else if (!ReadSurface(grid, face.Surface, why))
+    else if (!vtkStructuredGrid::SafeDownCast(surface))
+    {
+      error = "face " + std::to_string(face.Id) +
+        ": its Surface block is not a vtkStructuredGrid (a NURBS control net)";
+      return false;
+    }
+    else if (!ReadSurface(vtkStructuredGrid::SafeDownCast(surface), face.Surface, why))
     {
       error = "face " + std::to_string(face.Id) + ": " + why;
       return false;

@@ -11,13 +11,17 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStructuredGrid.h"
 #include "vtkXMLMultiBlockDataReader.h"
 #include "vtkXMLMultiBlockDataWriter.h"
 
@@ -112,6 +116,15 @@ vtkSmartPointer<vtkMultiBlockDataSet> Blocks(const lattice::Model& model)
   lattice::input::ModelToBlocks(model, blocks);
   return blocks;
 }
+vtkDataObject* Named(vtkMultiBlockDataSet* parent, const char* name)
+{
+  for (unsigned int k = 0; k < parent->GetNumberOfBlocks(); ++k)
+    if (parent->HasMetaData(k) &&
+      std::string(parent->GetMetaData(k)->Get(vtkCompositeDataSet::NAME())) == name)
+      return parent->GetBlock(k);
+  return nullptr;
+}
+
 } // namespace
 
 TEST(ModelInput, FormatRoundTripsThroughVtm)
@@ -214,6 +227,28 @@ TEST(ModelInput, AnalyticFacesRoundTripAndVersionsAreChecked)
   auto first = Blocks(test_models::Box(1.0, 1.0, 1.0));
   vtkIntArray::SafeDownCast(first->GetFieldData()->GetArray("LatticeModel"))->SetValue(0, 1);
   EXPECT_TRUE(lattice::input::ModelFromBlocks(first, back, error)) << error;
+
+  // An analytic face's Surface block is one point: written as polydata, read whatever the
+  // dataset (files written before hold a one-point structured grid); a NURBS face needs its
+  // control net as a structured grid.
+  auto blocks = Blocks(box);
+  auto* faces = vtkMultiBlockDataSet::SafeDownCast(Named(blocks, "Faces"));
+  ASSERT_NE(faces, nullptr);
+  auto* analyticFace = vtkMultiBlockDataSet::SafeDownCast(faces->GetBlock(3));
+  EXPECT_NE(vtkPolyData::SafeDownCast(analyticFace->GetBlock(0)), nullptr);
+  vtkNew<vtkStructuredGrid> onePoint;
+  onePoint->SetDimensions(1, 1, 1);
+  vtkNew<vtkPoints> origin;
+  origin->InsertNextPoint(a.Origin.data());
+  onePoint->SetPoints(origin);
+  analyticFace->SetBlock(0, onePoint);
+  ASSERT_TRUE(lattice::input::ModelFromBlocks(blocks, back, error)) << error;
+  EXPECT_EQ(back.Faces[3].Analytic.Radius, a.Radius);
+  auto* nurbsFace = vtkMultiBlockDataSet::SafeDownCast(faces->GetBlock(0));
+  nurbsFace->SetBlock(0, vtkSmartPointer<vtkPolyData>::New());
+  EXPECT_FALSE(lattice::input::ModelFromBlocks(blocks, back, error));
+  EXPECT_NE(error.find("face 1: its Surface block is not a vtkStructuredGrid"), std::string::npos)
+    << error;
 }
 
 TEST(ModelInput, TriangulatorMeshesAClosedModel)
