@@ -15,6 +15,7 @@ namespace
 
 using lattice::AnalyticSurface;
 using lattice::AnalyticSurfaceData;
+using lattice::Domain;
 using Kind = AnalyticSurfaceData::Kind;
 using V3 = std::array<double, 3>;
 
@@ -218,4 +219,142 @@ TEST(AnalyticSurface, InvalidDataIsNamed)
   for (Kind kind : Kinds)
     EXPECT_EQ(lattice::AnalyticKindFromName(lattice::AnalyticKindName(kind)), kind);
   EXPECT_EQ(lattice::AnalyticKindFromName("Klein"), Kind::None);
+}
+
+namespace
+{
+
+// The unit normal at (u,v).
+V3 UnitNormal(const AnalyticSurface& s, double u, double v)
+{
+  double p[3], du[3], dv[3];
+  s.Evaluate(u, v, p, du, dv);
+  V3 n = Cross({ { du[0], du[1], du[2] } }, { { dv[0], dv[1], dv[2] } });
+  const double length = std::sqrt(Dot(n, n));
+  for (double& c : n)
+    c /= length;
+  return n;
+}
+
+// Random surfaces of every kind, and the ones whose surface crosses its axis: a spindle torus
+// (minor radius over major) and a cone over both sheets.
+std::vector<AnalyticSurfaceData> DistanceCases(std::mt19937& rng)
+{
+  std::vector<AnalyticSurfaceData> cases;
+  for (Kind kind : Kinds)
+    for (int c = 0; c < 12; ++c)
+      cases.push_back(RandomSurface(kind, rng));
+  AnalyticSurfaceData spindle = RandomSurface(Kind::Torus, rng);
+  spindle.Radius = 8.25;
+  spindle.MinorRadius = 54.87;
+  spindle.Range = { 0.0, 1.45, 4.37, 4.54 }; // past the axis: R + r cos v < 0
+  cases.push_back(spindle);
+  AnalyticSurfaceData cone = RandomSurface(Kind::Cone, rng);
+  cone.Radius = 7.5;
+  cone.SemiAngle = 0.785;
+  cone.Range = { 0.0, 6.28, -24.7, -17.7 }; // rho = R + v sin a < 0
+  cases.push_back(cone);
+  return cases;
+}
+
+} // namespace
+
+TEST(AnalyticSurface, DistanceToIsTheDistanceAlongTheNormal)
+{
+  std::mt19937 rng(17);
+  for (const AnalyticSurfaceData& d : DistanceCases(rng))
+  {
+    const AnalyticSurface s(d);
+    const double size = 1.0 + std::abs(d.Radius) + d.MinorRadius;
+    std::uniform_real_distribution<double> u(d.Range.u0, d.Range.u1), v(d.Range.v0, d.Range.v1),
+      offset(-1e-3 * size, 1e-3 * size);
+    for (int k = 0; k < 50; ++k)
+    {
+      const double uk = u(rng), vk = v(rng), t = k == 0 ? 0.0 : offset(rng);
+      double p[3], du[3], dv[3];
+      s.Evaluate(uk, vk, p, du, dv);
+      const V3 n = UnitNormal(s, uk, vk);
+      const double q[3] = { p[0] + t * n[0], p[1] + t * n[1], p[2] + t * n[2] };
+      double distance = -1.0;
+      ASSERT_TRUE(s.DistanceTo(q, distance));
+      EXPECT_NEAR(distance, std::abs(t), 1e-9 * size)
+        << lattice::AnalyticKindName(d.Type) << " R " << d.Radius << " r " << d.MinorRadius
+        << " at " << uk << ", " << vk;
+    }
+  }
+}
+
+// Every flat triangle through three surface points of a cell of at most hu x hv stays within
+// the bound DistanceBounds gives for that size (the largest over the pieces the cell
+// touches), measured against the surface by DistanceTo on a fine barycentric grid; and on a
+// cylinder the bound is the sagitta: a cell's own triangles reach it.
+TEST(AnalyticSurface, DistanceBoundsHoldForFlatTrianglesInACell)
+{
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int checked = 0;
+  for (const AnalyticSurfaceData& d : DistanceCases(rng))
+  {
+    const AnalyticSurface s(d);
+    const Domain& r = d.Range;
+    for (int c = 0; c < 20; ++c)
+    {
+      // Cells from a tenth of the range to all of it, each direction on its own.
+      const double hu = (r.u1 - r.u0) * std::pow(10.0, -unit(rng)) * (c % 4 == 0 ? 1.0 : 0.3);
+      const double hv = (r.v1 - r.v0) * std::pow(10.0, -unit(rng)) * (c % 3 == 0 ? 1.0 : 0.3);
+      lattice::Surface::SecondDerivativeGrid g;
+      ASSERT_TRUE(s.DistanceBounds(hu, hv, g));
+      const double u0 = r.u0 + (r.u1 - r.u0 - std::min(hu, r.u1 - r.u0)) * unit(rng);
+      const double v0 = r.v0 + (r.v1 - r.v0 - std::min(hv, r.v1 - r.v0)) * unit(rng);
+      double bound = 0.0;
+      for (std::size_t k = 0; k + 1 < g.V.size(); ++k)
+        if (g.V[k] < v0 + hv && g.V[k + 1] > v0)
+        {
+          const auto& m = g.M[k];
+          bound = std::max(bound, (m.Muu * hu * hu + 2 * m.Muv * hu * hv + m.Mvv * hv * hv) / 8);
+        }
+      double ownTriangles = 0.0;
+      for (int t = 0; t < 12; ++t)
+      {
+        // The cell's own two triangles first, then random ones in it.
+        double uv[3][2];
+        for (int k = 0; k < 3; ++k)
+        {
+          const bool own = t < 2;
+          const int corner = own ? (t == 0 ? (int[]){ 0, 1, 3 }[k] : (int[]){ 0, 3, 2 }[k]) : 0;
+          uv[k][0] = u0 + hu * (own ? corner % 2 : unit(rng));
+          uv[k][1] = v0 + hv * (own ? corner / 2 : unit(rng));
+        }
+        double p[3][3], du[3], dv[3];
+        for (int k = 0; k < 3; ++k)
+          s.Evaluate(uv[k][0], uv[k][1], p[k], du, dv);
+        double worst = 0.0;
+        const int m = 12;
+        for (int i = 0; i <= m; ++i)
+          for (int j = 0; i + j <= m; ++j)
+          {
+            const double w[3] = { double(i) / m, double(j) / m, double(m - i - j) / m };
+            double x[3];
+            for (int k = 0; k < 3; ++k)
+              x[k] = w[0] * p[0][k] + w[1] * p[1][k] + w[2] * p[2][k];
+            double distance = 0.0;
+            s.DistanceTo(x, distance);
+            worst = std::max(worst, distance);
+          }
+        if (t < 2)
+          ownTriangles = std::max(ownTriangles, worst);
+        EXPECT_LE(worst, bound * (1.0 + 1e-9) + 1e-12 * (1.0 + d.Radius))
+          << lattice::AnalyticKindName(d.Type) << " R " << d.Radius << " r " << d.MinorRadius
+          << " a " << d.SemiAngle << " cell " << u0 << " " << v0 << " " << hu << " x " << hv;
+        ++checked;
+      }
+      // The cell's own widest sagitta against the bound (which takes the widest radius over
+      // the pieces and a cell beyond): all of it on a cylinder.
+      if (d.Type == Kind::Cylinder && hu < 1.0)
+      {
+        EXPECT_GE(ownTriangles, 0.9 * bound) << "cylinder R " << d.Radius << " hu " << hu;
+      }
+    }
+  }
+  EXPECT_GT(checked, 10000);
 }

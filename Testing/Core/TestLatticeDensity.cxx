@@ -3,6 +3,7 @@
 // aspect that meets it, found by bisection on the measured deviation), and the edge-length
 // limit holds.
 #include "AccuracySurfaces.h"
+#include "AnalyticSurface.h"
 #include "LatticeDensity.h"
 #include "MeshMeasures.h"
 #include "NurbsShapes.h"
@@ -420,4 +421,70 @@ TEST(LatticeDensityFewestCells, MeetsTheToleranceWithNoMoreCellsThanSquareCells)
   // lattice again).
   EXPECT_EQ(fewer + same, runs);
   EXPECT_GE(fewer, 10) << fewer << " of " << runs;
+}
+
+// DistanceToSurface (CAD faces): the tolerance as a distance to the surface. Analytic faces
+// get lattices no denser than the same-(u,v) rule, often much coarser (a cone: the sagitta
+// alone), and meshes within the tolerance measured against the surface as a set; surfaces
+// without distance bounds get the same lattice as without the request.
+TEST(LatticeDensityDistanceToSurface, AnalyticFacesAreCoarserAndStayWithin)
+{
+  using lattice::AnalyticSurfaceData;
+  using Kind = AnalyticSurfaceData::Kind;
+  auto analytic = [](Kind kind, double R, double r, double a, Domain range)
+  {
+    AnalyticSurfaceData d;
+    d.Type = kind;
+    d.Radius = R;
+    d.MinorRadius = r;
+    d.SemiAngle = a;
+    d.Range = range;
+    return d;
+  };
+  const AnalyticSurfaceData cases[] = {
+    analytic(Kind::Cylinder, 5.0, 0.0, 0.0, { 0, 2 * M_PI, -17, 17 }),
+    analytic(Kind::Cone, 7.5, 0.0, M_PI / 4, { 0, 2 * M_PI, -24.75, -17.68 }), // a screw's
+    analytic(Kind::Cone, 2.0, 0.0, 0.3, { 0, M_PI, 0, 4 }),
+    analytic(Kind::Sphere, 3.0, 0.0, 0.0, { 0, 2 * M_PI, -1.2, 1.2 }),
+    analytic(Kind::Torus, 3.0, 1.0, 0.0, { 0, M_PI, 0, 2 * M_PI }),
+    analytic(Kind::Torus, 8.25, 54.87, 0.0, { 0, 1.45, 4.37, 4.54 }), // spindle, near its axis
+  };
+  int coarser = 0;
+  for (const AnalyticSurfaceData& data : cases)
+  {
+    const lattice::AnalyticSurface s(data);
+    ASSERT_TRUE(s.Error().empty()) << s.Error();
+    const double size = std::abs(data.Radius) + data.MinorRadius + 10.0;
+    for (double relative : { 1e-2, 1e-3, 1e-4 })
+      for (bool trimmed : { false, true })
+      {
+        const double tolerance = relative * size;
+        DensityRequest request;
+        request.ChordalTolerance = tolerance;
+        request.NodeSnapFraction = trimmed ? 0.1 : 0.0;
+        request.CellShape = DensityRequest::Shape::FewestCells;
+        const DensityChoice same = ChooseDensity(s, data.Range, request);
+        request.DistanceToSurface = true;
+        const DensityChoice distance = ChooseDensity(s, data.Range, request);
+        const char* name = lattice::AnalyticKindName(data.Type);
+        EXPECT_LE(double(distance.NU) * distance.NV, double(same.NU) * same.NV) << name;
+        coarser += double(distance.NU) * distance.NV < 0.75 * double(same.NU) * same.NV;
+        EXPECT_LE(distance.DeviationBound, tolerance) << name;
+        const DeviationSummary measured = Measure(s, data.Range, distance.NU, distance.NV,
+          trimmed ? EllipseIn(data.Range) : std::vector<Loop>());
+        EXPECT_GT(measured.Triangles, 0u);
+        EXPECT_LE(measured.Max, tolerance) << name << " at " << relative;
+      }
+  }
+  EXPECT_GE(coarser, 12) << "of 36 runs a quarter fewer cells or better";
+
+  const NurbsSurface torus(NurbsTorus(1.0, 0.3));
+  DensityRequest request;
+  request.ChordalTolerance = 1e-3;
+  request.CellShape = DensityRequest::Shape::FewestCells;
+  const DensityChoice same = ChooseDensity(torus, torus.ParameterDomain(), request);
+  request.DistanceToSurface = true;
+  const DensityChoice distance = ChooseDensity(torus, torus.ParameterDomain(), request);
+  EXPECT_EQ(distance.NU, same.NU);
+  EXPECT_EQ(distance.NV, same.NV);
 }

@@ -535,15 +535,13 @@ bool ChooseFewestCells(const Sampled& s, const Domain& d, const DensityRequest& 
   return true;
 }
 
-} // namespace
-
-DensityChoice ChooseDensity(
-  const Surface& surface, const Domain& domain, const DensityRequest& request)
+// ChooseDensity with the second-derivative bounds of `s`; at least minNU x minNV cells.
+DensityChoice ChooseWith(const Surface& surface, const Domain& domain,
+  const DensityRequest& request, const Sampled& s, int minNU = 1, int minNV = 1)
 {
   DensityChoice choice;
   const double width = domain.u1 - domain.u0;
   const double height = domain.v1 - domain.v0;
-  const Sampled s = Sample(surface, domain, std::max(4, request.MinimumSamples));
   choice.Guaranteed = s.Guaranteed;
   const double rho = CellAspect(s, width, height);
   choice.CellAspect = rho;
@@ -570,10 +568,74 @@ DensityChoice ChooseDensity(
     fewest.Capped = false;
     choice = fewest;
   }
+  choice.NU = std::max(choice.NU, minNU);
+  choice.NV = std::max(choice.NV, minNV);
   const double hvChosen = height / choice.NV;
   choice.DeviationBound = bound(choice.NU, choice.NV);
   choice.EdgeLengthBound =
     EdgePerHv(s, (width / choice.NU) / hvChosen, request.NodeSnapFraction) * hvChosen;
+  return choice;
+}
+
+} // namespace
+
+DensityChoice ChooseDensity(
+  const Surface& surface, const Domain& domain, const DensityRequest& request)
+{
+  const Sampled s = Sample(surface, domain, std::max(4, request.MinimumSamples));
+  DensityChoice choice = ChooseWith(surface, domain, request, s);
+  Sampled guess = s;
+  if (!request.DistanceToSurface || !(request.ChordalTolerance > 0.0) ||
+    !surface.DistanceBounds(0.0, 0.0, guess.Second))
+    return choice;
+  // The distance bounds hold for cells up to a size, and grow with it: from the lattice their
+  // second-order part alone gives (no coarser can do), for each row count the fewest columns
+  // whose bound for their own cell size meets the tolerance; the fewest cells of those.
+  const DensityChoice first = ChooseWith(surface, domain, request, guess);
+  const double width = domain.u1 - domain.u0, height = domain.v1 - domain.v0;
+  const double snap = request.NodeSnapFraction, grow = 1.0 + 2.0 * snap;
+  const int maxRes = std::max(1, request.MaximumResolution);
+  Sampled at = s;
+  auto meets = [&](int nu, int nv)
+  {
+    const double hu = width / nu, hv = height / nv;
+    if (request.MaximumEdgeLength > 0.0 &&
+      EdgePerHv(s, hu / hv, snap) * hv > request.MaximumEdgeLength)
+      return false;
+    return surface.DistanceBounds(grow * hu, grow * hv, at.Second) &&
+      LatticeBound(at, domain, nu, nv, snap) <= request.ChordalTolerance;
+  };
+  double best = static_cast<double>(choice.NU) * choice.NV;
+  int bestU = 0, bestV = 0;
+  for (int nv = first.NV; nv <= maxRes;
+       nv = nv < 64 ? nv + 1 : static_cast<int>(std::ceil(nv * 1.03)))
+  {
+    if (static_cast<double>(nv) * first.NU >= best)
+      break;
+    if (!meets(maxRes, nv))
+      continue;
+    int lo = first.NU - 1, hi = maxRes; // hi meets the tolerance, lo does not (or is below)
+    while (hi - lo > 1)
+    {
+      const int mid = lo + (hi - lo) / 2;
+      (meets(mid, nv) ? hi : lo) = mid;
+    }
+    if (static_cast<double>(hi) * nv < best)
+    {
+      best = static_cast<double>(hi) * nv;
+      bestU = hi;
+      bestV = nv;
+    }
+  }
+  if (bestU == 0)
+    return choice;
+  surface.DistanceBounds(grow * width / bestU, grow * height / bestV, at.Second);
+  choice.NU = bestU;
+  choice.NV = bestV;
+  choice.Capped = false;
+  choice.CellAspect = (width / bestU) / (height / bestV);
+  choice.DeviationBound = LatticeBound(at, domain, bestU, bestV, snap);
+  choice.EdgeLengthBound = EdgePerHv(s, choice.CellAspect, snap) * height / bestV;
   return choice;
 }
 

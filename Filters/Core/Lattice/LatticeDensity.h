@@ -47,6 +47,11 @@ struct DensityRequest
     FewestCells
   };
   Shape CellShape = Shape::SquareIn3D;
+  /// The tolerance bounds the distance from the mesh to the surface as a set, as CAD meshers
+  /// and their checkers measure it, rather than to the surface point at the same (u,v): a
+  /// surface that can bound that distance (Surface::DistanceBounds: the analytic ones) gets the
+  /// coarser of the two lattices. For a CAD model's faces.
+  bool DistanceToSurface = false;
 };
 
 struct DensityChoice

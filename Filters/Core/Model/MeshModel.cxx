@@ -1223,6 +1223,9 @@ bool MeshModel(
         // line inside it, a cylinder none along its axis): the large cut cells that gives are
         // meshed by the constrained Delaunay triangulation (DelaunayPlainCells), refined or not.
         request.CellShape = DensityRequest::Shape::FewestCells;
+        // The tolerance is a distance to the face, as BRepMesh's deflection and the checkers
+        // measure it (MeasureChordalDeviation then measures that too, where it can).
+        request.DistanceToSurface = true;
         const DensityChoice choice = ChooseDensity(*fs.Surface, fs.Dom, request);
         fs.NU = choice.NU;
         fs.NV = choice.NV;

@@ -224,6 +224,216 @@ bool AnalyticSurface::SecondDerivativeBounds(SecondDerivativeGrid& out) const
   return true;
 }
 
+namespace
+{
+
+// A surface of revolution S = O + rho(v) C(u) + z(v) Z at one v: the sizes the distance bound
+// needs. Normal parts (L, M, N) and tangential parts (T) of S_uu, S_uv, S_vv, the full sizes
+// (F), how fast the unit normal turns along u and v, and |S_u|, |S_v|.
+struct RevolutionFacts
+{
+  double L = 0.0, M = 0.0, N = 0.0;
+  double Tuu = 0.0, Tuv = 0.0, Tvv = 0.0;
+  double Fuu = 0.0, Fuv = 0.0, Fvv = 0.0;
+  double TurnU = 0.0, TurnV = 0.0;
+  double Su = 0.0, Sv = 0.0;
+  double Rho = 0.0;         // signed
+  bool CrossesAxis = false; // rho changes sign (over an interval)
+};
+
+// Cylinder and cone: rho = R + v sin a, S_v = sin a C + cos a Z (unit), n = cos a C - sin a Z;
+// S_uu = -rho C = -rho (cos a n + sin a S_v), S_uv = sin a C' (tangential), S_vv = 0.
+// Sphere and torus (a sphere is a torus of major radius 0): rho = R + r cos v, n = cos v C +
+// sin v Z; S_uu = -rho C = -rho (cos v n - sin v t), S_uv = -r sin v C' (tangential), S_vv =
+// -r n.
+RevolutionFacts FactsAt(const AnalyticSurfaceData& d, double v)
+{
+  RevolutionFacts f;
+  if (d.Type == Kind::Cylinder || d.Type == Kind::Cone)
+  {
+    const double a = d.Type == Kind::Cone ? d.SemiAngle : 0.0;
+    f.Rho = d.Radius + v * std::sin(a);
+    const double rho = std::abs(f.Rho);
+    f.L = rho * std::cos(a);
+    f.Tuu = rho * std::abs(std::sin(a));
+    f.Tuv = f.Fuv = std::abs(std::sin(a));
+    f.Fuu = rho;
+    f.TurnU = std::cos(a);
+    f.Su = rho;
+    f.Sv = 1.0;
+    return f;
+  }
+  const double R = d.Type == Kind::Sphere ? 0.0 : d.Radius;
+  const double r = d.Type == Kind::Sphere ? d.Radius : d.MinorRadius;
+  f.Rho = R + r * std::cos(v);
+  const double rho = std::abs(f.Rho);
+  f.L = rho * std::abs(std::cos(v));
+  f.Tuu = rho * std::abs(std::sin(v));
+  f.Fuu = rho;
+  f.Tuv = f.Fuv = r * std::abs(std::sin(v));
+  f.N = f.Fvv = r;
+  f.TurnU = std::abs(std::cos(v));
+  f.TurnV = 1.0;
+  f.Su = rho;
+  f.Sv = r;
+  return f;
+}
+
+// Maxima (minima for Su, Sv) over [v0, v1], sampled, with each quantity's Lipschitz constant
+// times half the sample step added (subtracted): every quantity is a product of |R + r cos v|,
+// |cos v|, |sin v| or linear in v.
+RevolutionFacts FactsOver(const AnalyticSurfaceData& d, double v0, double v1)
+{
+  const int n = 64;
+  RevolutionFacts m = FactsAt(d, v0);
+  for (int k = 1; k <= n; ++k)
+  {
+    const RevolutionFacts f = FactsAt(d, v0 + (v1 - v0) * k / n);
+    m.L = std::max(m.L, f.L);
+    m.N = std::max(m.N, f.N);
+    m.Tuu = std::max(m.Tuu, f.Tuu);
+    m.Tuv = std::max(m.Tuv, f.Tuv);
+    m.Fuu = std::max(m.Fuu, f.Fuu);
+    m.Fuv = std::max(m.Fuv, f.Fuv);
+    m.Fvv = std::max(m.Fvv, f.Fvv);
+    m.TurnU = std::max(m.TurnU, f.TurnU);
+    m.Su = std::min(m.Su, f.Su);
+    m.Sv = std::min(m.Sv, f.Sv);
+    m.CrossesAxis = m.CrossesAxis || (f.Rho < 0.0) != (m.Rho < 0.0) || f.Rho == 0.0;
+  }
+  const bool cone = d.Type == Kind::Cylinder || d.Type == Kind::Cone;
+  const double r = d.Type == Kind::Sphere ? d.Radius : d.MinorRadius;
+  const double R = d.Type == Kind::Torus ? std::abs(d.Radius) : 0.0;
+  const double length = cone ? std::abs(std::sin(d.Type == Kind::Cone ? d.SemiAngle : 0.0))
+                             : R + 2.0 * r; // of rho, rho cos v, rho sin v
+  const double half = 0.5 * (v1 - v0) / n;
+  m.L += length * half;
+  m.Tuu += length * half;
+  m.Fuu += length * half;
+  m.Tuv += (cone ? 0.0 : r) * half;
+  m.Fuv += (cone ? 0.0 : r) * half;
+  m.TurnU += (cone ? 0.0 : 1.0) * half;
+  m.Su = std::max(0.0, m.Su - length * half);
+  return m;
+}
+
+double Form(const Surface::SecondDerivativeBound& b, double hu, double hv)
+{
+  return (b.Muu * hu * hu + 2.0 * b.Muv * hu * hv + b.Mvv * hv * hv) / 8.0;
+}
+
+// F / S^2 with 0 / 0 = 0 (a term the surface does not have).
+double Over(double f, double s2)
+{
+  return f == 0.0 ? 0.0 : f / s2;
+}
+
+} // namespace
+
+bool AnalyticSurface::DistanceBounds(double hu, double hv, SecondDerivativeGrid& out) const
+{
+  if (!this->Message.empty())
+    return false;
+  const AnalyticSurfaceData& d = this->D;
+  const Domain& r = d.Range;
+  out.U = { r.u0, r.u1 };
+  out.V.clear();
+  out.M.clear();
+  if (d.Type == Kind::Plane)
+  {
+    out.V = { r.v0, r.v1 };
+    out.M.push_back({ 0.0, 0.0, 0.0 });
+    return true;
+  }
+  const int pieces = d.Type == Kind::Cylinder ? 1 : 16;
+  for (int k = 0; k <= pieces; ++k)
+    out.V.push_back(k == pieces ? r.v1 : r.v0 + (r.v1 - r.v0) * k / pieces);
+  for (int k = 0; k < pieces; ++k)
+  {
+    // Over the piece and what a cell touching it reaches, within the range and a tenth of it
+    // (and of a cell) beyond: the lattice covers the face's range, snapped nodes reach a
+    // little past it.
+    const std::size_t kk = static_cast<std::size_t>(k);
+    const double margin = 0.1 * (r.v1 - r.v0) + 0.1 * hv;
+    const RevolutionFacts f = FactsOver(
+      d, std::max(out.V[kk] - hv, r.v0 - margin), std::min(out.V[kk + 1] + hv, r.v1 + margin));
+    const SecondDerivativeBound full{ f.Fuu, f.Fuv, f.Fvv };
+    if (d.Type == Kind::Cone && (f.CrossesAxis || f.Su == 0.0))
+    {
+      // Past the apex the strip is two: the same-(u,v) bound.
+      out.M.push_back({ f.Fuu * (1.0 + 1e-12), f.Fuv * (1.0 + 1e-12), 0.0 });
+      continue;
+    }
+    if (d.Type == Kind::Cylinder || d.Type == Kind::Cone)
+    {
+      // A cell between two generators is a strip of a developable surface: its corners are
+      // coplanar and any flat triangle through points of it lies in its convex hull, between
+      // that plane and the surface, so within the sagitta rho cos a (1 - cos(hu / 2)) <= rho
+      // cos a hu^2 / 8 at the cell's widest (the reach of snapped nodes included by the caller).
+      out.M.push_back({ f.L * (1.0 + 1e-12), 0.0, 0.0 });
+      continue;
+    }
+    // n(x) . S'' at another point of the cell: its normal part, and its tangential part times
+    // how far the normal turned in between.
+    const double turn = f.TurnU * hu + f.TurnV * hv;
+    SecondDerivativeBound b{ f.L + turn * f.Tuu, f.M + turn * f.Tuv, f.N + turn * f.Tvv };
+    if (hu > 0.0 || hv > 0.0)
+    {
+      // The flat point sits off S(u,v) by E = E_n n + E_t, |E| <= Form(full); S(u + a, v + b)
+      // with S_u a + S_v b = E_t (S_u and S_v are orthogonal) is within Form(b) + (Fuu a^2 +
+      // 2 Fuv |a b| + Fvv b^2) / 2 of it, <= k |E|^2 / 2; |E| <= Form(full, cell) and
+      // Form(full, a smaller cell) bound it for smaller cells too.
+      const double k2 =
+        Over(f.Fuu, f.Su * f.Su) + 2.0 * Over(f.Fuv, f.Su * f.Sv) + Over(f.Fvv, f.Sv * f.Sv);
+      const double slide = 0.5 * k2 * Form(full, hu, hv);
+      b = { b.Muu + slide * full.Muu, b.Muv + slide * full.Muv, b.Mvv + slide * full.Mvv };
+      if (!(Form(b, hu, hv) < Form(full, hu, hv)))
+        b = full;
+    }
+    // A little over: the density rule must not be undone by rounding.
+    out.M.push_back({ b.Muu * (1.0 + 1e-12), b.Muv * (1.0 + 1e-12), b.Mvv * (1.0 + 1e-12) });
+  }
+  return true;
+}
+
+bool AnalyticSurface::DistanceTo(const double p[3], double& distance) const
+{
+  if (!this->Message.empty())
+    return false;
+  const AnalyticSurfaceData& d = this->D;
+  const V3 q{ { p[0] - d.Origin[0], p[1] - d.Origin[1], p[2] - d.Origin[2] } };
+  const double x = Dot(q, d.XAxis), y = Dot(q, d.YAxis), z = Dot(q, d.ZAxis);
+  const double rho = std::hypot(x, y);
+  switch (d.Type)
+  {
+    case Kind::Plane:
+      distance = std::abs(z);
+      return true;
+    case Kind::Cylinder:
+      distance = std::abs(rho - d.Radius);
+      return true;
+    case Kind::Cone:
+    {
+      // Generator lines (R + t sin a, t cos a) and, for the other sheet, (-R - t sin a, t cos a)
+      // in the half-plane through p.
+      const double ca = std::cos(d.SemiAngle), sa = std::sin(d.SemiAngle);
+      distance = std::min(
+        std::abs((rho - d.Radius) * ca - z * sa), std::abs((rho + d.Radius) * ca + z * sa));
+      return true;
+    }
+    case Kind::Sphere:
+      distance = std::abs(std::sqrt(rho * rho + z * z) - d.Radius);
+      return true;
+    case Kind::Torus:
+      distance = std::min(std::abs(std::hypot(rho - d.Radius, z) - d.MinorRadius),
+        std::abs(std::hypot(rho + d.Radius, z) - d.MinorRadius));
+      return true;
+    case Kind::None:
+      break;
+  }
+  return false;
+}
+
 int AnalyticSurface::SuggestedSamples(bool /*alongV*/) const
 {
   return 16;

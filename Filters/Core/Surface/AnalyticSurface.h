@@ -66,6 +66,17 @@ public:
   /// Exact bounds over the range, one cell (the radii of curvature are constant or bounded
   /// by the radii: |S_uu| <= R + r, |S_uv| <= r, |S_vv| <= r for a torus, ...).
   bool SecondDerivativeBounds(SecondDerivativeGrid& out) const override;
+  /// From the normal curvatures (n . S_uu, n . S_uv, n . S_vv; the cross term of these
+  /// parametrisations is tangential, so the bound cut across a cone's or torus's cells is the
+  /// sagitta's alone), per sixteenth of the v range, plus what the normal turns within a cell
+  /// times the tangential parts, plus the second-order error of sliding the flat triangle's
+  /// tangential offset back onto the surface (README, Accuracy). A piece where that is no
+  /// smaller than the same-(u,v) bound (near a pole) takes that one.
+  bool DistanceBounds(double hu, double hv, SecondDerivativeGrid& out) const override;
+  /// Closed form: to the plane, the cylinder's or sphere's radius, the cone's generator line
+  /// or the torus's tube circle in the half-plane through p (both sheets of a cone or of a
+  /// spindle torus).
+  bool DistanceTo(const double p[3], double& distance) const override;
   /// Few: the surfaces vary smoothly at most once per quarter turn.
   int SuggestedSamples(bool alongV) const override;
 

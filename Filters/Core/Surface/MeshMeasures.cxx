@@ -43,14 +43,20 @@ void MeasureRange(const Surface& surface, const Domain& domain, const BasicPlana
         const double w[3] = { i / 4.0, j / 4.0, k / 4.0 };
         const double u = w[0] * uv[0].u + w[1] * uv[1].u + w[2] * uv[2].u;
         const double v = w[0] * uv[0].v + w[1] * uv[1].v + w[2] * uv[2].v;
+        double flat[3];
+        for (int c = 0; c < 3; ++c)
+          flat[c] = w[0] * corner[0][c] + w[1] * corner[1][c] + w[2] * corner[2][c];
+        double distance = 0.0;
+        if (surface.DistanceTo(flat, distance))
+        {
+          worst = std::max(worst, distance * distance);
+          continue;
+        }
         double s[3], du[3], dv[3];
         SurfaceDerivatives(surface, domain, u, v, s, du, dv);
         double d2 = 0.0;
         for (int c = 0; c < 3; ++c)
-        {
-          const double flat = w[0] * corner[0][c] + w[1] * corner[1][c] + w[2] * corner[2][c];
-          d2 += (flat - s[c]) * (flat - s[c]);
-        }
+          d2 += (flat[c] - s[c]) * (flat[c] - s[c]);
         worst = std::max(worst, d2);
       }
     deviation[t] = std::sqrt(worst);

@@ -19,8 +19,9 @@ struct DeviationSummary
 };
 
 /// For each triangle: the largest distance between the flat triangle through the surface
-/// points of its corners and the surface at the same (u,v), sampled at the 12 non-corner points
-/// of the order-4 barycentric lattice (edge quarter points and midpoints, three interior
+/// points of its corners and the surface at the same (u,v) (to the surface as a set where it
+/// knows that distance: Surface::DistanceTo, the analytic surfaces), sampled at the 12 non-corner
+/// points of the order-4 barycentric lattice (edge quarter points and midpoints, three interior
 /// points). Writes it to perTriangle (may be null). Runs through `parallel`; the result does not
 /// depend on the thread count.
 template<typename Index>

@@ -52,6 +52,18 @@ public:
     ju = 0.0;
     jv = 0.0;
   }
+  /// Bounds on how far a flat triangle strays from the surface as a set (the distance CAD
+  /// meshers and their checkers measure), not from the point at the same (u,v): per piece of a
+  /// grid, M's such that (Muu hu'^2 + 2 Muv hu' hv' + Mvv hv'^2) / 8 bounds that distance for
+  /// every flat triangle through surface points within a cell of hu' <= hu by hv' <= hv (the
+  /// reach of snapped nodes included). hu = hv = 0 gives the second-order part alone (bounds
+  /// for no cell size: a first guess). False when the surface cannot give them.
+  virtual bool DistanceBounds(double /*hu*/, double /*hv*/, SecondDerivativeGrid& /*out*/) const
+  {
+    return false;
+  }
+  /// The distance from p to the surface (as a set), when the surface knows it in closed form.
+  virtual bool DistanceTo(const double /*p*/[3], double& /*distance*/) const { return false; }
   /// How many samples per direction show the surface's variation (e.g. a few per knot span).
   virtual int SuggestedSamples(bool /*alongV*/) const { return 64; }
   /// Whether EvaluateRow is faster than Evaluate point by point (tensor-product surfaces
