@@ -338,10 +338,23 @@ Vec2 InterpolateUV(const EdgeState& es, std::size_t r, double t)
   return { p.u + s * (q.u - p.u), p.v + s * (q.v - p.v) };
 }
 
+// The (u,v) of sample x on use r: its lattice crossing's, else on the use's polyline.
+Vec2 SampleUV(const EdgeState& es, const EdgeSample& x, std::size_t r)
+{
+  for (const auto& o : x.OnLine)
+    if (o.first == es.Uses[r])
+      return o.second;
+  return InterpolateUV(es, r, x.T);
+}
+
 // Stage "cross edges with the lattices": every crossing of each use's polyline with its
 // face's lattice lines becomes a sample of the edge, so that both faces carry it. Samples
-// closer than a rounding-level step in t to a crossing give way to it.
-void CrossEdge(EdgeState& es, const std::vector<FaceState>& faces)
+// closer than a rounding-level step in t to a crossing give way to it; the edge's own samples
+// that the crossings make unnecessary go (DropUnneededSamples).
+void DropUnneededSamples(
+  EdgeState& es, const std::vector<FaceState>& faces, double tol, double maxLength);
+
+void CrossEdge(EdgeState& es, const std::vector<FaceState>& faces, double tol, double maxLength)
 {
   std::vector<EdgeSample> all;
   for (double t : es.BaseT)
@@ -384,19 +397,12 @@ void CrossEdge(EdgeState& es, const std::vector<FaceState>& faces)
   // Samples that some face along the edge would take as one point (closer in its (u,v) than
   // it merges loop points) are one sample: the vertex where one is an end, else the crossing
   // (crossings of different faces at one place combine, each exact on its own lattice line).
-  auto uvOf = [&](const EdgeSample& x, std::size_t r)
-  {
-    for (const auto& o : x.OnLine)
-      if (o.first == es.Uses[r])
-        return o.second;
-    return InterpolateUV(es, r, x.T);
-  };
   auto oneForSomeFace = [&](const EdgeSample& x, const EdgeSample& y)
   {
     for (std::size_t r = 0; r < es.Uses.size(); ++r)
     {
       const FaceState& fs = faces[es.Uses[r].Face];
-      const Vec2 a = uvOf(x, r), b = uvOf(y, r);
+      const Vec2 a = SampleUV(es, x, r), b = SampleUV(es, y, r);
       if (fs.Ok && std::max(std::abs(a.u - b.u), std::abs(a.v - b.v)) <= fs.MatchTolerance)
         return true;
     }
@@ -428,6 +434,89 @@ void CrossEdge(EdgeState& es, const std::vector<FaceState>& faces)
               [&](const std::pair<UseRef, Vec2>& p) { return p.first == o.first; }))
           last.OnLine.push_back(o);
   }
+  DropUnneededSamples(es, faces, tol, maxLength);
+}
+
+// An edge's own sample goes where, on every face along it, the straight (u,v) step between the
+// samples either side still follows the curve within the tolerances (checked at eighths, as
+// the mesh will have it: from their (u,v) on that face) and is no longer than maxLength: a
+// circle between a cylinder and a plane keeps the cylinder's crossings alone where they are
+// close enough. Vertices, crossings and samples on a lattice line (where the crossing is the
+// sample itself) stay, so the step lies inside one cell of every face's lattice (none crosses
+// it) and no triangle leaves its cell.
+void DropUnneededSamples(
+  EdgeState& es, const std::vector<FaceState>& faces, double tol, double maxLength)
+{
+  if (es.Samples.size() < 3)
+    return;
+  std::vector<Lattice> grids;
+  for (const UseRef& ref : es.Uses)
+  {
+    const FaceState& fs = faces[ref.Face];
+    grids.emplace_back(
+      fs.Ok ? fs.Dom : Domain{ 0.0, 1.0, 0.0, 1.0 }, fs.Ok ? fs.NU : 1, fs.Ok ? fs.NV : 1);
+  }
+  auto near = [](const Lattice& g, int n, bool alongU, double x, double within)
+  {
+    const int i = std::max(0, std::min(n - 1, alongU ? g.Column(x) : g.Row(x)));
+    return std::abs(x - (alongU ? g.U(i) : g.V(i))) <= within ||
+      std::abs(x - (alongU ? g.U(i + 1) : g.V(i + 1))) <= within;
+  };
+  auto onLine = [&](const EdgeSample& x)
+  {
+    for (std::size_t r = 0; r < es.Uses.size(); ++r)
+    {
+      const FaceState& fs = faces[es.Uses[r].Face];
+      const Vec2 uv = SampleUV(es, x, r);
+      if (fs.Ok &&
+        (near(grids[r], fs.NU, true, uv.u, fs.MatchTolerance) ||
+          near(grids[r], fs.NV, false, uv.v, fs.MatchTolerance)))
+        return true;
+    }
+    return false;
+  };
+  auto follows = [&](const EdgeSample& from, const EdgeSample& to)
+  {
+    for (std::size_t r = 0; r < es.Uses.size(); ++r)
+    {
+      const UseRef& ref = es.Uses[r];
+      const FaceState& fs = faces[ref.Face];
+      if (!fs.Ok)
+        continue;
+      const NurbsCurve& c = fs.Curves[ref.Loop][ref.Use];
+      const Vec2 a = SampleUV(es, from, r), b = SampleUV(es, to, r);
+      double pa[3], pb[3];
+      SurfacePoint(fs, a, pa);
+      SurfacePoint(fs, b, pb);
+      if (maxLength > 0.0 && Distance3(pa, pb) > maxLength)
+        return false;
+      for (int k = 1; k < 8; ++k)
+      {
+        const double s = k / 8.0;
+        const Vec2 onCurve = CurvePoint(c, from.T + s * (to.T - from.T));
+        const Vec2 onChord{ a.u + s * (b.u - a.u), a.v + s * (b.v - a.v) };
+        if (std::hypot(onCurve.u - onChord.u, onCurve.v - onChord.v) > fs.UvTolerance)
+          return false;
+        double p[3], q[3];
+        SurfacePoint(fs, onCurve, p);
+        SurfacePoint(fs, onChord, q);
+        if (Distance3(p, q) > tol)
+          return false;
+      }
+    }
+    return true;
+  };
+  std::vector<EdgeSample> kept;
+  kept.reserve(es.Samples.size());
+  kept.push_back(std::move(es.Samples.front()));
+  for (std::size_t k = 1; k + 1 < es.Samples.size(); ++k)
+  {
+    if (es.Samples[k].Base && !onLine(es.Samples[k]) && follows(kept.back(), es.Samples[k + 1]))
+      continue;
+    kept.push_back(std::move(es.Samples[k]));
+  }
+  kept.push_back(std::move(es.Samples.back()));
+  es.Samples = std::move(kept);
 }
 
 // The mesh of one face, in its own points: the key of each (an edge point or vertex, shared
@@ -1270,7 +1359,7 @@ bool MeshModel(
     {
       for (std::size_t k = b; k < e; ++k)
         if (edgeProto[k] < 0)
-          CrossEdge(edges[k], faces);
+          CrossEdge(edges[k], faces, curveTol, base.MaximumEdgeLength);
     });
   for (std::size_t e = 0; e < edges.size(); ++e)
     if (edgeProto[e] >= 0)
