@@ -612,9 +612,16 @@ DensityChoice ChooseDensity(
   {
     if (static_cast<double>(nv) * first.NU >= best)
       break;
-    if (!meets(maxRes, nv))
+    // Columns by doubling from the guess while they can still mean fewer cells, then by
+    // bisection: each test costs a bound over every cell.
+    int lo = first.NU - 1, hi = first.NU; // hi meets the tolerance, lo does not (or is below)
+    while (static_cast<double>(hi) * nv < best && hi < maxRes && !meets(hi, nv))
+    {
+      lo = hi;
+      hi = std::min(maxRes, 2 * hi);
+    }
+    if (!(static_cast<double>(hi) * nv < best) || !meets(hi, nv))
       continue;
-    int lo = first.NU - 1, hi = maxRes; // hi meets the tolerance, lo does not (or is below)
     while (hi - lo > 1)
     {
       const int mid = lo + (hi - lo) / 2;

@@ -284,7 +284,7 @@ RevolutionFacts FactsAt(const AnalyticSurfaceData& d, double v)
 // |cos v|, |sin v| or linear in v.
 RevolutionFacts FactsOver(const AnalyticSurfaceData& d, double v0, double v1)
 {
-  const int n = 64;
+  const int n = 16;
   RevolutionFacts m = FactsAt(d, v0);
   for (int k = 1; k <= n; ++k)
   {
@@ -345,7 +345,7 @@ bool AnalyticSurface::DistanceBounds(double hu, double hv, SecondDerivativeGrid&
     out.M.push_back({ 0.0, 0.0, 0.0 });
     return true;
   }
-  const int pieces = d.Type == Kind::Cylinder ? 1 : 16;
+  const int pieces = d.Type == Kind::Cylinder ? 1 : 8;
   for (int k = 0; k <= pieces; ++k)
     out.V.push_back(k == pieces ? r.v1 : r.v0 + (r.v1 - r.v0) * k / pieces);
   for (int k = 0; k < pieces; ++k)

@@ -68,7 +68,7 @@ public:
   bool SecondDerivativeBounds(SecondDerivativeGrid& out) const override;
   /// From the normal curvatures (n . S_uu, n . S_uv, n . S_vv; the cross term of these
   /// parametrisations is tangential, so the bound cut across a cone's or torus's cells is the
-  /// sagitta's alone), per sixteenth of the v range, plus what the normal turns within a cell
+  /// sagitta's alone), per eighth of the v range, plus what the normal turns within a cell
   /// times the tangential parts, plus the second-order error of sliding the flat triangle's
   /// tangential offset back onto the surface (README, Accuracy). A piece where that is no
   /// smaller than the same-(u,v) bound (near a pole) takes that one.
