@@ -199,11 +199,7 @@ def closed_forms(checker, model, tolerance):
 FOLDING_SURFACES = {"surf114.igs"}
 # Open problems (issue 21), reported as "known" instead of failing: the rules each model still
 # breaks. Remove an entry once its model passes.
-KNOWN = {
-    # Without refinement at 1e-3: one sliver of three consecutive points of a circular edge,
-    # standing perpendicular to its sphere face (its normal . the face's is -1e-18).
-    "nist_ftc_06_asme1_rd.stp": {"flipped"},
-}
+KNOWN = {}
 
 
 def known_or_expect(name, rule, condition, message):
