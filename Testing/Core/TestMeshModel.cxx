@@ -435,3 +435,91 @@ TEST(MeshModel, FacesOutOfReachOfTheToleranceAreBounded)
   EXPECT_TRUE(warned);
   EXPECT_EQ(Measure(mesh).OpenEdgesByPosition, 0u);
 }
+
+namespace
+{
+
+// A unit square with a lens cut out and the lens as a second face: two shallow parabolic
+// arcs between (0.25, 0.25) and (0.75, 0.75), each `s` off the diagonal chord (so that no
+// inner point of theirs is on the lens's (u,v) box), the lens bounded by them alone.
+lattice::Model SquareWithLens(double s)
+{
+  using lattice::Vec2;
+  lattice::Model m;
+  const Vec2 a{ 0.25, 0.25 }, b{ 0.75, 0.75 };
+  m.Vertices = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { a.u, a.v, 0 },
+    { b.u, b.v, 0 } };
+  for (int k = 0; k < 4; ++k)
+  {
+    lattice::ModelEdge e;
+    e.StartVertex = k + 1;
+    e.EndVertex = (k + 1) % 4 + 1;
+    m.Edges.push_back(e);
+  }
+  lattice::ModelEdge lower, upper;
+  lower.StartVertex = upper.EndVertex = 5;
+  lower.EndVertex = upper.StartVertex = 6;
+  m.Edges.push_back(lower); // 5: a -> b right of the chord
+  m.Edges.push_back(upper); // 6: b -> a left of it
+  auto arc = [](Vec2 from, Vec2 to, double off)
+  {
+    lattice::NurbsCurveData c;
+    c.Basis.Degree = 2;
+    c.Basis.Knots = { 0, 0, 0, 1, 1, 1 };
+    const double k = 2 * off / std::sqrt(2.0); // 2 off along (-1, 1) / sqrt(2)
+    c.Points = { from, { 0.5 * (from.u + to.u) - k, 0.5 * (from.v + to.v) + k }, to };
+    return c;
+  };
+  const lattice::NurbsCurveData below = arc(a, b, -s), above = arc(b, a, s);
+  lattice::ModelFace square, lens;
+  square.Id = 1;
+  lens.Id = 2;
+  square.SurfaceType = lens.SurfaceType = "Plane";
+  square.Surface.U.Degree = square.Surface.V.Degree = 1;
+  square.Surface.U.Knots = square.Surface.V.Knots = { 0, 0, 1, 1 };
+  square.Surface.Points = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0 };
+  lens.Surface = square.Surface;
+  const Vec2 corner[4] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  lattice::ModelLoop outer, hole, rim;
+  for (int k = 0; k < 4; ++k)
+    outer.Uses.push_back(
+      { k + 1, false, test_models::Line2(corner[k], corner[(k + 1) % 4], 0, 1) });
+  rim.Uses.push_back({ 5, false, below });
+  rim.Uses.push_back({ 6, false, above });
+  hole.Uses.push_back({ 6, true, above });
+  hole.Uses.push_back({ 5, true, below });
+  square.Loops = { outer, hole };
+  lens.Loops = { rim };
+  m.Faces = { square, lens };
+  return m;
+}
+
+} // namespace
+
+// A thin face between two arcs that each follow their chord within the tolerance: each arc
+// keeps two inner points (the edges' own samples that the lattice crossings make unnecessary
+// go, but never down to a line), so the lens is meshed and shares every point with the square.
+TEST(MeshModel, AFaceBetweenTwoArcsKeepsItsArea)
+{
+  for (double r : { 2e-4, 0.05 })
+  {
+    const lattice::Model model = SquareWithLens(r);
+    ModelMeshOptions o = Options(true);
+    o.RelativeTolerance = 1e-3;
+    ModelMesh mesh;
+    ModelReport report;
+    ASSERT_TRUE(lattice::MeshModel(model, o, mesh, report)) << report.Messages.Errors.front();
+    EXPECT_TRUE(report.Messages.Warnings.empty())
+      << "r " << r << ": " << report.Messages.Warnings.front();
+    EXPECT_EQ(report.FacesMeshed, 2u) << "r " << r;
+    ASSERT_EQ(report.Faces.size(), 2u);
+    EXPECT_GE(report.Faces[1].Triangles, 2u) << "r " << r;
+    for (const auto& f : report.Faces)
+    {
+      EXPECT_EQ(f.UnsharedBoundaryPoints, 0u) << "r " << r << " face " << f.Id;
+      EXPECT_EQ(f.LostEdgePoints, 0u) << "r " << r << " face " << f.Id;
+    }
+    EXPECT_NEAR(Measure(mesh).Area, 1.0, 1e-12) << "r " << r;
+    EXPECT_EQ(report.NonManifoldEdges, 0u);
+  }
+}

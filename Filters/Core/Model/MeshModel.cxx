@@ -506,17 +506,34 @@ void DropUnneededSamples(
     }
     return true;
   };
-  std::vector<EdgeSample> kept;
-  kept.reserve(es.Samples.size());
-  kept.push_back(std::move(es.Samples.front()));
-  for (std::size_t k = 1; k + 1 < es.Samples.size(); ++k)
+  // At least two inner samples stay where there were two (a closed edge, or two arcs around
+  // a small face, must not shrink to a point or a line): if fewer are left, those nearest a
+  // third and two thirds along stay too.
+  const std::size_t n = es.Samples.size();
+  std::vector<char> keep(n, 0);
+  auto pass = [&]()
   {
-    if (es.Samples[k].Base && !onLine(es.Samples[k]) && follows(kept.back(), es.Samples[k + 1]))
-      continue;
-    kept.push_back(std::move(es.Samples[k]));
+    std::vector<std::size_t> kept{ 0 };
+    for (std::size_t k = 1; k + 1 < n; ++k)
+      if (keep[k] || !es.Samples[k].Base || onLine(es.Samples[k]) ||
+        !follows(es.Samples[kept.back()], es.Samples[k + 1]))
+        kept.push_back(k);
+    kept.push_back(n - 1);
+    return kept;
+  };
+  std::vector<std::size_t> kept = pass();
+  if (kept.size() < 4)
+  {
+    for (double at : { 1.0 / 3.0, 2.0 / 3.0 })
+      keep[std::min(n - 2,
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(at * double(n - 1)))))] = 1;
+    kept = pass();
   }
-  kept.push_back(std::move(es.Samples.back()));
-  es.Samples = std::move(kept);
+  std::vector<EdgeSample> samples;
+  samples.reserve(kept.size());
+  for (std::size_t k : kept)
+    samples.push_back(std::move(es.Samples[k]));
+  es.Samples = std::move(samples);
 }
 
 // The mesh of one face, in its own points: the key of each (an edge point or vertex, shared
