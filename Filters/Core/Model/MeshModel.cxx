@@ -239,6 +239,33 @@ double ModelDiagonal(const Model& model, const std::vector<FaceState>& faces)
   return std::isfinite(d) && d > 0.0 ? d : 1.0;
 }
 
+// Whether the straight (u,v) step from a to b (the curve's points at ta and tb, or where a
+// face has them) follows curve c between ta and tb on face fs: within its (u,v) tolerance and
+// `tol` in 3D at the (parts - 1) inner fractions, and no longer than maxLength in 3D.
+bool ChordFollowsCurve(const FaceState& fs, const NurbsCurve& c, double ta, double tb, Vec2 a,
+  Vec2 b, double tol, double maxLength, int parts)
+{
+  double pa[3], pb[3];
+  SurfacePoint(fs, a, pa);
+  SurfacePoint(fs, b, pb);
+  if (maxLength > 0.0 && Distance3(pa, pb) > maxLength)
+    return false;
+  for (int k = 1; k < parts; ++k)
+  {
+    const double s = static_cast<double>(k) / parts;
+    const Vec2 onCurve = CurvePoint(c, ta + s * (tb - ta));
+    const Vec2 onChord{ a.u + s * (b.u - a.u), a.v + s * (b.v - a.v) };
+    if (std::hypot(onCurve.u - onChord.u, onCurve.v - onChord.v) > fs.UvTolerance)
+      return false;
+    double p[3], q[3];
+    SurfacePoint(fs, onCurve, p);
+    SurfacePoint(fs, onChord, q);
+    if (Distance3(p, q) > tol)
+      return false;
+  }
+  return true;
+}
+
 // Stage "sample edges": the parameters of an edge's own samples, such that on every face
 // along it the straight (u,v) segments stay within the tolerance of the curve on the surface
 // (and within the face's (u,v) tolerance), and no segment is longer than maxLength in 3D.
@@ -254,25 +281,8 @@ void SampleEdge(EdgeState& es, const std::vector<FaceState>& faces, double tol, 
     {
       const FaceState& fs = faces[r.Face];
       const NurbsCurve& c = fs.Curves[r.Loop][r.Use];
-      const Vec2 ca = CurvePoint(c, a);
-      const Vec2 cb = CurvePoint(c, b);
-      double pa[3], pb[3];
-      SurfacePoint(fs, ca, pa);
-      SurfacePoint(fs, cb, pb);
-      if (maxLength > 0.0 && Distance3(pa, pb) > maxLength)
+      if (!ChordFollowsCurve(fs, c, a, b, CurvePoint(c, a), CurvePoint(c, b), tol, maxLength, 4))
         return false;
-      for (double s : { 0.25, 0.5, 0.75 })
-      {
-        const Vec2 onCurve = CurvePoint(c, a + s * (b - a));
-        const Vec2 onChord{ ca.u + s * (cb.u - ca.u), ca.v + s * (cb.v - ca.v) };
-        if (std::hypot(onCurve.u - onChord.u, onCurve.v - onChord.v) > fs.UvTolerance)
-          return false;
-        double p[3], q[3];
-        SurfacePoint(fs, onCurve, p);
-        SurfacePoint(fs, onChord, q);
-        if (Distance3(p, q) > tol)
-          return false;
-      }
     }
     return true;
   };
@@ -484,25 +494,9 @@ void DropUnneededSamples(
       if (!fs.Ok)
         continue;
       const NurbsCurve& c = fs.Curves[ref.Loop][ref.Use];
-      const Vec2 a = SampleUV(es, from, r), b = SampleUV(es, to, r);
-      double pa[3], pb[3];
-      SurfacePoint(fs, a, pa);
-      SurfacePoint(fs, b, pb);
-      if (maxLength > 0.0 && Distance3(pa, pb) > maxLength)
+      if (!ChordFollowsCurve(
+            fs, c, from.T, to.T, SampleUV(es, from, r), SampleUV(es, to, r), tol, maxLength, 8))
         return false;
-      for (int k = 1; k < 8; ++k)
-      {
-        const double s = k / 8.0;
-        const Vec2 onCurve = CurvePoint(c, from.T + s * (to.T - from.T));
-        const Vec2 onChord{ a.u + s * (b.u - a.u), a.v + s * (b.v - a.v) };
-        if (std::hypot(onCurve.u - onChord.u, onCurve.v - onChord.v) > fs.UvTolerance)
-          return false;
-        double p[3], q[3];
-        SurfacePoint(fs, onCurve, p);
-        SurfacePoint(fs, onChord, q);
-        if (Distance3(p, q) > tol)
-          return false;
-      }
     }
     return true;
   };
