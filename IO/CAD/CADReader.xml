@@ -6,10 +6,10 @@
       <Documentation short_help="Reads STEP, IGES and BREP files as a B-rep model."
                      long_help="Reads a CAD model through Open CASCADE into the B-rep model multiblock (faces as trimmed analytic or NURBS surfaces sharing edges).">
         STEP and IGES files are read with names, colours and assemblies; the faces and shells
-        that fail the conversion's checks are healed (ShapeFix) when Heal is on, converted (planes, cylinders, cones, spheres and tori stay
-        analytic, other surfaces become NURBS), and written as blocks Vertices, Edges
-        and Faces (docs/model-format.md). Faces that cannot be converted are left out with a
-        warning.
+        that fail the conversion's checks are healed (ShapeFix) when Heal is on; the shape is
+        converted (planes, cylinders, cones, spheres and tori stay analytic, other surfaces
+        become NURBS) and written as blocks Vertices, Edges and Faces (docs/model-format.md).
+        Faces that cannot be converted are left out with a warning.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" animateable="0"
                             number_of_elements="1" panel_visibility="never">
@@ -38,7 +38,8 @@
       <IntVectorProperty name="HealingFixes" command="GetHealingFixes" information_only="1"
                          number_of_elements="1" default_values="0">
         <SimpleIntInformationHelper/>
-        <Documentation>How many fixes the healing made.</Documentation>
+        <Documentation>How many faces and shells the healing fixed (with HealWholeShape:
+          how many fixes ShapeFix_Shape made).</Documentation>
       </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="step stp iges igs brep STEP STP IGES IGS BREP"

@@ -58,7 +58,8 @@ public:
   vtkBooleanMacro(DetailedWarnings, bool);
   ///@}
 
-  /// Fixes the last healing made (0 when it changed nothing or was off).
+  /// What the last healing fixed: faces and shells that pass their checks after it (with
+  /// HealWholeShape, the fixes ShapeFix_Shape made); 0 when nothing was wrong or it was off.
   int GetHealingFixes() const { return this->HealingFixes; }
   ///@{
   /// What the last read gave: faces in the output, faces left out, edges, vertices, warnings.
