@@ -66,6 +66,15 @@ const char* WireFault(
       return "an edge without a 3D curve";
     if (BRep_Tool::CurveOnSurface(edge, face, f, l).IsNull())
       return "an edge without a (u,v) curve on the face";
+    if (!BRep_Tool::Degenerated(edge))
+    {
+      // Shorter than its tolerance: its ends are one point to every check but ours.
+      const Handle(Geom_Curve) c = BRep_Tool::Curve(edge, f, l);
+      const double tol = BRep_Tool::Tolerance(edge);
+      if (c->Value(f).Distance(c->Value(0.5 * (f + l))) <= tol &&
+        c->Value(0.5 * (f + l)).Distance(c->Value(l)) <= tol)
+        return "an edge shorter than its tolerance";
+    }
   }
   std::vector<EdgeEnds> ends;
   ends.reserve(static_cast<std::size_t>(inWire));

@@ -35,13 +35,13 @@ struct HealReport
 /// The first fault of `face` that the conversion cannot mesh around, or nullptr:
 ///  - no surface, or no wire;
 ///  - an edge without a 3D curve (other than a degenerated one) or without a (u,v) curve on
-///    the face;
+///    the face, or one shorter than its tolerance (its ends and middle within it);
 ///  - a wire whose edges do not chain vertex to vertex (BRepTools_WireExplorer loses some);
 ///  - two consecutive (u,v) curves that do not meet: the straight (u,v) step from one's end
 ///    to the next one's start moves the surface point by more than the vertex tolerance (a
 ///    missing seam, curves shifted by a period). A step along a pole, where the surface point
 ///    stays put, is not a fault.
-/// Not checked: small edges, self-intersecting wires, tolerances (ShapeToModel measures how
+/// Not checked: self-intersecting wires, tolerances (ShapeToModel measures how
 /// far the faces of each edge agree and reports it).
 const char* FaceFault(const TopoDS_Face& face);
 

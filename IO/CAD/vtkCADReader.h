@@ -34,8 +34,9 @@ public:
 
   ///@{
   /// Heal with OCCT's ShapeFix the faces and shells that fail the checks the conversion relies
-  /// on (an edge without a curve, edges that do not chain, (u,v) curves that do not meet, a
-  /// face of a shell turned over: lattice::cad::HealFaults) before converting (default on).
+  /// on (an edge without a curve or shorter than its tolerance, edges that do not chain, (u,v)
+  /// curves that do not meet, a face of a shell turned over: lattice::cad::HealFaults) before
+  /// converting (default on).
   vtkSetMacro(Heal, bool);
   vtkGetMacro(Heal, bool);
   vtkBooleanMacro(Heal, bool);

@@ -11,6 +11,7 @@
 #include <BRep_Tool.hxx>
 #include <Geom2d_Curve.hxx>
 #include <GeomAbs_SurfaceType.hxx>
+#include <Geom_Line.hxx>
 #include <Geom_Plane.hxx>
 #include <Geom_Surface.hxx>
 #include <TopExp.hxx>
@@ -21,6 +22,7 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shell.hxx>
 #include <TopoDS_Solid.hxx>
+#include <TopoDS_Vertex.hxx>
 #include <TopoDS_Wire.hxx>
 
 #include <gtest/gtest.h>
@@ -191,6 +193,45 @@ TEST(CADHeal, EdgesThatDoNotShareVerticesAreJoined)
   const Read healed = LoadAndConvert(path, true);
   EXPECT_EQ(healed.Shape.HealingFixes, 1);
   EXPECT_TRUE(Mentions(healed.Shape.Warnings, "edges that do not chain vertex to vertex: 1"));
+  EXPECT_EQ(FaultyFaces(healed.Shape.Shape), 0);
+  ASSERT_EQ(healed.Model.Faces.size(), 1u);
+  ASSERT_EQ(healed.Model.Faces[0].Loops.size(), 1u);
+  EXPECT_EQ(healed.Model.Faces[0].Loops[0].Uses.size(), 4u);
+}
+
+// A square with a corner cut by an edge shorter than its tolerance (as a KiCad LED's faces
+// have): found, and the edge merged away by healing.
+TEST(CADHeal, AnEdgeShorterThanItsToleranceIsRemoved)
+{
+  const gp_Pnt corners[5] = { gp_Pnt(0, 0, 0), gp_Pnt(1, 0, 0), gp_Pnt(1, 1, 0), gp_Pnt(0, 1, 0),
+    gp_Pnt(0, 1e-8, 0) };
+  BRep_Builder builder;
+  TopoDS_Vertex v[5];
+  for (int k = 0; k < 5; ++k)
+    builder.MakeVertex(v[k], corners[k], 1e-7);
+  TopoDS_Wire wire;
+  builder.MakeWire(wire);
+  for (int k = 0; k < 5; ++k)
+  {
+    // Built by hand: BRepBuilderAPI_MakeEdge refuses ends within the tolerance.
+    const gp_Pnt& from = corners[k];
+    const gp_Pnt& to = corners[(k + 1) % 5];
+    TopoDS_Edge edge;
+    builder.MakeEdge(edge, new Geom_Line(from, gp_Dir(gp_Vec(from, to))), 1e-7);
+    builder.Add(edge, v[k].Oriented(TopAbs_FORWARD));
+    builder.Add(edge, v[(k + 1) % 5].Oriented(TopAbs_REVERSED));
+    builder.Range(edge, 0.0, from.Distance(to));
+    builder.Add(wire, edge);
+  }
+  TopoDS_Face face;
+  builder.MakeFace(face, new Geom_Plane(gp::XOY()), 1e-7);
+  builder.Add(face, wire);
+  ASSERT_STREQ(lattice::cad::FaceFault(face), "an edge shorter than its tolerance");
+  const std::string path = WriteBroken(face, "square-tiny-edge.brep");
+
+  const Read healed = LoadAndConvert(path, true);
+  EXPECT_EQ(healed.Shape.HealingFixes, 1);
+  EXPECT_TRUE(Mentions(healed.Shape.Warnings, "an edge shorter than its tolerance: 1"));
   EXPECT_EQ(FaultyFaces(healed.Shape.Shape), 0);
   ASSERT_EQ(healed.Model.Faces.size(), 1u);
   ASSERT_EQ(healed.Model.Faces[0].Loops.size(), 1u);
