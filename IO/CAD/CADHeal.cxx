@@ -196,10 +196,10 @@ TopoDS_Shape HealFaults(
   TopExp::MapShapes(shape, TopAbs_FACE, faces);
   TopExp::MapShapes(shape, TopAbs_SHELL, shells);
   std::vector<TopoDS_Face> faultyFaces;
+  report.FacesChecked = faces.Extent();
   for (int k = 1; k <= faces.Extent(); ++k)
   {
     const TopoDS_Face& face = TopoDS::Face(faces(k));
-    ++report.FacesChecked;
     const char* fault = nullptr;
     try
     {

@@ -88,6 +88,26 @@ int FaultyFaces(const TopoDS_Shape& shape)
   return faulty;
 }
 
+// A face of the XY plane bounded by `wire`, written out, read back healed: found with
+// `fault` and healed into one face whose one loop has `uses` edges.
+void ExpectPlanarFaceHealed(
+  const TopoDS_Wire& wire, const std::string& fault, const std::string& name, std::size_t uses)
+{
+  TopoDS_Face face;
+  BRep_Builder builder;
+  builder.MakeFace(face, new Geom_Plane(gp::XOY()), 1e-7);
+  builder.Add(face, wire);
+  const char* found = lattice::cad::FaceFault(face);
+  ASSERT_EQ(std::string(found ? found : "none"), fault);
+  const Read healed = LoadAndConvert(WriteBroken(face, name), true);
+  EXPECT_EQ(healed.Shape.HealingFixes, 1);
+  EXPECT_TRUE(Mentions(healed.Shape.Warnings, fault + ": 1"));
+  EXPECT_EQ(FaultyFaces(healed.Shape.Shape), 0);
+  ASSERT_EQ(healed.Model.Faces.size(), 1u);
+  ASSERT_EQ(healed.Model.Faces[0].Loops.size(), 1u);
+  EXPECT_EQ(healed.Model.Faces[0].Loops[0].Uses.size(), uses);
+}
+
 } // namespace
 
 TEST(CADHeal, CleanShapesAreLeftAsTheyAre)
@@ -184,19 +204,7 @@ TEST(CADHeal, EdgesThatDoNotShareVerticesAreJoined)
   builder.MakeWire(wire);
   for (int k = 0; k < 4; ++k)
     builder.Add(wire, BRepBuilderAPI_MakeEdge(corners[k], corners[(k + 1) % 4]).Edge());
-  TopoDS_Face face;
-  builder.MakeFace(face, new Geom_Plane(gp::XOY()), 1e-7);
-  builder.Add(face, wire);
-  ASSERT_STREQ(lattice::cad::FaceFault(face), "edges that do not chain vertex to vertex");
-  const std::string path = WriteBroken(face, "square-apart.brep");
-
-  const Read healed = LoadAndConvert(path, true);
-  EXPECT_EQ(healed.Shape.HealingFixes, 1);
-  EXPECT_TRUE(Mentions(healed.Shape.Warnings, "edges that do not chain vertex to vertex: 1"));
-  EXPECT_EQ(FaultyFaces(healed.Shape.Shape), 0);
-  ASSERT_EQ(healed.Model.Faces.size(), 1u);
-  ASSERT_EQ(healed.Model.Faces[0].Loops.size(), 1u);
-  EXPECT_EQ(healed.Model.Faces[0].Loops[0].Uses.size(), 4u);
+  ExpectPlanarFaceHealed(wire, "edges that do not chain vertex to vertex", "square-apart.brep", 4);
 }
 
 // A square with a corner cut by an edge shorter than its tolerance (as a KiCad LED's faces
@@ -223,19 +231,7 @@ TEST(CADHeal, AnEdgeShorterThanItsToleranceIsRemoved)
     builder.Range(edge, 0.0, from.Distance(to));
     builder.Add(wire, edge);
   }
-  TopoDS_Face face;
-  builder.MakeFace(face, new Geom_Plane(gp::XOY()), 1e-7);
-  builder.Add(face, wire);
-  ASSERT_STREQ(lattice::cad::FaceFault(face), "an edge shorter than its tolerance");
-  const std::string path = WriteBroken(face, "square-tiny-edge.brep");
-
-  const Read healed = LoadAndConvert(path, true);
-  EXPECT_EQ(healed.Shape.HealingFixes, 1);
-  EXPECT_TRUE(Mentions(healed.Shape.Warnings, "an edge shorter than its tolerance: 1"));
-  EXPECT_EQ(FaultyFaces(healed.Shape.Shape), 0);
-  ASSERT_EQ(healed.Model.Faces.size(), 1u);
-  ASSERT_EQ(healed.Model.Faces[0].Loops.size(), 1u);
-  EXPECT_EQ(healed.Model.Faces[0].Loops[0].Uses.size(), 4u);
+  ExpectPlanarFaceHealed(wire, "an edge shorter than its tolerance", "square-tiny-edge.brep", 4);
 }
 
 // Healing the whole shape stays available, and turning healing off leaves a clean file as is.

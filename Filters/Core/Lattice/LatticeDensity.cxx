@@ -145,15 +145,6 @@ void SlidingMax(
 // that a triangle touching that one may also reach (it lies in a lattice cell, or f past it),
 // the cross term split evenly between the u and v parts, and the part along which a snapped
 // node reaches past the cell widened by (1 + 2 f)^2.
-// What a flat triangle strays from the surface within a cell hu x hv with the given second-
-// derivative bounds, its nodes moved up to `snap` of a cell (g2 = (1 + 2 snap)^2).
-double FlatCellDeviation(double muu, double muv, double mvv, double hu, double hv, double g2)
-{
-  const double a = muu * hu * hu + muv * hu * hv;
-  const double c = mvv * hv * hv + muv * hu * hv;
-  return (a + c + (g2 - 1.0) * std::max(a, c)) / 8.0;
-}
-
 double DeviationPerHv2(const Sampled& s, double rho, double hv, double snap)
 {
   const auto& g = s.Second;
@@ -234,9 +225,7 @@ double LatticeBound(const Sampled& s, const Domain& d, int nu, int nv, double sn
       for (std::size_t l = r.first; l < r.second; ++l)
         for (int c = 0; c < 3; ++c)
           m[c] = std::max(m[c], columns[3 * (l * static_cast<std::size_t>(nu) + i) + c]);
-      const double a = m[0] * hu * hu + m[1] * hu * hv;
-      const double c = m[2] * hv * hv + m[1] * hu * hv;
-      worst = std::max(worst, (a + c + (g2 - 1.0) * std::max(a, c)) / 8.0);
+      worst = std::max(worst, FlatCellDeviation(m[0], m[1], m[2], hu, hv, g2));
     }
   }
   return worst + Kink(s, hu, hv, snap);
@@ -535,9 +524,9 @@ bool ChooseFewestCells(const Sampled& s, const Domain& d, const DensityRequest& 
   return true;
 }
 
-// ChooseDensity with the second-derivative bounds of `s`; at least minNU x minNV cells.
-DensityChoice ChooseWith(const Surface& surface, const Domain& domain,
-  const DensityRequest& request, const Sampled& s, int minNU = 1, int minNV = 1)
+// ChooseDensity with the second-derivative bounds of `s`.
+DensityChoice ChooseWith(
+  const Surface& surface, const Domain& domain, const DensityRequest& request, const Sampled& s)
 {
   DensityChoice choice;
   const double width = domain.u1 - domain.u0;
@@ -568,8 +557,6 @@ DensityChoice ChooseWith(const Surface& surface, const Domain& domain,
     fewest.Capped = false;
     choice = fewest;
   }
-  choice.NU = std::max(choice.NU, minNU);
-  choice.NV = std::max(choice.NV, minNV);
   const double hvChosen = height / choice.NV;
   choice.DeviationBound = bound(choice.NU, choice.NV);
   choice.EdgeLengthBound =
@@ -615,12 +602,13 @@ DensityChoice ChooseDensity(
     // Columns by doubling from the guess while they can still mean fewer cells, then by
     // bisection: each test costs a bound over every cell.
     int lo = first.NU - 1, hi = first.NU; // hi meets the tolerance, lo does not (or is below)
-    while (static_cast<double>(hi) * nv < best && hi < maxRes && !meets(hi, nv))
+    bool found = false;
+    while (static_cast<double>(hi) * nv < best && !(found = meets(hi, nv)) && hi < maxRes)
     {
       lo = hi;
       hi = std::min(maxRes, 2 * hi);
     }
-    if (!(static_cast<double>(hi) * nv < best) || !meets(hi, nv))
+    if (!found)
       continue;
     while (hi - lo > 1)
     {

@@ -357,13 +357,105 @@ Vec2 SampleUV(const EdgeState& es, const EdgeSample& x, std::size_t r)
   return InterpolateUV(es, r, x.T);
 }
 
+// Whether a lattice line (vertical lines when `alongU`) lies within `tol` of x: `at`, its
+// coordinate.
+bool LineNear(const Lattice& grid, bool alongU, double x, double tol, double& at)
+{
+  const int n = alongU ? grid.NU() : grid.NV();
+  const int k = alongU ? grid.Column(x) : grid.Row(x);
+  for (int line : { k, k + 1 })
+  {
+    if (line < 0 || line > n)
+      continue;
+    at = alongU ? grid.U(line) : grid.V(line);
+    if (std::abs(x - at) <= tol)
+      return true;
+  }
+  return false;
+}
+
+// An edge's own sample goes where, on every face along it, the straight (u,v) step between the
+// samples either side still follows the curve within the tolerances (checked at eighths, as
+// the mesh will have it: from their (u,v) on that face) and is no longer than maxLength: a
+// circle between a cylinder and a plane keeps the cylinder's crossings alone where they are
+// close enough. Vertices, crossings and samples on a lattice line (where the crossing is the
+// sample itself) stay, so the step lies inside one cell of every face's lattice (none crosses
+// it) and no triangle leaves its cell.
+void DropUnneededSamples(
+  EdgeState& es, const std::vector<FaceState>& faces, double tol, double maxLength)
+{
+  if (es.Samples.size() < 3)
+    return;
+  std::vector<Lattice> grids;
+  for (const UseRef& ref : es.Uses)
+  {
+    const FaceState& fs = faces[ref.Face];
+    grids.emplace_back(
+      fs.Ok ? fs.Dom : Domain{ 0.0, 1.0, 0.0, 1.0 }, fs.Ok ? fs.NU : 1, fs.Ok ? fs.NV : 1);
+  }
+  auto onLine = [&](const EdgeSample& x)
+  {
+    for (std::size_t r = 0; r < es.Uses.size(); ++r)
+    {
+      const FaceState& fs = faces[es.Uses[r].Face];
+      const Vec2 uv = SampleUV(es, x, r);
+      double at;
+      if (fs.Ok &&
+        (LineNear(grids[r], true, uv.u, fs.MatchTolerance, at) ||
+          LineNear(grids[r], false, uv.v, fs.MatchTolerance, at)))
+        return true;
+    }
+    return false;
+  };
+  auto follows = [&](const EdgeSample& from, const EdgeSample& to)
+  {
+    for (std::size_t r = 0; r < es.Uses.size(); ++r)
+    {
+      const UseRef& ref = es.Uses[r];
+      const FaceState& fs = faces[ref.Face];
+      if (!fs.Ok)
+        continue;
+      const NurbsCurve& c = fs.Curves[ref.Loop][ref.Use];
+      if (!ChordFollowsCurve(
+            fs, c, from.T, to.T, SampleUV(es, from, r), SampleUV(es, to, r), tol, maxLength, 8))
+        return false;
+    }
+    return true;
+  };
+  // At least two inner samples stay where there were two (a closed edge, or two arcs around
+  // a small face, must not shrink to a point or a line): if fewer are left, those nearest a
+  // third and two thirds along stay too.
+  const std::size_t n = es.Samples.size();
+  std::vector<char> keep(n, 0);
+  auto pass = [&]()
+  {
+    std::vector<std::size_t> kept{ 0 };
+    for (std::size_t k = 1; k + 1 < n; ++k)
+      if (keep[k] || !es.Samples[k].Base || onLine(es.Samples[k]) ||
+        !follows(es.Samples[kept.back()], es.Samples[k + 1]))
+        kept.push_back(k);
+    kept.push_back(n - 1);
+    return kept;
+  };
+  std::vector<std::size_t> kept = pass();
+  if (kept.size() < 4)
+  {
+    for (double at : { 1.0 / 3.0, 2.0 / 3.0 })
+      keep[std::min(n - 2,
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(at * double(n - 1)))))] = 1;
+    kept = pass();
+  }
+  std::vector<EdgeSample> samples;
+  samples.reserve(kept.size());
+  for (std::size_t k : kept)
+    samples.push_back(std::move(es.Samples[k]));
+  es.Samples = std::move(samples);
+}
+
 // Stage "cross edges with the lattices": every crossing of each use's polyline with its
 // face's lattice lines becomes a sample of the edge, so that both faces carry it. Samples
 // closer than a rounding-level step in t to a crossing give way to it; the edge's own samples
 // that the crossings make unnecessary go (DropUnneededSamples).
-void DropUnneededSamples(
-  EdgeState& es, const std::vector<FaceState>& faces, double tol, double maxLength);
-
 void CrossEdge(EdgeState& es, const std::vector<FaceState>& faces, double tol, double maxLength)
 {
   std::vector<EdgeSample> all;
@@ -447,89 +539,6 @@ void CrossEdge(EdgeState& es, const std::vector<FaceState>& faces, double tol, d
   DropUnneededSamples(es, faces, tol, maxLength);
 }
 
-// An edge's own sample goes where, on every face along it, the straight (u,v) step between the
-// samples either side still follows the curve within the tolerances (checked at eighths, as
-// the mesh will have it: from their (u,v) on that face) and is no longer than maxLength: a
-// circle between a cylinder and a plane keeps the cylinder's crossings alone where they are
-// close enough. Vertices, crossings and samples on a lattice line (where the crossing is the
-// sample itself) stay, so the step lies inside one cell of every face's lattice (none crosses
-// it) and no triangle leaves its cell.
-void DropUnneededSamples(
-  EdgeState& es, const std::vector<FaceState>& faces, double tol, double maxLength)
-{
-  if (es.Samples.size() < 3)
-    return;
-  std::vector<Lattice> grids;
-  for (const UseRef& ref : es.Uses)
-  {
-    const FaceState& fs = faces[ref.Face];
-    grids.emplace_back(
-      fs.Ok ? fs.Dom : Domain{ 0.0, 1.0, 0.0, 1.0 }, fs.Ok ? fs.NU : 1, fs.Ok ? fs.NV : 1);
-  }
-  auto near = [](const Lattice& g, int n, bool alongU, double x, double within)
-  {
-    const int i = std::max(0, std::min(n - 1, alongU ? g.Column(x) : g.Row(x)));
-    return std::abs(x - (alongU ? g.U(i) : g.V(i))) <= within ||
-      std::abs(x - (alongU ? g.U(i + 1) : g.V(i + 1))) <= within;
-  };
-  auto onLine = [&](const EdgeSample& x)
-  {
-    for (std::size_t r = 0; r < es.Uses.size(); ++r)
-    {
-      const FaceState& fs = faces[es.Uses[r].Face];
-      const Vec2 uv = SampleUV(es, x, r);
-      if (fs.Ok &&
-        (near(grids[r], fs.NU, true, uv.u, fs.MatchTolerance) ||
-          near(grids[r], fs.NV, false, uv.v, fs.MatchTolerance)))
-        return true;
-    }
-    return false;
-  };
-  auto follows = [&](const EdgeSample& from, const EdgeSample& to)
-  {
-    for (std::size_t r = 0; r < es.Uses.size(); ++r)
-    {
-      const UseRef& ref = es.Uses[r];
-      const FaceState& fs = faces[ref.Face];
-      if (!fs.Ok)
-        continue;
-      const NurbsCurve& c = fs.Curves[ref.Loop][ref.Use];
-      if (!ChordFollowsCurve(
-            fs, c, from.T, to.T, SampleUV(es, from, r), SampleUV(es, to, r), tol, maxLength, 8))
-        return false;
-    }
-    return true;
-  };
-  // At least two inner samples stay where there were two (a closed edge, or two arcs around
-  // a small face, must not shrink to a point or a line): if fewer are left, those nearest a
-  // third and two thirds along stay too.
-  const std::size_t n = es.Samples.size();
-  std::vector<char> keep(n, 0);
-  auto pass = [&]()
-  {
-    std::vector<std::size_t> kept{ 0 };
-    for (std::size_t k = 1; k + 1 < n; ++k)
-      if (keep[k] || !es.Samples[k].Base || onLine(es.Samples[k]) ||
-        !follows(es.Samples[kept.back()], es.Samples[k + 1]))
-        kept.push_back(k);
-    kept.push_back(n - 1);
-    return kept;
-  };
-  std::vector<std::size_t> kept = pass();
-  if (kept.size() < 4)
-  {
-    for (double at : { 1.0 / 3.0, 2.0 / 3.0 })
-      keep[std::min(n - 2,
-        std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(at * double(n - 1)))))] = 1;
-    kept = pass();
-  }
-  std::vector<EdgeSample> samples;
-  samples.reserve(kept.size());
-  for (std::size_t k : kept)
-    samples.push_back(std::move(es.Samples[k]));
-  es.Samples = std::move(samples);
-}
-
 // The mesh of one face, in its own points: the key of each (an edge point or vertex, shared
 // with the other faces along it; -1 for the face's own points).
 struct FaceResult
@@ -557,17 +566,8 @@ struct KeyedPoint
 // x, or the lattice line within `tol` of it (vertical lines when `alongU`).
 double SnapToLine(const Lattice& grid, bool alongU, double x, double tol)
 {
-  const int n = alongU ? grid.NU() : grid.NV();
-  const int k = alongU ? grid.Column(x) : grid.Row(x);
-  for (int line : { k, k + 1 })
-  {
-    if (line < 0 || line > n)
-      continue;
-    const double at = alongU ? grid.U(line) : grid.V(line);
-    if (std::abs(x - at) <= tol)
-      return at;
-  }
-  return x;
+  double at = x;
+  return LineNear(grid, alongU, x, tol, at) ? at : x;
 }
 
 // Whether the lifted triangle (a, b, c) faces along the surface normals at its corners.

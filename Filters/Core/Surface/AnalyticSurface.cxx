@@ -228,12 +228,13 @@ namespace
 {
 
 // A surface of revolution S = O + rho(v) C(u) + z(v) Z at one v: the sizes the distance bound
-// needs. Normal parts (L, M, N) and tangential parts (T) of S_uu, S_uv, S_vv, the full sizes
-// (F), how fast the unit normal turns along u and v, and |S_u|, |S_v|.
+// needs. Normal parts of S_uu and S_vv (L, N; S_uv has none, S_vv no tangential part),
+// tangential parts (T) of S_uu and S_uv, the full sizes (F), how fast the unit normal turns
+// along u and v, and |S_u|, |S_v|.
 struct RevolutionFacts
 {
-  double L = 0.0, M = 0.0, N = 0.0;
-  double Tuu = 0.0, Tuv = 0.0, Tvv = 0.0;
+  double L = 0.0, N = 0.0;
+  double Tuu = 0.0, Tuv = 0.0;
   double Fuu = 0.0, Fuv = 0.0, Fvv = 0.0;
   double TurnU = 0.0, TurnV = 0.0;
   double Su = 0.0, Sv = 0.0;
@@ -319,7 +320,7 @@ RevolutionFacts FactsOver(const AnalyticSurfaceData& d, double v0, double v1)
 
 double Form(const Surface::SecondDerivativeBound& b, double hu, double hv)
 {
-  return (b.Muu * hu * hu + 2.0 * b.Muv * hu * hv + b.Mvv * hv * hv) / 8.0;
+  return FlatCellDeviation(b.Muu, b.Muv, b.Mvv, hu, hv);
 }
 
 // F / S^2 with 0 / 0 = 0 (a term the surface does not have).
@@ -376,7 +377,7 @@ bool AnalyticSurface::DistanceBounds(double hu, double hv, SecondDerivativeGrid&
     // n(x) . S'' at another point of the cell: its normal part, and its tangential part times
     // how far the normal turned in between.
     const double turn = f.TurnU * hu + f.TurnV * hv;
-    SecondDerivativeBound b{ f.L + turn * f.Tuu, f.M + turn * f.Tuv, f.N + turn * f.Tvv };
+    SecondDerivativeBound b{ f.L + turn * f.Tuu, turn * f.Tuv, f.N };
     if (hu > 0.0 || hv > 0.0)
     {
       // The flat point sits off S(u,v) by E = E_n n + E_t, |E| <= Form(full); S(u + a, v + b)

@@ -6,6 +6,7 @@
 #include "Lattice.h"
 #include "Parallel.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace lattice
@@ -77,6 +78,18 @@ public:
       this->Evaluate(us[i], v, points + 3 * i, du + 3 * i, dv + 3 * i);
   }
 };
+
+/// How far a flat triangle strays from the surface within a cell hu x hv where the second
+/// derivatives (or the bounds of Surface::DistanceBounds) are within muu, muv, mvv: (muu hu^2
+/// + 2 muv hu hv + mvv hv^2) / 8, the larger of its u and v parts widened by g2 = (1 + 2 f)^2
+/// when snapped nodes reach a fraction f past the cell.
+inline double FlatCellDeviation(
+  double muu, double muv, double mvv, double hu, double hv, double g2 = 1.0)
+{
+  const double a = muu * hu * hu + muv * hu * hv;
+  const double c = mvv * hv * hv + muv * hu * hv;
+  return (a + c + (g2 - 1.0) * std::max(a, c)) / 8.0;
+}
 
 /// Position and first derivatives, by central differences (one-sided at the border of
 /// `domain`) when the surface has no exact derivatives.
