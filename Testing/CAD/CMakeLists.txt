@@ -18,7 +18,7 @@ add_custom_command(OUTPUT ${_lt_cad_models}
   COMMENT "Making the small CAD test models")
 add_custom_target(cad-models ALL DEPENDS ${_lt_cad_models})
 
-add_executable(CADTests TestCADShape.cxx TestCADHeal.cxx)
+add_executable(CADTests TestCADShape.cxx TestCADHeal.cxx TestCADMesh.cxx)
 target_link_libraries(CADTests PRIVATE LatticeTriangulation::CADShape GTest::gtest_main TKGeomAlgo
   TKTopAlgo TKGeomBase)
 target_compile_definitions(CADTests PRIVATE LT_CAD_CORPUS_DIR="${LT_CAD_CORPUS_DIR}"

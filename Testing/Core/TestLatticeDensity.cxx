@@ -21,10 +21,11 @@ using namespace lattice;
 namespace
 {
 
-DeviationSummary Measure(
-  const Surface& s, const Domain& d, int nu, int nv, const std::vector<Loop>& loops = {})
+DeviationSummary Measure(const Surface& s, const Domain& d, int nu, int nv,
+  const std::vector<Loop>& loops = {}, double snap = MeshOptions().NodeSnapFraction)
 {
   MeshOptions options;
+  options.NodeSnapFraction = snap;
   options.Domain = d;
   options.NU = nu;
   options.NV = nv;
@@ -487,4 +488,75 @@ TEST(LatticeDensityDistanceToSurface, AnalyticFacesAreCoarserAndStayWithin)
   const DensityChoice distance = ChooseDensity(torus, torus.ParameterDomain(), request);
   EXPECT_EQ(distance.NU, same.NU);
   EXPECT_EQ(distance.NV, same.NV);
+}
+
+// With SnapWithinSlack the lattice is the one chosen as if nodes never moved, and the snap
+// fraction is what its slack under the tolerance allows: never a lattice line more than
+// without snapping, the bound and the measured deviation (trimmed, snapped) within the
+// tolerance; a face far within it (a plane, a small cap) keeps the whole fraction.
+TEST(LatticeDensityDistanceToSurface, SnappingWithinTheSlackCostsNoLatticeLine)
+{
+  using lattice::AnalyticSurfaceData;
+  using Kind = AnalyticSurfaceData::Kind;
+  auto analytic = [](Kind kind, double R, double r, Domain range)
+  {
+    AnalyticSurfaceData d;
+    d.Type = kind;
+    d.Radius = R;
+    d.MinorRadius = r;
+    d.Range = range;
+    return d;
+  };
+  const AnalyticSurfaceData cases[] = {
+    analytic(Kind::Cylinder, 5.0, 0.0, { 0, 2 * M_PI, -17, 17 }),
+    analytic(Kind::Sphere, 3.0, 0.0, { 0, 2 * M_PI, -1.2, 1.2 }),
+    analytic(Kind::Torus, 3.0, 1.0, { 0, M_PI, 0, 2 * M_PI }),
+    analytic(Kind::Torus, 1.8, 0.6, { 0, M_PI / 2, 0, 2 * M_PI }), // a lead's bend
+  };
+  int snapping = 0, runs = 0;
+  for (const AnalyticSurfaceData& data : cases)
+  {
+    const lattice::AnalyticSurface s(data);
+    ASSERT_TRUE(s.Error().empty()) << s.Error();
+    const char* name = lattice::AnalyticKindName(data.Type);
+    for (double relative : { 1e-2, 3e-3, 1e-3, 1e-4 })
+    {
+      const double tolerance = relative * (data.Radius + data.MinorRadius);
+      DensityRequest request;
+      request.ChordalTolerance = tolerance;
+      request.CellShape = DensityRequest::Shape::FewestCells;
+      request.DistanceToSurface = true;
+      request.NodeSnapFraction = 0.1;
+      const DensityChoice snapped = ChooseDensity(s, data.Range, request);
+      request.NodeSnapFraction = 0.0;
+      const DensityChoice unsnapped = ChooseDensity(s, data.Range, request);
+      request.NodeSnapFraction = 0.1;
+      request.SnapWithinSlack = true;
+      const DensityChoice slack = ChooseDensity(s, data.Range, request);
+      EXPECT_EQ(slack.NU, unsnapped.NU) << name << " at " << relative;
+      EXPECT_EQ(slack.NV, unsnapped.NV) << name << " at " << relative;
+      EXPECT_LE(double(slack.NU) * slack.NV, double(snapped.NU) * snapped.NV) << name;
+      EXPECT_GE(slack.NodeSnapFraction, 0.0);
+      EXPECT_LE(slack.NodeSnapFraction, 0.1);
+      EXPECT_LE(slack.DeviationBound, tolerance) << name << " at " << relative;
+      const DeviationSummary measured =
+        Measure(s, data.Range, slack.NU, slack.NV, EllipseIn(data.Range), slack.NodeSnapFraction);
+      EXPECT_LE(measured.Max, tolerance) << name << " at " << relative;
+      snapping += slack.NodeSnapFraction > 0.0 ? 1 : 0;
+      ++runs;
+    }
+  }
+  EXPECT_GE(snapping, 1) << "of " << runs << " runs, some have slack to snap with";
+  EXPECT_LT(snapping, runs) << "a lattice at the tolerance has none";
+
+  const PlaneSurface plane;
+  DensityRequest request;
+  request.ChordalTolerance = 1e-3;
+  request.CellShape = DensityRequest::Shape::FewestCells;
+  request.DistanceToSurface = true;
+  request.NodeSnapFraction = 0.1;
+  request.SnapWithinSlack = true;
+  const DensityChoice flat = ChooseDensity(plane, Domain{ 0, 2, 0, 1 }, request);
+  EXPECT_EQ(flat.NU * flat.NV, 1);
+  EXPECT_EQ(flat.NodeSnapFraction, 0.1);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
 
 namespace lattice
 {
@@ -564,13 +565,12 @@ DensityChoice ChooseWith(
   return choice;
 }
 
-} // namespace
-
-DensityChoice ChooseDensity(
-  const Surface& surface, const Domain& domain, const DensityRequest& request)
+// The lattice for `request` (ChooseDensity without SnapWithinSlack) from the samples s.
+DensityChoice ChooseSampled(
+  const Surface& surface, const Domain& domain, const DensityRequest& request, const Sampled& s)
 {
-  const Sampled s = Sample(surface, domain, std::max(4, request.MinimumSamples));
   DensityChoice choice = ChooseWith(surface, domain, request, s);
+  choice.NodeSnapFraction = request.NodeSnapFraction;
   Sampled guess = s;
   if (!request.DistanceToSurface || !(request.ChordalTolerance > 0.0) ||
     !surface.DistanceBounds(0.0, 0.0, guess.Second))
@@ -631,6 +631,60 @@ DensityChoice ChooseDensity(
   choice.CellAspect = (width / bestU) / (height / bestV);
   choice.DeviationBound = LatticeBound(at, domain, bestU, bestV, snap);
   choice.EdgeLengthBound = EdgePerHv(s, choice.CellAspect, snap) * height / bestV;
+  return choice;
+}
+
+// Bounds on the deviation and the edge length of lattice nu x nv for request (its snap
+// fraction included): the smaller of the same-(u,v) and, where asked and known, the
+// distance-to-surface bound (a distance to the surface is never more than to the point at the
+// same (u,v)).
+std::pair<double, double> BoundsAt(const Surface& surface, const Domain& domain,
+  const DensityRequest& request, const Sampled& s, int nu, int nv)
+{
+  const double hu = (domain.u1 - domain.u0) / nu, hv = (domain.v1 - domain.v0) / nv;
+  const double snap = request.NodeSnapFraction, grow = 1.0 + 2.0 * snap;
+  LatticeBounds same(surface, domain, s, request);
+  double deviation = same(nu, nv);
+  Sampled at = s;
+  if (request.DistanceToSurface && surface.DistanceBounds(grow * hu, grow * hv, at.Second))
+    deviation = std::min(deviation, LatticeBound(at, domain, nu, nv, snap));
+  return { deviation, EdgePerHv(s, hu / hv, snap) * hv };
+}
+
+} // namespace
+
+DensityChoice ChooseDensity(
+  const Surface& surface, const Domain& domain, const DensityRequest& request)
+{
+  const Sampled s = Sample(surface, domain, std::max(4, request.MinimumSamples));
+  if (!request.SnapWithinSlack || !(request.NodeSnapFraction > 0.0) ||
+    !(request.ChordalTolerance > 0.0 || request.MaximumEdgeLength > 0.0))
+    return ChooseSampled(surface, domain, request, s);
+  // The lattice as if nodes never moved; then as much of the snap fraction as its slack
+  // under the limits allows (the bounds grow at most as (1 + 2 f)^2 and 1 + f), halved until
+  // the bounds with it hold (a snapped node's cell may reach where the surface bends more).
+  DensityRequest unsnapped = request;
+  unsnapped.NodeSnapFraction = 0.0;
+  DensityChoice choice = ChooseSampled(surface, domain, unsnapped, s);
+  double f = choice.Capped ? 0.0 : request.NodeSnapFraction;
+  const double tol = request.ChordalTolerance, maxLength = request.MaximumEdgeLength;
+  if (tol > 0.0 && choice.DeviationBound > 0.0)
+    f = std::min(f, 0.5 * (std::sqrt(tol / choice.DeviationBound) - 1.0));
+  if (maxLength > 0.0 && choice.EdgeLengthBound > 0.0)
+    f = std::min(f, maxLength / choice.EdgeLengthBound - 1.0);
+  for (; f >= 1e-3; f *= 0.5)
+  {
+    DensityRequest snapped = request;
+    snapped.NodeSnapFraction = f;
+    const auto bounds = BoundsAt(surface, domain, snapped, s, choice.NU, choice.NV);
+    if ((tol > 0.0 && bounds.first > tol) || (maxLength > 0.0 && bounds.second > maxLength))
+      continue;
+    choice.NodeSnapFraction = f;
+    choice.DeviationBound = bounds.first;
+    choice.EdgeLengthBound = bounds.second;
+    return choice;
+  }
+  choice.NodeSnapFraction = 0.0;
   return choice;
 }
 

@@ -52,6 +52,11 @@ struct DensityRequest
   /// surface that can bound that distance (Surface::DistanceBounds: the analytic ones) gets the
   /// coarser of the two lattices. For a CAD model's faces.
   bool DistanceToSurface = false;
+  /// The lattice is chosen as if nodes were never snapped, and the snap fraction the mesh may
+  /// use (DensityChoice::NodeSnapFraction) is at most NodeSnapFraction, as much as the chosen
+  /// lattice's slack under the limits allows: snapping then never costs a lattice line. For a
+  /// CAD model's faces, whose cut cells are refined.
+  bool SnapWithinSlack = false;
 };
 
 struct DensityChoice
@@ -67,6 +72,9 @@ struct DensityChoice
   bool Capped = false;
   /// Aspect hu / hv of the cells in parameter space, chosen for square cells in 3D.
   double CellAspect = 1.0;
+  /// The node snap fraction the bounds allow for (the request's, or with SnapWithinSlack at
+  /// most that): the one the mesh must use.
+  double NodeSnapFraction = 0.0;
 };
 
 /// Chooses the coarsest lattice (cells close to square in 3D, or the fewest cells, by

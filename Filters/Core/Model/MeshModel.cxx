@@ -55,7 +55,8 @@ struct FaceState
   double MatchTolerance = 0.0; // (u,v) distance at which its loop stages make points one
   int NU = 1;
   int NV = 1;
-  Diagnostics Messages; // this face's, prefixed when merged into the report
+  double NodeSnap = 0.0; // the node snap fraction its lattice's slack allows
+  Diagnostics Messages;  // this face's, prefixed when merged into the report
 };
 
 // A point of an edge's discretisation: its parameter, and the exact (u,v) it has on the faces
@@ -240,10 +241,10 @@ double ModelDiagonal(const Model& model, const std::vector<FaceState>& faces)
 }
 
 // Whether the straight (u,v) step from a to b (the curve's points at ta and tb, or where a
-// face has them) follows curve c between ta and tb on face fs: within its (u,v) tolerance and
-// `tol` in 3D at the (parts - 1) inner fractions, and no longer than maxLength in 3D.
+// face has them) follows curve c between ta and tb on face fs: within uvTol in (u,v) and `tol`
+// in 3D at the (parts - 1) inner fractions, and no longer than maxLength in 3D.
 bool ChordFollowsCurve(const FaceState& fs, const NurbsCurve& c, double ta, double tb, Vec2 a,
-  Vec2 b, double tol, double maxLength, int parts)
+  Vec2 b, double tol, double uvTol, double maxLength, int parts)
 {
   double pa[3], pb[3];
   SurfacePoint(fs, a, pa);
@@ -255,7 +256,7 @@ bool ChordFollowsCurve(const FaceState& fs, const NurbsCurve& c, double ta, doub
     const double s = static_cast<double>(k) / parts;
     const Vec2 onCurve = CurvePoint(c, ta + s * (tb - ta));
     const Vec2 onChord{ a.u + s * (b.u - a.u), a.v + s * (b.v - a.v) };
-    if (std::hypot(onCurve.u - onChord.u, onCurve.v - onChord.v) > fs.UvTolerance)
+    if (std::hypot(onCurve.u - onChord.u, onCurve.v - onChord.v) > uvTol)
       return false;
     double p[3], q[3];
     SurfacePoint(fs, onCurve, p);
@@ -281,7 +282,8 @@ void SampleEdge(EdgeState& es, const std::vector<FaceState>& faces, double tol, 
     {
       const FaceState& fs = faces[r.Face];
       const NurbsCurve& c = fs.Curves[r.Loop][r.Use];
-      if (!ChordFollowsCurve(fs, c, a, b, CurvePoint(c, a), CurvePoint(c, b), tol, maxLength, 4))
+      if (!ChordFollowsCurve(
+            fs, c, a, b, CurvePoint(c, a), CurvePoint(c, b), tol, fs.UvTolerance, maxLength, 4))
         return false;
     }
     return true;
@@ -348,13 +350,33 @@ Vec2 InterpolateUV(const EdgeState& es, std::size_t r, double t)
   return { p.u + s * (q.u - p.u), p.v + s * (q.v - p.v) };
 }
 
-// The (u,v) of sample x on use r: its lattice crossing's, else on the use's polyline.
-Vec2 SampleUV(const EdgeState& es, const EdgeSample& x, std::size_t r)
+// The (u,v) of sample x on use r, on face fs: its lattice crossing's; else the curve's own
+// point where it lies in the same cell of the face's lattice as the polyline's point, both
+// clear of the cell's sides (so that the face's crossings stay as they are), else the
+// polyline's. A circle between a cylinder and a plane so keeps the cylinder's crossings on
+// the plane's circle, not on the chords of the edge's own samples, which would cut inside
+// by the chords' sagitta and ask for those samples to stay.
+Vec2 SampleUV(const EdgeState& es, const EdgeSample& x, std::size_t r, const FaceState& fs)
 {
   for (const auto& o : x.OnLine)
     if (o.first == es.Uses[r])
       return o.second;
-  return InterpolateUV(es, r, x.T);
+  const Vec2 p = InterpolateUV(es, r, x.T);
+  if (!fs.Ok || fs.Dom.u1 <= fs.Dom.u0 || fs.Dom.v1 <= fs.Dom.v0)
+    return p;
+  const UseRef& ref = es.Uses[r];
+  const Vec2 q = CurvePoint(fs.Curves[ref.Loop][ref.Use], x.T);
+  const Lattice grid(fs.Dom, fs.NU, fs.NV);
+  const double m = fs.MatchTolerance;
+  const int i = grid.Column(p.u), j = grid.Row(p.v);
+  if (i < 0 || j < 0 || i >= grid.NU() || j >= grid.NV())
+    return p;
+  auto clear = [&](const Vec2& a)
+  {
+    return a.u > grid.U(i) + m && a.u < grid.U(i + 1) - m && a.v > grid.V(j) + m &&
+      a.v < grid.V(j + 1) - m;
+  };
+  return clear(p) && clear(q) ? q : p;
 }
 
 // Whether a lattice line (vertical lines when `alongU`) lies within `tol` of x: `at`, its
@@ -393,20 +415,36 @@ void DropUnneededSamples(
     grids.emplace_back(
       fs.Ok ? fs.Dom : Domain{ 0.0, 1.0, 0.0, 1.0 }, fs.Ok ? fs.NU : 1, fs.Ok ? fs.NV : 1);
   }
-  auto onLine = [&](const EdgeSample& x)
+  // A sample near a lattice line stays where the edge passes the line there (its neighbours
+  // on opposite sides); where it runs along the line or touches it, the step between its
+  // neighbours stays on their side.
+  auto onLine = [&](const EdgeSample& x, const EdgeSample& before, const EdgeSample& after)
   {
     for (std::size_t r = 0; r < es.Uses.size(); ++r)
     {
       const FaceState& fs = faces[es.Uses[r].Face];
-      const Vec2 uv = SampleUV(es, x, r);
-      double at;
-      if (fs.Ok &&
-        (LineNear(grids[r], true, uv.u, fs.MatchTolerance, at) ||
-          LineNear(grids[r], false, uv.v, fs.MatchTolerance, at)))
-        return true;
+      if (!fs.Ok)
+        continue;
+      const Vec2 uv = SampleUV(es, x, r, fs);
+      const Vec2 a = SampleUV(es, before, r, fs);
+      const Vec2 b = SampleUV(es, after, r, fs);
+      const double m = fs.MatchTolerance;
+      for (bool alongU : { true, false })
+      {
+        double at;
+        const auto coord = [&](const Vec2& p) { return alongU ? p.u : p.v; };
+        if (LineNear(grids[r], alongU, coord(uv), m, at) &&
+          !((coord(a) >= at - m && coord(b) >= at - m) ||
+            (coord(a) <= at + m && coord(b) <= at + m)))
+          return true;
+      }
     }
     return false;
   };
+  // The 3D tolerance alone: a model's contract is in 3D, and a step between crossings lies in
+  // one cell of every face's lattice (a plane's circle would otherwise keep samples for its
+  // (u,v) tolerance, a fraction of the face's own size, where the model's tolerance is met).
+  constexpr double kAnyUv = std::numeric_limits<double>::infinity();
   auto follows = [&](const EdgeSample& from, const EdgeSample& to)
   {
     for (std::size_t r = 0; r < es.Uses.size(); ++r)
@@ -416,8 +454,8 @@ void DropUnneededSamples(
       if (!fs.Ok)
         continue;
       const NurbsCurve& c = fs.Curves[ref.Loop][ref.Use];
-      if (!ChordFollowsCurve(
-            fs, c, from.T, to.T, SampleUV(es, from, r), SampleUV(es, to, r), tol, maxLength, 8))
+      if (!ChordFollowsCurve(fs, c, from.T, to.T, SampleUV(es, from, r, fs),
+            SampleUV(es, to, r, fs), tol, kAnyUv, maxLength, 8))
         return false;
     }
     return true;
@@ -431,7 +469,8 @@ void DropUnneededSamples(
   {
     std::vector<std::size_t> kept{ 0 };
     for (std::size_t k = 1; k + 1 < n; ++k)
-      if (keep[k] || !es.Samples[k].Base || onLine(es.Samples[k]) ||
+      if (keep[k] || !es.Samples[k].Base ||
+        onLine(es.Samples[k], es.Samples[kept.back()], es.Samples[k + 1]) ||
         !follows(es.Samples[kept.back()], es.Samples[k + 1]))
         kept.push_back(k);
     kept.push_back(n - 1);
@@ -504,7 +543,7 @@ void CrossEdge(EdgeState& es, const std::vector<FaceState>& faces, double tol, d
     for (std::size_t r = 0; r < es.Uses.size(); ++r)
     {
       const FaceState& fs = faces[es.Uses[r].Face];
-      const Vec2 a = SampleUV(es, x, r), b = SampleUV(es, y, r);
+      const Vec2 a = SampleUV(es, x, r, fs), b = SampleUV(es, y, r, fs);
       if (fs.Ok && std::max(std::abs(a.u - b.u), std::abs(a.v - b.v)) <= fs.MatchTolerance)
         return true;
     }
@@ -716,13 +755,7 @@ bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
       {
         const std::size_t k = use.Reversed ? n - 1 - q : q;
         const EdgeSample& sample = es.Samples[k];
-        Vec2 uv;
-        auto own = std::find_if(sample.OnLine.begin(), sample.OnLine.end(),
-          [&](const std::pair<UseRef, Vec2>& o) { return o.first == self; });
-        if (own != sample.OnLine.end())
-          uv = own->second;
-        else
-          uv = InterpolateUV(es, r, sample.T);
+        Vec2 uv = SampleUV(es, sample, r, fs);
         std::int64_t key;
         if (me.Degenerated || k == 0)
           key = me.StartVertex - 1;
@@ -746,6 +779,7 @@ bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
   options.Domain = fs.Dom;
   options.NU = fs.NU;
   options.NV = fs.NV;
+  options.NodeSnapFraction = fs.NodeSnap;
   options.ChordalTolerance = 0.0;
   options.MaximumEdgeLength = 0.0;
   options.ParallelFor = ParallelFor();
@@ -1326,9 +1360,12 @@ bool MeshModel(
         // The tolerance is a distance to the face, as BRepMesh's deflection and the checkers
         // measure it (MeasureChordalDeviation then measures that too, where it can).
         request.DistanceToSurface = true;
+        // Snapping never costs a lattice line: it reaches only as far as the slack allows.
+        request.SnapWithinSlack = true;
         const DensityChoice choice = ChooseDensity(*fs.Surface, fs.Dom, request);
         fs.NU = choice.NU;
         fs.NV = choice.NV;
+        fs.NodeSnap = choice.NodeSnapFraction;
         if (choice.Capped)
         {
           // The tolerance is out of reach: keep the face's work bounded too (a broken file's
@@ -1340,6 +1377,7 @@ bool MeshModel(
           const DensityChoice bounded = ChooseDensity(*fs.Surface, fs.Dom, capped);
           fs.NU = bounded.NU;
           fs.NV = bounded.NV;
+          fs.NodeSnap = bounded.NodeSnapFraction;
           std::ostringstream msg;
           msg << "the tolerance needs more than MaximumResolution = " << base.MaximumResolution
               << " cells per direction: capped at " << fs.NU << " x " << fs.NV
@@ -1359,6 +1397,7 @@ bool MeshModel(
       fs.Dom = p.Dom;
       fs.NU = p.NU;
       fs.NV = p.NV;
+      fs.NodeSnap = p.NodeSnap;
       fs.MatchTolerance = p.MatchTolerance;
       if (!p.Ok)
         fs.Messages.Errors.push_back("its prototype could not be meshed");
