@@ -9,6 +9,7 @@
 #include <Geom2d_Curve.hxx>
 #include <Geom_Curve.hxx>
 #include <Geom_Surface.hxx>
+#include <Precision.hxx>
 #include <ShapeFix_Face.hxx>
 #include <ShapeFix_Shell.hxx>
 #include <ShapeFix_Wire.hxx>
@@ -93,16 +94,32 @@ const char* WireFault(
   }
   if (static_cast<int>(ends.size()) != inWire)
     return "edges that do not chain vertex to vertex";
+  // The size of the wire in (u,v), for what counts as a gap there.
+  double u0 = ends[0].Start.X(), u1 = u0, v0 = ends[0].Start.Y(), v1 = v0;
+  for (const EdgeEnds& e : ends)
+    for (const gp_Pnt2d& p : { e.Start, e.End })
+    {
+      u0 = std::min(u0, p.X());
+      u1 = std::max(u1, p.X());
+      v0 = std::min(v0, p.Y());
+      v1 = std::max(v1, p.Y());
+    }
+  const double uvGap = 1e-7 * std::hypot(u1 - u0, v1 - v0);
   for (std::size_t k = 0; k < ends.size(); ++k)
   {
     const EdgeEnds& a = ends[k];
     const EdgeEnds& b = ends[(k + 1) % ends.size()];
     // Curves that share their end exactly need no evaluation of the surface.
     const double scale = 1.0 + std::max({ std::abs(a.End.X()), std::abs(a.End.Y()) });
-    if (a.End.Distance(b.Start) <= 1e-12 * scale)
+    const double gap = a.End.Distance(b.Start);
+    if (gap <= 1e-12 * scale)
       continue;
     if (StepMove(surface, a.End, b.Start) > 2.0 * std::max(a.Tolerance, b.Tolerance))
       return "(u,v) curves that do not meet (a seam missing or a curve a period off)";
+    // Where the surface collapses (a pole, an apex) the step moves nothing in 3D, but in
+    // (u,v) it is a side of the loop that no edge carries: a degenerated edge missing.
+    if (gap > uvGap)
+      return "(u,v) curves that meet in 3D only (a degenerated edge missing at a pole)";
   }
   return nullptr;
 }
@@ -232,6 +249,12 @@ TopoDS_Shape HealFaults(
   {
     Handle(ShapeFix_Face) fix = new ShapeFix_Face;
     fix->FixWireTool()->ModifyTopologyMode() = Standard_True;
+    // At the precision of the face's own edges (as the translators heal at the file's): a
+    // (u,v) curve projected at 1e-7 from a 3D curve off the surface by the file's 1e-5 fails.
+    double precision = Precision::Confusion();
+    for (TopExp_Explorer e(face, TopAbs_EDGE); e.More(); e.Next())
+      precision = std::max(precision, BRep_Tool::Tolerance(TopoDS::Edge(e.Current())));
+    fix->SetPrecision(precision);
     fix->Init(TopoDS::Face(context->Apply(face)));
     fix->SetContext(context);
     fix->Perform();

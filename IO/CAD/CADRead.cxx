@@ -11,8 +11,10 @@
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESCAFControl_Reader.hxx>
 #include <IGESControl_Reader.hxx>
+#include <Interface_Static.hxx>
 #include <Message_ListOfMsg.hxx>
 #include <Quantity_Color.hxx>
+#include <Resource_Manager.hxx>
 #include <STEPCAFControl_Reader.hxx>
 #include <STEPControl_Reader.hxx>
 #include <ShapeBuild_ReShape.hxx>
@@ -20,6 +22,7 @@
 #include <ShapeExtend_DataMapOfTransientListOfMsg.hxx>
 #include <ShapeExtend_MsgRegistrator.hxx>
 #include <ShapeFix_Shape.hxx>
+#include <ShapeProcess_Context.hxx>
 #include <Standard_ErrorHandler.hxx>
 #include <Standard_Failure.hxx>
 #include <TCollection_AsciiString.hxx>
@@ -45,6 +48,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <type_traits>
 
 namespace lattice
 {
@@ -200,6 +204,43 @@ private:
   Handle(XCAFDoc_ColorTool) Colors;
 };
 
+// While alive, the STEP or IGES translator does not heal the whole shape inside its transfer
+// (its default: ShapeFix_Shape over every face, most of the reading time), so that only what
+// fails CADHeal's checks is healed (HealFaults). The translator looks its sequence up in the
+// resource manager of its resource name, which OCCT shares process-wide: an empty sequence
+// there, named in the translator's sequence parameter, restored afterwards.
+class TranslatorHealingOff
+{
+public:
+  explicit TranslatorHealingOff(FileFormat format)
+    : Parameter(format == FileFormat::Step ? "read.step.sequence" : "read.iges.sequence")
+  {
+    const char* resources = Interface_Static::CVal(
+      format == FileFormat::Step ? "read.step.resource.name" : "read.iges.resource.name");
+    const char* old = Interface_Static::CVal(this->Parameter);
+    if (!resources || !old)
+      return;
+    this->Old = old;
+    Handle(ShapeProcess_Context) context = new ShapeProcess_Context(resources);
+    if (context->ResourceManager().IsNull())
+      return;
+    context->ResourceManager()->SetResource("LatticeNoHealing.exec.op", "");
+    this->Set = Interface_Static::SetCVal(this->Parameter, "LatticeNoHealing");
+  }
+  ~TranslatorHealingOff()
+  {
+    if (this->Set)
+      Interface_Static::SetCVal(this->Parameter, this->Old.c_str());
+  }
+  TranslatorHealingOff(const TranslatorHealingOff&) = delete;
+  TranslatorHealingOff& operator=(const TranslatorHealingOff&) = delete;
+
+private:
+  const char* Parameter;
+  std::string Old;
+  bool Set = false;
+};
+
 // Reads through an XCAF document; false (shape null) when the file reads but does not
 // transfer, error set when the file cannot be read at all.
 template<typename CafReader>
@@ -214,6 +255,8 @@ bool ReadXcaf(const std::string& path, TopoDS_Shape& shape, std::vector<Attribut
   {
     OCC_CATCH_SIGNALS
     CafReader reader;
+    const TranslatorHealingOff off(
+      std::is_same<CafReader, STEPCAFControl_Reader>::value ? FileFormat::Step : FileFormat::Iges);
     reader.SetColorMode(Standard_True);
     reader.SetNameMode(Standard_True);
     reader.SetLayerMode(Standard_False);
@@ -243,6 +286,8 @@ template<typename Reader>
 bool ReadPlain(const std::string& path, TopoDS_Shape& shape, std::string& error)
 {
   Reader reader;
+  const TranslatorHealingOff off(
+    std::is_same<Reader, STEPControl_Reader>::value ? FileFormat::Step : FileFormat::Iges);
   if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
   {
     error = "cannot read " + path + " (not a valid file of its format)";

@@ -287,8 +287,7 @@ TEST_P(CADModel, TrimCurvesLieOnTheirEdgesAndChain)
         const lattice::ModelEdge& me = l.Model.Edges[static_cast<std::size_t>(use.Edge - 1)];
         const TopoDS_Edge edge = TopoDS::Edge(l.Edges(use.Edge));
         // An approximated surface is off the original by up to its ApproximationError.
-        const double tolerance =
-          BRep_Tool::Tolerance(edge) + f.ApproximationError + 1e-7 * l.Size;
+        const double tolerance = BRep_Tool::Tolerance(edge) + f.ApproximationError + 1e-7 * l.Size;
         const std::string where = "face " + std::to_string(f.Id) + " loop " + std::to_string(li) +
           " edge " + std::to_string(use.Edge);
         lattice::NurbsCurve curve(use.Curve);

@@ -3,6 +3,7 @@
 #include "FaceSurface.h"
 #include "Lattice.h"
 #include "LatticeDensity.h"
+#include "LoopIntersections.h"
 #include "MeshTrimmedSurface.h"
 #include "Nurbs.h"
 #include "Predicates.h"
@@ -76,6 +77,7 @@ struct EdgeState
   std::vector<double> BaseT;             // the edge's own samples
   std::vector<std::vector<Vec2>> BaseUV; // per use: the curve at BaseT
   std::vector<EdgeSample> Samples;       // base samples and every face's crossings, by T
+  std::vector<EdgeSample> Undropped;     // Samples before DropUnneededSamples, if it dropped any
   std::int64_t FirstKey = 0;             // key of Samples[1]; Samples[0] and .back() are vertices
 };
 
@@ -484,10 +486,13 @@ void DropUnneededSamples(
         std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(at * double(n - 1)))))] = 1;
     kept = pass();
   }
+  if (kept.size() == n)
+    return;
   std::vector<EdgeSample> samples;
   samples.reserve(kept.size());
   for (std::size_t k : kept)
-    samples.push_back(std::move(es.Samples[k]));
+    samples.push_back(es.Samples[k]);
+  es.Undropped = std::move(es.Samples);
   es.Samples = std::move(samples);
 }
 
@@ -728,16 +733,16 @@ void UnfoldTriangles(
   }
 }
 
-// Stage "mesh faces", one face: its loops from the shared edge samples, the planar stages,
-// the edge points recognised in the result, lifted through the surface.
-bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
-  const std::vector<EdgeState>& edges, const std::vector<std::array<double, 3>>& keyPositions,
-  const MeshOptions& base, FaceResult& out)
+// The loops of face f in its (u,v), from the shared edge samples (`undropped`: those an edge
+// had before DropUnneededSamples, where it dropped any), and the key of each point.
+void FaceLoops(const Model& model, std::size_t f, const FaceState& fs,
+  const std::vector<EdgeState>& edges, bool undropped, std::vector<Loop>& loops,
+  std::vector<KeyedPoint>& keyed)
 {
   const ModelFace& face = *fs.Face;
   const Lattice grid(fs.Dom, fs.NU, fs.NV);
-  std::vector<Loop> loops;
-  std::vector<KeyedPoint> keyed;
+  loops.clear();
+  keyed.clear();
   for (std::size_t l = 0; l < face.Loops.size(); ++l)
   {
     Loop loop;
@@ -750,12 +755,13 @@ bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
       const UseRef self{ f, l, u };
       const std::size_t r =
         static_cast<std::size_t>(std::find(es.Uses.begin(), es.Uses.end(), self) - es.Uses.begin());
-      const std::size_t n = es.Samples.size();
+      const std::vector<EdgeSample>& samples =
+        undropped && !es.Undropped.empty() ? es.Undropped : es.Samples;
+      const std::size_t n = samples.size();
       for (std::size_t q = 0; q + 1 < n; ++q)
       {
         const std::size_t k = use.Reversed ? n - 1 - q : q;
-        const EdgeSample& sample = es.Samples[k];
-        Vec2 uv = SampleUV(es, sample, r, fs);
+        Vec2 uv = SampleUV(es, samples[k], r, fs);
         std::int64_t key;
         if (me.Degenerated || k == 0)
           key = me.StartVertex - 1;
@@ -774,6 +780,64 @@ bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
     }
     loops.push_back(std::move(loop));
   }
+}
+
+// Stage "keep loops apart": where the samples DropUnneededSamples left make a face's loops
+// cross or touch (two circles closer than their chords' sagitta) and the edges' own samples
+// did not, the edges of that face get their samples back (on every face along them).
+void KeepLoopsApart(const Model& model, const std::vector<FaceState>& faces,
+  std::vector<EdgeState>& edges, const std::vector<std::ptrdiff_t>& protoOf,
+  const ParallelFor& parallel)
+{
+  std::vector<char> restore(faces.size(), 0);
+  RunParallel(parallel, faces.size(), 4,
+    [&](std::size_t b, std::size_t e)
+    {
+      std::vector<Loop> loops;
+      std::vector<KeyedPoint> keyed;
+      for (std::size_t f = b; f < e; ++f)
+      {
+        const FaceState& fs = faces[f];
+        if (!fs.Ok || protoOf[f] >= 0)
+          continue;
+        bool dropped = false;
+        for (const auto& loop : fs.Face->Loops)
+          for (const EdgeUse& use : loop.Uses)
+            dropped = dropped || !edges[static_cast<std::size_t>(use.Edge - 1)].Undropped.empty();
+        if (!dropped)
+          continue;
+        FaceLoops(model, f, fs, edges, false, loops, keyed);
+        if (!LoopsIntersect(loops, fs.MatchTolerance))
+          continue;
+        FaceLoops(model, f, fs, edges, true, loops, keyed);
+        restore[f] = !LoopsIntersect(loops, fs.MatchTolerance);
+      }
+    });
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    if (restore[f])
+      for (const auto& loop : faces[f].Face->Loops)
+        for (const EdgeUse& use : loop.Uses)
+        {
+          EdgeState& es = edges[static_cast<std::size_t>(use.Edge - 1)];
+          if (!es.Undropped.empty())
+            es.Samples = std::move(es.Undropped);
+          es.Undropped.clear();
+        }
+  for (EdgeState& es : edges)
+    es.Undropped = std::vector<EdgeSample>();
+}
+
+// Stage "mesh faces", one face: its loops from the shared edge samples, the planar stages,
+// the edge points recognised in the result, lifted through the surface.
+bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
+  const std::vector<EdgeState>& edges, const std::vector<std::array<double, 3>>& keyPositions,
+  const MeshOptions& base, FaceResult& out)
+{
+  const ModelFace& face = *fs.Face;
+  const Lattice grid(fs.Dom, fs.NU, fs.NV);
+  std::vector<Loop> loops;
+  std::vector<KeyedPoint> keyed;
+  FaceLoops(model, f, fs, edges, false, loops, keyed);
 
   MeshOptions options = base;
   options.Domain = fs.Dom;
@@ -1411,6 +1475,7 @@ bool MeshModel(
         if (edgeProto[k] < 0)
           CrossEdge(edges[k], faces, curveTol, base.MaximumEdgeLength);
     });
+  KeepLoopsApart(model, faces, edges, protoOf, parallel);
   for (std::size_t e = 0; e < edges.size(); ++e)
     if (edgeProto[e] >= 0)
     {
