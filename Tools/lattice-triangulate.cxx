@@ -367,8 +367,8 @@ const std::vector<Option>& Options()
       "CAD models: also output the B-rep edges as lines (cell data EdgeId)",
       Flag(&Settings::FeatureEdges) },
     { { "--no-heal" }, "",
-      "CAD files: skip OCCT's shape healing (on by default: the faces and shells that fail the "
-      "conversion's checks)",
+      "CAD files: no shape healing at all, not even the translators' own (on by default: the "
+      "faces and shells that fail the conversion's checks)",
       Flag(&Settings::NoHeal) },
     { { "--heal-whole-shape" }, "",
       "CAD files: heal the whole shape (ShapeFix_Shape; slower than reading most files)",

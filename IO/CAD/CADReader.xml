@@ -21,7 +21,8 @@
         <Documentation>Heal with OCCT's ShapeFix the faces and shells that fail the checks
           the conversion relies on (an edge without a curve or shorter than its tolerance,
           edges that do not chain, (u,v) curves that do not meet, a face of a shell turned
-          over).</Documentation>
+          over). OCCT's translators do not heal the whole shape themselves, so with Heal off
+          nothing is healed.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="HealWholeShape" command="SetHealWholeShape" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">

@@ -29,7 +29,8 @@ struct LoadOptions
   /// Heal what OCCT's shape healing can: by default only the faces and shells that fail the
   /// checks the conversion relies on (CADHeal.h: HealFaults), with HealWholeShape the whole
   /// shape (ShapeFix_Shape: slower than reading most files). LoadedShape::HealingFixes counts
-  /// what it changed.
+  /// what it changed. The STEP and IGES translators' own whole-shape healing is off either
+  /// way, so without Heal nothing is healed.
   bool Heal = true;
   bool HealWholeShape = false;
   /// Read names, colours and assemblies through an XCAF document (STEP, IGES); when off, the
