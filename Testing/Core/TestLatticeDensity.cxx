@@ -478,16 +478,73 @@ TEST(LatticeDensityDistanceToSurface, AnalyticFacesAreCoarserAndStayWithin)
       }
   }
   EXPECT_GE(coarser, 12) << "of 36 runs a quarter fewer cells or better";
+}
 
+// NURBS faces have no closed-form distance bounds: the normal parts of their second
+// derivatives are sampled instead (with how fast the normal turns and how little the
+// parametrisation stretches). A plane as a cubic B-spline whose control points bunch towards
+// one end (S_vv large, all of it tangential) needs one cell where the same-(u,v) bound asks for
+// many; the torus and the free-form patch get no more cells; all stay within the tolerance
+// measured as a distance (Gauss-Newton footpoints), trimmed and not.
+TEST(LatticeDensityDistanceToSurface, NurbsFacesUseTheirNormalCurvature)
+{
+  NurbsSurfaceData bunched;
+  bunched.U.Degree = 1;
+  bunched.U.Knots = { 0.0, 0.0, 1.0, 1.0 };
+  bunched.V.Degree = 3;
+  bunched.V.Knots = ClampedUniformKnots(8, 3);
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 2; ++i)
+    {
+      const double t = j / 7.0;
+      bunched.Points.insert(
+        bunched.Points.end(), { 4.0 * i, 10.0 * (0.3 * t + 0.7 * t * t * t), 0.0 });
+    }
+  const NurbsSurface plane(bunched);
   const NurbsSurface torus(NurbsTorus(1.0, 0.3));
-  DensityRequest request;
-  request.ChordalTolerance = 1e-3;
-  request.CellShape = DensityRequest::Shape::FewestCells;
-  const DensityChoice same = ChooseDensity(torus, torus.ParameterDomain(), request);
-  request.DistanceToSurface = true;
-  const DensityChoice distance = ChooseDensity(torus, torus.ParameterDomain(), request);
-  EXPECT_EQ(distance.NU, same.NU);
-  EXPECT_EQ(distance.NV, same.NV);
+  const NurbsSurface patch(NurbsBicubicPatch());
+  struct Case
+  {
+    const NurbsSurface* S;
+    const char* Name;
+  } cases[] = { { &plane, "bunched plane" }, { &torus, "torus" }, { &patch, "patch" } };
+  for (const Case& c : cases)
+  {
+    ASSERT_TRUE(c.S->Error().empty()) << c.Name << ": " << c.S->Error();
+    const Domain d = c.S->ParameterDomain();
+    for (double tolerance : { 1e-2, 1e-3 })
+    {
+      DensityRequest request;
+      request.ChordalTolerance = tolerance;
+      request.CellShape = DensityRequest::Shape::FewestCells;
+      request.NodeSnapFraction = 0.0;
+      const DensityChoice same = ChooseDensity(*c.S, d, request);
+      request.DistanceToSurface = true;
+      const DensityChoice distance = ChooseDensity(*c.S, d, request);
+      EXPECT_LE(double(distance.NU) * distance.NV, double(same.NU) * same.NV) << c.Name;
+      if (c.S == &plane)
+      {
+        EXPECT_EQ(distance.NU * distance.NV, 1) << "at " << tolerance;
+        EXPECT_GT(same.NU * same.NV, 4);
+      }
+      for (bool trimmed : { false, true })
+      {
+        MeshOptions options;
+        options.NodeSnapFraction = 0.0;
+        options.Domain = d;
+        options.NU = distance.NU;
+        options.NV = distance.NV;
+        PlanarMesh mesh;
+        Diagnostics diagnostics;
+        TriangulateDomain(options, trimmed ? EllipseIn(d) : std::vector<Loop>(), mesh, diagnostics);
+        ASSERT_TRUE(diagnostics.Ok());
+        const DeviationSummary measured =
+          MeasureChordalDeviation(*c.S, d, mesh, nullptr, lattice::ThreadParallelFor(0), true);
+        EXPECT_GT(measured.Triangles, 0u);
+        EXPECT_LE(measured.Max, tolerance) << c.Name << " at " << tolerance;
+      }
+    }
+  }
 }
 
 // With SnapWithinSlack the lattice is the one chosen as if nodes never moved, and the snap

@@ -565,15 +565,208 @@ DensityChoice ChooseWith(
   return choice;
 }
 
+// For surfaces that cannot bound their distance themselves (NURBS): the normal parts of the
+// second derivatives per piece of the same-(u,v) grid, from nodes over the domain (twice the
+// pieces per direction, 16 to 64) with a 10 % margin, how fast the normal turns and the
+// smallest stretch of the parametrisation (the same margin). Not guaranteed (sampled),
+// as the same-(u,v) bounds of surfaces without control nets are not.
+struct NormalFacts
+{
+  bool Usable = false;
+  std::vector<Surface::SecondDerivativeBound> Normal; // per piece of the grid
+  std::vector<char> Inside;                           // piece meets the domain
+  double TurnU = 0.0, TurnV = 0.0;                    // |n_u|, |n_v|
+  double Sigma = 0.0;                                 // smallest singular value of [S_u S_v]
+};
+
+NormalFacts SampleNormalFacts(
+  const Surface& surface, const Domain& d, const Surface::SecondDerivativeGrid& grid)
+{
+  NormalFacts f;
+  const std::size_t pu = grid.U.size() - 1, pv = grid.V.size() - 1;
+  f.Normal.assign(pu * pv, { 0.0, 0.0, 0.0 });
+  f.Inside.assign(pu * pv, 0);
+  f.Sigma = std::numeric_limits<double>::infinity();
+  const double margin = 1.1;
+  // Nodes over the domain: twice the pieces that meet it per direction, 16 to 64.
+  auto meeting = [](const std::vector<double>& b, double x0, double x1)
+  {
+    int n = 0;
+    for (std::size_t k = 0; k + 1 < b.size(); ++k)
+      n += b[k + 1] >= x0 && b[k] <= x1 ? 1 : 0;
+    return n;
+  };
+  const int nu = std::clamp(2 * meeting(grid.U, d.u0, d.u1), 16, 64);
+  const int nv = std::clamp(2 * meeting(grid.V, d.v0, d.v1), 16, 64);
+  auto cross = [](const double x[3], const double y[3], double out[3])
+  {
+    out[0] = x[1] * y[2] - x[2] * y[1];
+    out[1] = x[2] * y[0] - x[0] * y[2];
+    out[2] = x[0] * y[1] - x[1] * y[0];
+  };
+  auto dot = [](const double x[3], const double y[3])
+  { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  std::vector<Surface::SecondDerivativeBound> node(static_cast<std::size_t>((nu + 1) * (nv + 1)));
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i <= nu; ++i)
+    {
+      const double u = i == nu ? d.u1 : d.u0 + (d.u1 - d.u0) * i / nu;
+      const double v = j == nv ? d.v1 : d.v0 + (d.v1 - d.v0) * j / nv;
+      double p[3], su[3], sv[3], suu[3], suv[3], svv[3];
+      SurfaceDerivatives(surface, d, u, v, p, su, sv);
+      SurfaceSecondDerivatives(surface, d, u, v, suu, suv, svv);
+      double w[3];
+      cross(su, sv, w);
+      const double lw = Norm(w);
+      if (!(lw > 1e-12 * Norm(su) * Norm(sv)) || !std::isfinite(lw))
+        return f; // a pole or an apex: no bound from these facts
+      const double n[3] = { w[0] / lw, w[1] / lw, w[2] / lw };
+      node[static_cast<std::size_t>(j * (nu + 1) + i)] = { std::abs(dot(n, suu)),
+        std::abs(dot(n, suv)), std::abs(dot(n, svv)) };
+      // n_u = (w_u - (n . w_u) n) / |w|, w_u = S_uu x S_v + S_u x S_uv (and so for v).
+      for (int dir = 0; dir < 2; ++dir)
+      {
+        double x[3], y[3], wd[3];
+        cross(dir == 0 ? suu : suv, sv, x);
+        cross(su, dir == 0 ? suv : svv, y);
+        for (int c = 0; c < 3; ++c)
+          wd[c] = x[c] + y[c];
+        const double along = dot(n, wd);
+        for (int c = 0; c < 3; ++c)
+          wd[c] -= along * n[c];
+        double& turn = dir == 0 ? f.TurnU : f.TurnV;
+        turn = std::max(turn, margin * Norm(wd) / lw);
+      }
+      const double e = dot(su, su), g = dot(sv, sv), fm = dot(su, sv);
+      const double lambda = 0.5 * (e + g) - std::sqrt(0.25 * (e - g) * (e - g) + fm * fm);
+      f.Sigma = std::min(f.Sigma, std::sqrt(std::max(0.0, lambda)) / margin);
+    }
+  // Each piece: the largest over the node cells it meets (their corners), with the margin.
+  auto nodeRange = [](double x0, double x1, double a, double b, int n)
+  {
+    const double h = (b - a) / n;
+    int lo = static_cast<int>(std::floor((x0 - a) / h)),
+        hi = static_cast<int>(std::ceil((x1 - a) / h));
+    return std::make_pair(std::clamp(lo, 0, n - 1), std::clamp(hi, lo + 1, n));
+  };
+  for (std::size_t j = 0; j < pv; ++j)
+    for (std::size_t i = 0; i < pu; ++i)
+    {
+      const double u0 = std::max(d.u0, grid.U[i]), u1 = std::min(d.u1, grid.U[i + 1]);
+      const double v0 = std::max(d.v0, grid.V[j]), v1 = std::min(d.v1, grid.V[j + 1]);
+      if (!(u1 >= u0 && v1 >= v0))
+        continue;
+      const std::size_t k = j * pu + i;
+      f.Inside[k] = 1;
+      const auto ru = nodeRange(u0, u1, d.u0, d.u1, nu);
+      const auto rv = nodeRange(v0, v1, d.v0, d.v1, nv);
+      auto& q = f.Normal[k];
+      for (int b = rv.first; b <= std::min(nv, rv.second); ++b)
+        for (int a = ru.first; a <= std::min(nu, ru.second); ++a)
+        {
+          const auto& x = node[static_cast<std::size_t>(b * (nu + 1) + a)];
+          q.Muu = std::max(q.Muu, margin * x.Muu);
+          q.Muv = std::max(q.Muv, margin * x.Muv);
+          q.Mvv = std::max(q.Mvv, margin * x.Mvv);
+        }
+    }
+  f.Usable =
+    f.Sigma > 0.0 && std::isfinite(f.Sigma) && std::isfinite(f.TurnU) && std::isfinite(f.TurnV);
+  return f;
+}
+
+// Distance bounds from NormalFacts for cells up to hu x hv (Surface::DistanceBounds' meaning):
+// the flat point F = S(x) + E, |E| <= Form(full). Its normal part n(x) . E is within the
+// normal parts of the second derivatives plus how far the normal turns within the cell times
+// their whole size. Within |E_t| of S(x) the surface is a graph over its tangent plane there
+// (the normal turns by less than a right angle: turn |E_t| / sigma < 1/2) whose height is at
+// most kappa |E_t|^2, kappa <= (Nuu + Nuv + Nvv) / sigma^2 its largest normal curvature. Where
+// that does not hold, or is no smaller than the same-(u,v) bound, that bound.
+void SampledDistanceBounds(const NormalFacts& f, const Surface::SecondDerivativeGrid& full,
+  double hu, double hv, Surface::SecondDerivativeGrid& out)
+{
+  out = full;
+  if (!f.Usable)
+    return;
+  const double turn = f.TurnU * hu + f.TurnV * hv;
+  double largest = 0.0, normal = 0.0;
+  for (std::size_t k = 0; k < full.M.size(); ++k)
+    if (f.Inside[k])
+    {
+      const auto& m = full.M[k];
+      largest = std::max(largest, FlatCellDeviation(m.Muu, m.Muv, m.Mvv, hu, hv));
+      normal = std::max(normal, f.Normal[k].Muu + f.Normal[k].Muv + f.Normal[k].Mvv);
+    }
+  const double kappa = normal / (f.Sigma * f.Sigma);
+  if (!((f.TurnU + f.TurnV) * largest / f.Sigma < 0.5 && kappa * largest < 0.5))
+    return;
+  // kappa |E_t|^2 as a multiple of each piece's own bound: a cell within one piece has |E| at
+  // most that piece's Form, a cell across pieces the largest of theirs.
+  const double graph = largest > 0.0 ? kappa * largest : 0.0;
+  for (std::size_t k = 0; k < full.M.size(); ++k)
+  {
+    if (!f.Inside[k])
+      continue;
+    const auto& m = full.M[k];
+    const auto& q = f.Normal[k];
+    const Surface::SecondDerivativeBound b{ q.Muu + (turn + graph) * m.Muu,
+      q.Muv + (turn + graph) * m.Muv, q.Mvv + (turn + graph) * m.Mvv };
+    if ((hu > 0.0 || hv > 0.0) &&
+      !(FlatCellDeviation(b.Muu, b.Muv, b.Mvv, hu, hv) <
+        FlatCellDeviation(m.Muu, m.Muv, m.Mvv, hu, hv)))
+      continue;
+    out.M[k] = b;
+  }
+}
+
+// Surface::DistanceBounds where the surface gives them, else SampledDistanceBounds (its
+// normal facts sampled once, on first use).
+class DistanceSource
+{
+public:
+  DistanceSource(const Surface& surface, const Domain& domain, const Sampled& s)
+    : Surf(surface)
+    , Dom(domain)
+    , S(s)
+  {
+    Surface::SecondDerivativeGrid probe;
+    this->Own = surface.DistanceBounds(0.0, 0.0, probe);
+  }
+  bool operator()(double hu, double hv, Surface::SecondDerivativeGrid& out)
+  {
+    if (this->Own)
+      return this->Surf.DistanceBounds(hu, hv, out);
+    if (this->S.Second.M.empty())
+      return false;
+    if (!this->Sampled)
+    {
+      this->Facts = SampleNormalFacts(this->Surf, this->Dom, this->S.Second);
+      this->Sampled = true;
+    }
+    if (!this->Facts.Usable)
+      return false;
+    SampledDistanceBounds(this->Facts, this->S.Second, hu, hv, out);
+    return true;
+  }
+
+private:
+  const Surface& Surf;
+  const Domain& Dom;
+  const struct Sampled& S;
+  bool Own = false;
+  bool Sampled = false;
+  NormalFacts Facts;
+};
+
 // The lattice for `request` (ChooseDensity without SnapWithinSlack) from the samples s.
-DensityChoice ChooseSampled(
-  const Surface& surface, const Domain& domain, const DensityRequest& request, const Sampled& s)
+DensityChoice ChooseSampled(const Surface& surface, const Domain& domain,
+  const DensityRequest& request, const Sampled& s, DistanceSource& distance)
 {
   DensityChoice choice = ChooseWith(surface, domain, request, s);
   choice.NodeSnapFraction = request.NodeSnapFraction;
   Sampled guess = s;
   if (!request.DistanceToSurface || !(request.ChordalTolerance > 0.0) ||
-    !surface.DistanceBounds(0.0, 0.0, guess.Second))
+    !distance(0.0, 0.0, guess.Second))
     return choice;
   // The distance bounds hold for cells up to a size, and grow with it: from the lattice their
   // second-order part alone gives (no coarser can do), for each row count the fewest columns
@@ -589,7 +782,7 @@ DensityChoice ChooseSampled(
     if (request.MaximumEdgeLength > 0.0 &&
       EdgePerHv(s, hu / hv, snap) * hv > request.MaximumEdgeLength)
       return false;
-    return surface.DistanceBounds(grow * hu, grow * hv, at.Second) &&
+    return distance(grow * hu, grow * hv, at.Second) &&
       LatticeBound(at, domain, nu, nv, snap) <= request.ChordalTolerance;
   };
   double best = static_cast<double>(choice.NU) * choice.NV;
@@ -624,7 +817,7 @@ DensityChoice ChooseSampled(
   }
   if (bestU == 0)
     return choice;
-  surface.DistanceBounds(grow * width / bestU, grow * height / bestV, at.Second);
+  distance(grow * width / bestU, grow * height / bestV, at.Second);
   choice.NU = bestU;
   choice.NV = bestV;
   choice.Capped = false;
@@ -639,14 +832,14 @@ DensityChoice ChooseSampled(
 // distance-to-surface bound (a distance to the surface is never more than to the point at the
 // same (u,v)).
 std::pair<double, double> BoundsAt(const Surface& surface, const Domain& domain,
-  const DensityRequest& request, const Sampled& s, int nu, int nv)
+  const DensityRequest& request, const Sampled& s, DistanceSource& distance, int nu, int nv)
 {
   const double hu = (domain.u1 - domain.u0) / nu, hv = (domain.v1 - domain.v0) / nv;
   const double snap = request.NodeSnapFraction, grow = 1.0 + 2.0 * snap;
   LatticeBounds same(surface, domain, s, request);
   double deviation = same(nu, nv);
   Sampled at = s;
-  if (request.DistanceToSurface && surface.DistanceBounds(grow * hu, grow * hv, at.Second))
+  if (request.DistanceToSurface && distance(grow * hu, grow * hv, at.Second))
     deviation = std::min(deviation, LatticeBound(at, domain, nu, nv, snap));
   return { deviation, EdgePerHv(s, hu / hv, snap) * hv };
 }
@@ -657,15 +850,16 @@ DensityChoice ChooseDensity(
   const Surface& surface, const Domain& domain, const DensityRequest& request)
 {
   const Sampled s = Sample(surface, domain, std::max(4, request.MinimumSamples));
+  DistanceSource distance(surface, domain, s);
   if (!request.SnapWithinSlack || !(request.NodeSnapFraction > 0.0) ||
     !(request.ChordalTolerance > 0.0 || request.MaximumEdgeLength > 0.0))
-    return ChooseSampled(surface, domain, request, s);
+    return ChooseSampled(surface, domain, request, s, distance);
   // The lattice as if nodes never moved; then as much of the snap fraction as its slack
   // under the limits allows (the bounds grow at most as (1 + 2 f)^2 and 1 + f), halved until
   // the bounds with it hold (a snapped node's cell may reach where the surface bends more).
   DensityRequest unsnapped = request;
   unsnapped.NodeSnapFraction = 0.0;
-  DensityChoice choice = ChooseSampled(surface, domain, unsnapped, s);
+  DensityChoice choice = ChooseSampled(surface, domain, unsnapped, s, distance);
   double f = choice.Capped ? 0.0 : request.NodeSnapFraction;
   const double tol = request.ChordalTolerance, maxLength = request.MaximumEdgeLength;
   if (tol > 0.0 && choice.DeviationBound > 0.0)
@@ -676,7 +870,7 @@ DensityChoice ChooseDensity(
   {
     DensityRequest snapped = request;
     snapped.NodeSnapFraction = f;
-    const auto bounds = BoundsAt(surface, domain, snapped, s, choice.NU, choice.NV);
+    const auto bounds = BoundsAt(surface, domain, snapped, s, distance, choice.NU, choice.NV);
     if ((tol > 0.0 && bounds.first > tol) || (maxLength > 0.0 && bounds.second > maxLength))
       continue;
     choice.NodeSnapFraction = f;

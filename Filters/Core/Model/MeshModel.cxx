@@ -242,9 +242,12 @@ double ModelDiagonal(const Model& model, const std::vector<FaceState>& faces)
   return std::isfinite(d) && d > 0.0 ? d : 1.0;
 }
 
-// Whether the straight (u,v) step from a to b (the curve's points at ta and tb, or where a
-// face has them) follows curve c between ta and tb on face fs: within uvTol in (u,v) and `tol`
-// in 3D at the (parts - 1) inner fractions, and no longer than maxLength in 3D.
+// Whether the step from a to b (the curve's points at ta and tb, or where a face has them)
+// follows curve c between ta and tb on face fs: at the (parts - 1) inner fractions the curve
+// is within `tol` in 3D of the straight segment between the step's surface points (the
+// mesh's edge there, which on a surface whose parametrisation is not affine is not the image
+// of the (u,v) step) and within uvTol in (u,v) of the step; and the segment is no longer than
+// maxLength.
 bool ChordFollowsCurve(const FaceState& fs, const NurbsCurve& c, double ta, double tb, Vec2 a,
   Vec2 b, double tol, double uvTol, double maxLength, int parts)
 {
@@ -253,6 +256,8 @@ bool ChordFollowsCurve(const FaceState& fs, const NurbsCurve& c, double ta, doub
   SurfacePoint(fs, b, pb);
   if (maxLength > 0.0 && Distance3(pa, pb) > maxLength)
     return false;
+  const double d[3] = { pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2] };
+  const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
   for (int k = 1; k < parts; ++k)
   {
     const double s = static_cast<double>(k) / parts;
@@ -260,10 +265,14 @@ bool ChordFollowsCurve(const FaceState& fs, const NurbsCurve& c, double ta, doub
     const Vec2 onChord{ a.u + s * (b.u - a.u), a.v + s * (b.v - a.v) };
     if (std::hypot(onCurve.u - onChord.u, onCurve.v - onChord.v) > uvTol)
       return false;
-    double p[3], q[3];
+    double p[3];
     SurfacePoint(fs, onCurve, p);
-    SurfacePoint(fs, onChord, q);
-    if (Distance3(p, q) > tol)
+    const double along = dd > 0.0
+      ? std::clamp(
+          ((p[0] - pa[0]) * d[0] + (p[1] - pa[1]) * d[1] + (p[2] - pa[2]) * d[2]) / dd, 0.0, 1.0)
+      : 0.0;
+    const double q[3] = { pa[0] + along * d[0], pa[1] + along * d[1], pa[2] + along * d[2] };
+    if (!(Distance3(p, q) <= tol))
       return false;
   }
   return true;
@@ -1074,7 +1083,8 @@ void MeasureFaceDeviation(const FaceState& fs, FaceResult& out)
 {
   std::vector<float> deviation(out.Planar.NumberOfTriangles());
   out.MaxDeviation =
-    MeasureChordalDeviation(*fs.Surface, fs.Dom, out.Planar, deviation.data(), ParallelFor()).Max;
+    MeasureChordalDeviation(*fs.Surface, fs.Dom, out.Planar, deviation.data(), ParallelFor(), true)
+      .Max;
   out.Deviation.clear();
   for (std::size_t t : out.Kept)
     out.Deviation.push_back(deviation[t]);

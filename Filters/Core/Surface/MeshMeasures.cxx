@@ -10,9 +10,39 @@ namespace lattice
 namespace
 {
 
+// The squared distance from p to the surface near (u, v): Gauss-Newton steps on
+// |S(u,v) - p|^2 within the domain, starting from d2 = |S(u,v) - p|^2; the smallest seen, or
+// as soon as it is no more than `enough` (it cannot then raise the triangle's largest).
+double FootDistance2(const Surface& surface, const Domain& domain, const double p[3], double u,
+  double v, double d2, double enough)
+{
+  double best = d2;
+  for (int step = 0; step < 16 && best > enough; ++step)
+  {
+    double s[3], su[3], sv[3];
+    SurfaceDerivatives(surface, domain, u, v, s, su, sv);
+    const double r[3] = { p[0] - s[0], p[1] - s[1], p[2] - s[2] };
+    best = std::min(best, r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    const double e = su[0] * su[0] + su[1] * su[1] + su[2] * su[2];
+    const double f = su[0] * sv[0] + su[1] * sv[1] + su[2] * sv[2];
+    const double g = sv[0] * sv[0] + sv[1] * sv[1] + sv[2] * sv[2];
+    const double ru = su[0] * r[0] + su[1] * r[1] + su[2] * r[2];
+    const double rv = sv[0] * r[0] + sv[1] * r[1] + sv[2] * r[2];
+    const double det = e * g - f * f;
+    if (!(det > 1e-300) || !std::isfinite(det))
+      break;
+    const double du = (g * ru - f * rv) / det, dv = (e * rv - f * ru) / det;
+    u = std::clamp(u + du, domain.u0, domain.u1);
+    v = std::clamp(v + dv, domain.v0, domain.v1);
+    if (std::abs(du) + std::abs(dv) <= 1e-14 * (1.0 + std::abs(u) + std::abs(v)))
+      break;
+  }
+  return best;
+}
+
 template<typename Index>
 void MeasureRange(const Surface& surface, const Domain& domain, const BasicPlanarMesh<Index>& mesh,
-  std::size_t begin, std::size_t end, double* deviation, double* edge)
+  std::size_t begin, std::size_t end, double* deviation, double* edge, bool toSurface)
 {
   for (std::size_t t = begin; t < end; ++t)
   {
@@ -57,6 +87,8 @@ void MeasureRange(const Surface& surface, const Domain& domain, const BasicPlana
         double d2 = 0.0;
         for (int c = 0; c < 3; ++c)
           d2 += (flat[c] - s[c]) * (flat[c] - s[c]);
+        if (toSurface && d2 > worst)
+          d2 = FootDistance2(surface, domain, flat, u, v, d2, worst);
         worst = std::max(worst, d2);
       }
     deviation[t] = std::sqrt(worst);
@@ -68,14 +100,15 @@ void MeasureRange(const Surface& surface, const Domain& domain, const BasicPlana
 
 template<typename Index>
 DeviationSummary MeasureChordalDeviation(const Surface& surface, const Domain& domain,
-  const BasicPlanarMesh<Index>& mesh, float* perTriangle, const ParallelFor& parallel)
+  const BasicPlanarMesh<Index>& mesh, float* perTriangle, const ParallelFor& parallel,
+  bool toSurface)
 {
   const std::size_t n = mesh.NumberOfTriangles();
   std::vector<double> deviation(n), edge(n);
   const ParallelFor serial;
   RunParallel(surface.IsThreadSafe() ? parallel : serial, n, 1024,
     [&](std::size_t begin, std::size_t end)
-    { MeasureRange(surface, domain, mesh, begin, end, deviation.data(), edge.data()); });
+    { MeasureRange(surface, domain, mesh, begin, end, deviation.data(), edge.data(), toSurface); });
   // Summed in triangle order, so that the mean does not depend on the thread count.
   DeviationSummary summary;
   summary.Triangles = n;
@@ -92,10 +125,10 @@ DeviationSummary MeasureChordalDeviation(const Surface& surface, const Domain& d
   return summary;
 }
 
-template DeviationSummary MeasureChordalDeviation<std::int32_t>(
-  const Surface&, const Domain&, const BasicPlanarMesh<std::int32_t>&, float*, const ParallelFor&);
-template DeviationSummary MeasureChordalDeviation<std::int64_t>(
-  const Surface&, const Domain&, const BasicPlanarMesh<std::int64_t>&, float*, const ParallelFor&);
+template DeviationSummary MeasureChordalDeviation<std::int32_t>(const Surface&, const Domain&,
+  const BasicPlanarMesh<std::int32_t>&, float*, const ParallelFor&, bool);
+template DeviationSummary MeasureChordalDeviation<std::int64_t>(const Surface&, const Domain&,
+  const BasicPlanarMesh<std::int64_t>&, float*, const ParallelFor&, bool);
 
 template<typename Real, typename Index>
 void MeasureMinimumAngles(const Real* points, const Index* triangles, std::size_t count, float* out)

@@ -23,15 +23,18 @@ struct DeviationSummary
 /// knows that distance: Surface::DistanceTo, the analytic surfaces), sampled at the 12 non-corner
 /// points of the order-4 barycentric lattice (edge quarter points and midpoints, three interior
 /// points). Writes it to perTriangle (may be null). Runs through `parallel`; the result does not
-/// depend on the thread count.
+/// depend on the thread count. With `toSurface`, surfaces without DistanceTo get the distance
+/// to the surface too, from Gauss-Newton steps from the same (u,v) within the domain (the
+/// smaller of that and the same-(u,v) distance): a CAD face's tolerance is that distance.
 template<typename Index>
 DeviationSummary MeasureChordalDeviation(const Surface& surface, const Domain& domain,
-  const BasicPlanarMesh<Index>& mesh, float* perTriangle, const ParallelFor& parallel);
+  const BasicPlanarMesh<Index>& mesh, float* perTriangle, const ParallelFor& parallel,
+  bool toSurface = false);
 
-extern template DeviationSummary MeasureChordalDeviation<std::int32_t>(
-  const Surface&, const Domain&, const BasicPlanarMesh<std::int32_t>&, float*, const ParallelFor&);
-extern template DeviationSummary MeasureChordalDeviation<std::int64_t>(
-  const Surface&, const Domain&, const BasicPlanarMesh<std::int64_t>&, float*, const ParallelFor&);
+extern template DeviationSummary MeasureChordalDeviation<std::int32_t>(const Surface&,
+  const Domain&, const BasicPlanarMesh<std::int32_t>&, float*, const ParallelFor&, bool);
+extern template DeviationSummary MeasureChordalDeviation<std::int64_t>(const Surface&,
+  const Domain&, const BasicPlanarMesh<std::int64_t>&, float*, const ParallelFor&, bool);
 
 /// Smallest angle, in degrees, of each of the `count` triangles (3 point ids each) over the 3D
 /// points `points` (3 coordinates each), written to `out`.
