@@ -732,6 +732,8 @@ public:
     Surface::SecondDerivativeGrid probe;
     this->Own = surface.DistanceBounds(0.0, 0.0, probe);
   }
+  /// Whether the surface gives its own (closed-form) bounds.
+  bool Closed() const { return this->Own; }
   bool operator()(double hu, double hv, Surface::SecondDerivativeGrid& out)
   {
     if (this->Own)
@@ -771,7 +773,11 @@ DensityChoice ChooseSampled(const Surface& surface, const Domain& domain,
   // The distance bounds hold for cells up to a size, and grow with it: from the lattice their
   // second-order part alone gives (no coarser can do), for each row count the fewest columns
   // whose bound for their own cell size meets the tolerance; the fewest cells of those.
-  const DensityChoice first = ChooseWith(surface, domain, request, guess);
+  // (Sampled bounds come on fine grids, where that lattice costs more than the search: from
+  // one cell there.)
+  DensityChoice first;
+  if (distance.Closed())
+    first = ChooseWith(surface, domain, request, guess);
   const double width = domain.u1 - domain.u0, height = domain.v1 - domain.v0;
   const double snap = request.NodeSnapFraction, grow = 1.0 + 2.0 * snap;
   const int maxRes = std::max(1, request.MaximumResolution);
@@ -787,20 +793,28 @@ DensityChoice ChooseSampled(const Surface& surface, const Domain& domain,
   };
   double best = static_cast<double>(choice.NU) * choice.NV;
   int bestU = 0, bestV = 0;
+  int fewest = 0; // the fewest columns found for fewer rows: more rows need no more
   for (int nv = first.NV; nv <= maxRes;
        nv = nv < 64 ? nv + 1 : static_cast<int>(std::ceil(nv * 1.03)))
   {
     if (static_cast<double>(nv) * first.NU >= best)
       break;
-    // Columns by doubling from the guess while they can still mean fewer cells, then by
-    // bisection: each test costs a bound over every cell.
+    // Columns by doubling from the guess while they can still mean fewer cells (or from the
+    // fewest found so far, which meets it here too), then by bisection: each test costs a
+    // bound over every cell.
     int lo = first.NU - 1, hi = first.NU; // hi meets the tolerance, lo does not (or is below)
     bool found = false;
-    while (static_cast<double>(hi) * nv < best && !(found = meets(hi, nv)) && hi < maxRes)
+    if (fewest > 0 && meets(fewest, nv))
     {
-      lo = hi;
-      hi = std::min(maxRes, 2 * hi);
+      hi = fewest;
+      found = true;
     }
+    else
+      while (static_cast<double>(hi) * nv < best && !(found = meets(hi, nv)) && hi < maxRes)
+      {
+        lo = hi;
+        hi = std::min(maxRes, 2 * hi);
+      }
     if (!found)
       continue;
     while (hi - lo > 1)
@@ -808,12 +822,16 @@ DensityChoice ChooseSampled(const Surface& surface, const Domain& domain,
       const int mid = lo + (hi - lo) / 2;
       (meets(mid, nv) ? hi : lo) = mid;
     }
+    fewest = hi;
     if (static_cast<double>(hi) * nv < best)
     {
       best = static_cast<double>(hi) * nv;
       bestU = hi;
       bestV = nv;
     }
+    // No fewer columns than the guess's: more rows would only add cells.
+    if (hi <= first.NU)
+      break;
   }
   if (bestU == 0)
     return choice;

@@ -56,8 +56,9 @@ struct FaceState
   double MatchTolerance = 0.0; // (u,v) distance at which its loop stages make points one
   int NU = 1;
   int NV = 1;
-  double NodeSnap = 0.0; // the node snap fraction its lattice's slack allows
-  Diagnostics Messages;  // this face's, prefixed when merged into the report
+  double NodeSnap = 0.0;          // the node snap fraction its lattice's slack allows
+  Lattice Grid{ Domain{}, 1, 1 }; // Dom, NU x NV once chosen
+  Diagnostics Messages;           // this face's, prefixed when merged into the report
 };
 
 // A point of an edge's discretisation: its parameter, and the exact (u,v) it has on the faces
@@ -377,7 +378,7 @@ Vec2 SampleUV(const EdgeState& es, const EdgeSample& x, std::size_t r, const Fac
     return p;
   const UseRef& ref = es.Uses[r];
   const Vec2 q = CurvePoint(fs.Curves[ref.Loop][ref.Use], x.T);
-  const Lattice grid(fs.Dom, fs.NU, fs.NV);
+  const Lattice& grid = fs.Grid;
   const double m = fs.MatchTolerance;
   const int i = grid.Column(p.u), j = grid.Row(p.v);
   if (i < 0 || j < 0 || i >= grid.NU() || j >= grid.NV())
@@ -419,13 +420,6 @@ void DropUnneededSamples(
 {
   if (es.Samples.size() < 3)
     return;
-  std::vector<Lattice> grids;
-  for (const UseRef& ref : es.Uses)
-  {
-    const FaceState& fs = faces[ref.Face];
-    grids.emplace_back(
-      fs.Ok ? fs.Dom : Domain{ 0.0, 1.0, 0.0, 1.0 }, fs.Ok ? fs.NU : 1, fs.Ok ? fs.NV : 1);
-  }
   // A sample near a lattice line stays where the edge passes the line there (its neighbours
   // on opposite sides); where it runs along the line or touches it, the step between its
   // neighbours stays on their side.
@@ -444,7 +438,7 @@ void DropUnneededSamples(
       {
         double at;
         const auto coord = [&](const Vec2& p) { return alongU ? p.u : p.v; };
-        if (LineNear(grids[r], alongU, coord(uv), m, at) &&
+        if (LineNear(fs.Grid, alongU, coord(uv), m, at) &&
           !((coord(a) >= at - m && coord(b) >= at - m) ||
             (coord(a) <= at + m && coord(b) <= at + m)))
           return true;
@@ -519,7 +513,7 @@ void CrossEdge(EdgeState& es, const std::vector<FaceState>& faces, double tol, d
     const FaceState& fs = faces[es.Uses[r].Face];
     if (!fs.Ok)
       continue;
-    const Lattice grid(fs.Dom, fs.NU, fs.NV);
+    const Lattice& grid = fs.Grid;
     const std::vector<Vec2>& uv = es.BaseUV[r];
     for (std::size_t k = 0; k + 1 < uv.size(); ++k)
     {
@@ -749,7 +743,7 @@ void FaceLoops(const Model& model, std::size_t f, const FaceState& fs,
   std::vector<KeyedPoint>& keyed)
 {
   const ModelFace& face = *fs.Face;
-  const Lattice grid(fs.Dom, fs.NU, fs.NV);
+  const Lattice& grid = fs.Grid;
   loops.clear();
   keyed.clear();
   for (std::size_t l = 0; l < face.Loops.size(); ++l)
@@ -843,7 +837,7 @@ bool MeshFaceOnce(const Model& model, std::size_t f, FaceState& fs,
   const MeshOptions& base, FaceResult& out)
 {
   const ModelFace& face = *fs.Face;
-  const Lattice grid(fs.Dom, fs.NU, fs.NV);
+  const Lattice& grid = fs.Grid;
   std::vector<Loop> loops;
   std::vector<KeyedPoint> keyed;
   FaceLoops(model, f, fs, edges, false, loops, keyed);
@@ -1460,6 +1454,7 @@ bool MeshModel(
               << bounded.DeviationBound;
           fs.Messages.Warnings.push_back(msg.str());
         }
+        fs.Grid = Lattice(fs.Dom, fs.NU, fs.NV);
       }
     });
   for (std::size_t f = 0; f < faces.size(); ++f)
@@ -1472,6 +1467,7 @@ bool MeshModel(
       fs.NU = p.NU;
       fs.NV = p.NV;
       fs.NodeSnap = p.NodeSnap;
+      fs.Grid = p.Grid;
       fs.MatchTolerance = p.MatchTolerance;
       if (!p.Ok)
         fs.Messages.Errors.push_back("its prototype could not be meshed");
