@@ -566,17 +566,18 @@ DensityChoice ChooseWith(
 }
 
 // For surfaces that cannot bound their distance themselves (NURBS): the normal parts of the
-// second derivatives per piece of the same-(u,v) grid, from nodes over the domain (twice the
-// pieces per direction, 16 to 64) with a 10 % margin, how fast the normal turns and the
-// smallest stretch of the parametrisation (the same margin). Not guaranteed (sampled),
+// second derivatives per block of a grid of nodes over the domain (twice the same-(u,v)
+// grid's pieces per direction, 16 to 64) with a 10 % margin, each block's same-(u,v) bound,
+// how fast the normal turns and the smallest stretch of the parametrisation (the same
+// margin). Not guaranteed (sampled),
 // as the same-(u,v) bounds of surfaces without control nets are not.
 struct NormalFacts
 {
   bool Usable = false;
-  std::vector<Surface::SecondDerivativeBound> Normal; // per piece of the grid
-  std::vector<char> Inside;                           // piece meets the domain
-  double TurnU = 0.0, TurnV = 0.0;                    // |n_u|, |n_v|
-  double Sigma = 0.0;                                 // smallest singular value of [S_u S_v]
+  Surface::SecondDerivativeGrid Blocks;             // the node cells; M: the normal parts
+  std::vector<Surface::SecondDerivativeBound> Full; // per block: the same-(u,v) bound
+  double TurnU = 0.0, TurnV = 0.0;                  // |n_u|, |n_v|
+  double Sigma = 0.0;                               // smallest singular value of [S_u S_v]
 };
 
 NormalFacts SampleNormalFacts(
@@ -584,8 +585,6 @@ NormalFacts SampleNormalFacts(
 {
   NormalFacts f;
   const std::size_t pu = grid.U.size() - 1, pv = grid.V.size() - 1;
-  f.Normal.assign(pu * pv, { 0.0, 0.0, 0.0 });
-  f.Inside.assign(pu * pv, 0);
   f.Sigma = std::numeric_limits<double>::infinity();
   const double margin = 1.1;
   // Nodes over the domain: twice the pieces that meet it per direction, 16 to 64.
@@ -641,13 +640,36 @@ NormalFacts SampleNormalFacts(
       const double lambda = 0.5 * (e + g) - std::sqrt(0.25 * (e - g) * (e - g) + fm * fm);
       f.Sigma = std::min(f.Sigma, std::sqrt(std::max(0.0, lambda)) / margin);
     }
-  // Each piece: the largest over the node cells it meets (their corners), with the margin.
-  auto nodeRange = [](double x0, double x1, double a, double b, int n)
+  // Each block (node cell): the largest normal parts at its corners, with the margin, and the
+  // largest same-(u,v) bound of the grid's pieces it meets.
+  f.Blocks.U.resize(static_cast<std::size_t>(nu) + 1);
+  f.Blocks.V.resize(static_cast<std::size_t>(nv) + 1);
+  for (int i = 0; i <= nu; ++i)
+    f.Blocks.U[static_cast<std::size_t>(i)] = i == nu ? d.u1 : d.u0 + (d.u1 - d.u0) * i / nu;
+  for (int j = 0; j <= nv; ++j)
+    f.Blocks.V[static_cast<std::size_t>(j)] = j == nv ? d.v1 : d.v0 + (d.v1 - d.v0) * j / nv;
+  const std::size_t blocks = static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv);
+  f.Blocks.M.assign(blocks, { 0.0, 0.0, 0.0 });
+  f.Full.assign(blocks, { 0.0, 0.0, 0.0 });
+  for (int b = 0; b < nv; ++b)
+    for (int a = 0; a < nu; ++a)
+    {
+      auto& q = f.Blocks.M[static_cast<std::size_t>(b * nu + a)];
+      for (int c = 0; c < 4; ++c)
+      {
+        const auto& x = node[static_cast<std::size_t>((b + c / 2) * (nu + 1) + a + c % 2)];
+        q.Muu = std::max(q.Muu, margin * x.Muu);
+        q.Muv = std::max(q.Muv, margin * x.Muv);
+        q.Mvv = std::max(q.Mvv, margin * x.Mvv);
+      }
+    }
+  auto blockRange = [](const std::vector<double>& lines, double x0, double x1)
   {
-    const double h = (b - a) / n;
-    int lo = static_cast<int>(std::floor((x0 - a) / h)),
-        hi = static_cast<int>(std::ceil((x1 - a) / h));
-    return std::make_pair(std::clamp(lo, 0, n - 1), std::clamp(hi, lo + 1, n));
+    const int n = static_cast<int>(lines.size()) - 1;
+    int lo = static_cast<int>(std::upper_bound(lines.begin(), lines.end(), x0) - lines.begin()) - 1;
+    int hi = static_cast<int>(std::lower_bound(lines.begin(), lines.end(), x1) - lines.begin());
+    lo = std::clamp(lo, 0, n - 1);
+    return std::make_pair(lo, std::clamp(hi, lo + 1, n));
   };
   for (std::size_t j = 0; j < pv; ++j)
     for (std::size_t i = 0; i < pu; ++i)
@@ -656,18 +678,16 @@ NormalFacts SampleNormalFacts(
       const double v0 = std::max(d.v0, grid.V[j]), v1 = std::min(d.v1, grid.V[j + 1]);
       if (!(u1 >= u0 && v1 >= v0))
         continue;
-      const std::size_t k = j * pu + i;
-      f.Inside[k] = 1;
-      const auto ru = nodeRange(u0, u1, d.u0, d.u1, nu);
-      const auto rv = nodeRange(v0, v1, d.v0, d.v1, nv);
-      auto& q = f.Normal[k];
-      for (int b = rv.first; b <= std::min(nv, rv.second); ++b)
-        for (int a = ru.first; a <= std::min(nu, ru.second); ++a)
+      const auto& m = grid.M[j * pu + i];
+      const auto ru = blockRange(f.Blocks.U, u0, u1);
+      const auto rv = blockRange(f.Blocks.V, v0, v1);
+      for (int b = rv.first; b < rv.second; ++b)
+        for (int a = ru.first; a < ru.second; ++a)
         {
-          const auto& x = node[static_cast<std::size_t>(b * (nu + 1) + a)];
-          q.Muu = std::max(q.Muu, margin * x.Muu);
-          q.Muv = std::max(q.Muv, margin * x.Muv);
-          q.Mvv = std::max(q.Mvv, margin * x.Mvv);
+          auto& x = f.Full[static_cast<std::size_t>(b * nu + a)];
+          x.Muu = std::max(x.Muu, m.Muu);
+          x.Muv = std::max(x.Muv, m.Muv);
+          x.Mvv = std::max(x.Mvv, m.Mvv);
         }
     }
   f.Usable =
@@ -682,33 +702,33 @@ NormalFacts SampleNormalFacts(
 // (the normal turns by less than a right angle: turn |E_t| / sigma < 1/2) whose height is at
 // most kappa |E_t|^2, kappa <= (Nuu + Nuv + Nvv) / sigma^2 its largest normal curvature. Where
 // that does not hold, or is no smaller than the same-(u,v) bound, that bound.
-void SampledDistanceBounds(const NormalFacts& f, const Surface::SecondDerivativeGrid& full,
-  double hu, double hv, Surface::SecondDerivativeGrid& out)
+void SampledDistanceBounds(
+  const NormalFacts& f, double hu, double hv, Surface::SecondDerivativeGrid& out)
 {
-  out = full;
+  out.U = f.Blocks.U;
+  out.V = f.Blocks.V;
+  out.M = f.Full;
   if (!f.Usable)
     return;
   const double turn = f.TurnU * hu + f.TurnV * hv;
   double largest = 0.0, normal = 0.0;
-  for (std::size_t k = 0; k < full.M.size(); ++k)
-    if (f.Inside[k])
-    {
-      const auto& m = full.M[k];
-      largest = std::max(largest, FlatCellDeviation(m.Muu, m.Muv, m.Mvv, hu, hv));
-      normal = std::max(normal, f.Normal[k].Muu + f.Normal[k].Muv + f.Normal[k].Mvv);
-    }
+  for (std::size_t k = 0; k < f.Full.size(); ++k)
+  {
+    const auto& m = f.Full[k];
+    const auto& q = f.Blocks.M[k];
+    largest = std::max(largest, FlatCellDeviation(m.Muu, m.Muv, m.Mvv, hu, hv));
+    normal = std::max(normal, q.Muu + q.Muv + q.Mvv);
+  }
   const double kappa = normal / (f.Sigma * f.Sigma);
   if (!((f.TurnU + f.TurnV) * largest / f.Sigma < 0.5 && kappa * largest < 0.5))
     return;
-  // kappa |E_t|^2 as a multiple of each piece's own bound: a cell within one piece has |E| at
-  // most that piece's Form, a cell across pieces the largest of theirs.
+  // kappa |E_t|^2 as a multiple of each block's own bound: a cell within one block has |E| at
+  // most that block's Form, a cell across blocks the largest of theirs.
   const double graph = largest > 0.0 ? kappa * largest : 0.0;
-  for (std::size_t k = 0; k < full.M.size(); ++k)
+  for (std::size_t k = 0; k < f.Full.size(); ++k)
   {
-    if (!f.Inside[k])
-      continue;
-    const auto& m = full.M[k];
-    const auto& q = f.Normal[k];
+    const auto& m = f.Full[k];
+    const auto& q = f.Blocks.M[k];
     const Surface::SecondDerivativeBound b{ q.Muu + (turn + graph) * m.Muu,
       q.Muv + (turn + graph) * m.Muv, q.Mvv + (turn + graph) * m.Mvv };
     if ((hu > 0.0 || hv > 0.0) &&
@@ -747,7 +767,7 @@ public:
     }
     if (!this->Facts.Usable)
       return false;
-    SampledDistanceBounds(this->Facts, this->S.Second, hu, hv, out);
+    SampledDistanceBounds(this->Facts, hu, hv, out);
     return true;
   }
 
@@ -793,36 +813,53 @@ DensityChoice ChooseSampled(const Surface& surface, const Domain& domain,
   };
   double best = static_cast<double>(choice.NU) * choice.NV;
   int bestU = 0, bestV = 0;
-  int fewest = 0; // the fewest columns found for fewer rows: more rows need no more
+  // The fewest columns for each row count fall as rows are added: for the first row count
+  // they are found by doubling from the guess, then bisection; for each further one the count
+  // so far is tested one lower, and where that meets it too, lower by galloping and bisection
+  // (each test costs a bound over every cell).
+  int columns = 0; // the fewest for the rows so far (0: none found yet)
   for (int nv = first.NV; nv <= maxRes;
        nv = nv < 64 ? nv + 1 : static_cast<int>(std::ceil(nv * 1.03)))
   {
     if (static_cast<double>(nv) * first.NU >= best)
       break;
-    // Columns by doubling from the guess while they can still mean fewer cells (or from the
-    // fewest found so far, which meets it here too), then by bisection: each test costs a
-    // bound over every cell.
     int lo = first.NU - 1, hi = first.NU; // hi meets the tolerance, lo does not (or is below)
-    bool found = false;
-    if (fewest > 0 && meets(fewest, nv))
+    if (columns == 0)
     {
-      hi = fewest;
-      found = true;
-    }
-    else
+      bool found = false;
       while (static_cast<double>(hi) * nv < best && !(found = meets(hi, nv)) && hi < maxRes)
       {
         lo = hi;
         hi = std::min(maxRes, 2 * hi);
       }
-    if (!found)
-      continue;
+      if (!found)
+        continue;
+    }
+    else
+    {
+      hi = columns;
+      if (hi - 1 > lo && meets(hi - 1, nv))
+      {
+        hi -= 1;
+        for (int step = 1; hi - step > lo; step *= 2)
+        {
+          if (!meets(hi - step, nv))
+          {
+            lo = hi - step;
+            break;
+          }
+          hi -= step;
+        }
+      }
+      else
+        lo = hi - 1;
+    }
     while (hi - lo > 1)
     {
       const int mid = lo + (hi - lo) / 2;
       (meets(mid, nv) ? hi : lo) = mid;
     }
-    fewest = hi;
+    columns = hi;
     if (static_cast<double>(hi) * nv < best)
     {
       best = static_cast<double>(hi) * nv;
