@@ -8,7 +8,7 @@ add_executable(make-cad-models MakeCADModels.cxx)
 target_include_directories(make-cad-models SYSTEM PRIVATE "${OpenCASCADE_INCLUDE_DIR}")
 target_link_libraries(make-cad-models PRIVATE TKernel TKMath TKG3d TKBRep TKTopAlgo TKPrim TKBO)
 target_compile_options(make-cad-models PRIVATE ${LT_WARNING_FLAGS})
-set(_lt_cad_models box cylinder sphere box-with-hole thin-tube torus offset-patch)
+set(_lt_cad_models box cylinder sphere box-with-hole thin-tube thinner-tube torus offset-patch)
 list(TRANSFORM _lt_cad_models PREPEND "${_lt_cad_generated}/")
 list(TRANSFORM _lt_cad_models APPEND ".brep")
 add_custom_command(OUTPUT ${_lt_cad_models}

@@ -5,6 +5,7 @@
 //   sphere.brep        radius 1.5 (1 sphere face: a seam and two pole edges), volume 4.5 pi
 //   box-with-hole.brep 4 x 4 x 2 box minus a radius 0.8 cylinder through it (BRepAlgoAPI_Cut)
 //   thin-tube.brep     radius 1.6 outside, 1.58 inside (its seam a radian round), height 1
+//   thinner-tube.brep  the same with a wall of 0.002
 //   torus.brep         ring radius 2, tube 0.5, moved off the origin (a located shape)
 //   offset-patch.brep  one face on a Geom_OffsetSurface (0.2 off a wavy bicubic patch): its
 //                      NURBS is an approximation (ApproximationError > 0)
@@ -63,13 +64,18 @@ int main(int argc, char** argv)
   const TopoDS_Shape outer =
     BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0.0, 0.0, 0.0), gp_Dir(0.0, 0.0, 1.0)), 1.6, 1.0)
       .Shape();
-  const TopoDS_Shape inner =
-    BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0.0, 0.0, -1.0), gp_Dir(0.0, 0.0, 1.0),
-                               gp_Dir(std::cos(1.0), std::sin(1.0), 0.0)),
-      1.58, 3.0)
-      .Shape();
-  BRepAlgoAPI_Cut tube(outer, inner);
-  ok = (tube.IsDone() && Write(tube.Shape(), dir, "thin-tube.brep")) && ok;
+  for (const double wall : { 0.02, 0.002 })
+  {
+    const TopoDS_Shape inner =
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0.0, 0.0, -1.0), gp_Dir(0.0, 0.0, 1.0),
+                                 gp_Dir(std::cos(1.0), std::sin(1.0), 0.0)),
+        1.6 - wall, 3.0)
+        .Shape();
+    BRepAlgoAPI_Cut tube(outer, inner);
+    ok = (tube.IsDone() &&
+           Write(tube.Shape(), dir, wall > 0.01 ? "thin-tube.brep" : "thinner-tube.brep")) &&
+      ok;
+  }
   gp_Trsf move;
   move.SetTranslation(gp_Vec(5.0, -1.0, 2.0));
   const TopoDS_Shape torus = BRepPrimAPI_MakeTorus(2.0, 0.5).Shape().Moved(TopLoc_Location(move));

@@ -100,37 +100,41 @@ TEST(CADMesh, CirclesBetweenACylinderAndItsCapsCarryTheCylindersCrossingsOnly)
 
 // A tube whose wall (0.02) is thinner than the sagitta of its circles' chords at R = 1e-2:
 // where the samples the crossings make unneeded would let the two circles' polygons cross,
-// the edges keep them. Closed and within the tolerance in every setting, no face meshed
-// under the even-odd rule; at R = 1e-3 the chords are shallow enough to drop the samples.
+// the edges keep them; with a wall of 0.002 even the edges' own samples would cross, and the
+// edges get denser. Closed and within the tolerance in every setting, no face meshed under the
+// even-odd rule; at R = 1e-3 the chords are shallow enough to drop the samples.
 TEST(CADMesh, ThinWallsKeepTheirLoopsApart)
 {
-  const lattice::Model model = ReadModel("thin-tube.brep");
-  ASSERT_EQ(model.Faces.size(), 4u);
-  for (double relative : { 1e-2, 1e-3 })
-    for (double angle : { 0.0, 20.0 })
-    {
-      lattice::ModelMeshOptions options;
-      options.RelativeTolerance = relative;
-      options.SharedPoints = true;
-      options.Face.CutCellMinimumAngle = angle;
-      options.Face.ChordalDeviation = true;
-      lattice::ModelMesh mesh;
-      lattice::ModelReport report;
-      ASSERT_TRUE(lattice::MeshModel(model, options, mesh, report));
-      EXPECT_EQ(report.FacesMeshed, 4u);
-      EXPECT_EQ(report.BoundaryEdges, 0u) << "at " << relative << ", " << angle;
-      EXPECT_EQ(report.NonManifoldEdges, 0u);
-      EXPECT_LE(report.Deviation.Max, report.Tolerance);
-      for (const std::string& w : report.Messages.Warnings)
-        EXPECT_EQ(w.find("cross"), std::string::npos) << w;
-      for (const lattice::FaceMeshReport& f : report.Faces)
-        EXPECT_EQ(f.UnsharedBoundaryPoints, 0u) << "face " << f.Id;
-      // The sagitta of the coarse lattice's chords is over the wall's thickness (else the
-      // case tests nothing).
-      const int columns = report.Faces[0].NU > 1 ? report.Faces[0].NU : report.Faces[1].NU;
-      if (relative == 1e-2)
+  for (const char* name : { "thin-tube.brep", "thinner-tube.brep" })
+  {
+    const lattice::Model model = ReadModel(name);
+    ASSERT_EQ(model.Faces.size(), 4u);
+    for (double relative : { 1e-2, 1e-3 })
+      for (double angle : { 0.0, 20.0 })
       {
-        EXPECT_GT(1.6 * (1.0 - std::cos(M_PI / columns)), 0.02);
+        lattice::ModelMeshOptions options;
+        options.RelativeTolerance = relative;
+        options.SharedPoints = true;
+        options.Face.CutCellMinimumAngle = angle;
+        options.Face.ChordalDeviation = true;
+        lattice::ModelMesh mesh;
+        lattice::ModelReport report;
+        ASSERT_TRUE(lattice::MeshModel(model, options, mesh, report));
+        EXPECT_EQ(report.FacesMeshed, 4u);
+        EXPECT_EQ(report.BoundaryEdges, 0u) << "at " << relative << ", " << angle;
+        EXPECT_EQ(report.NonManifoldEdges, 0u);
+        EXPECT_LE(report.Deviation.Max, report.Tolerance);
+        for (const std::string& w : report.Messages.Warnings)
+          EXPECT_EQ(w.find("cross"), std::string::npos) << w;
+        for (const lattice::FaceMeshReport& f : report.Faces)
+          EXPECT_EQ(f.UnsharedBoundaryPoints, 0u) << "face " << f.Id;
+        // The sagitta of the coarse lattice's chords is over the wall's thickness (else the
+        // case tests nothing).
+        const int columns = report.Faces[0].NU > 1 ? report.Faces[0].NU : report.Faces[1].NU;
+        if (relative == 1e-2)
+        {
+          EXPECT_GT(1.6 * (1.0 - std::cos(M_PI / columns)), 0.02);
+        }
       }
-    }
+  }
 }

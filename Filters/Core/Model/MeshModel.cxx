@@ -787,7 +787,8 @@ void FaceLoops(const Model& model, std::size_t f, const FaceState& fs,
 
 // Stage "keep loops apart": where the samples DropUnneededSamples left make a face's loops
 // cross or touch (two circles closer than their chords' sagitta) and the edges' own samples
-// did not, the edges of that face get their samples back (on every face along them).
+// did not, the edges of that face get their samples back (on every face along them); where
+// those cross too and the curves do not, the face's edges get denser.
 void KeepLoopsApart(const Model& model, const std::vector<FaceState>& faces,
   std::vector<EdgeState>& edges, const std::vector<std::ptrdiff_t>& protoOf,
   const ParallelFor& parallel)
@@ -828,6 +829,65 @@ void KeepLoopsApart(const Model& model, const std::vector<FaceState>& faces,
         }
   for (EdgeState& es : edges)
     es.Undropped = std::vector<EdgeSample>();
+
+  // Loops that cross even with the edges' own samples (a wall thinner than their sagitta at
+  // the tolerance) while their curves, 256 points each, do not: every edge of the face gets a
+  // sample halfway between each two, up to 5 times (32 times as many points).
+  for (int round = 0; round < 5; ++round)
+  {
+    std::vector<char> denser(faces.size(), 0);
+    RunParallel(parallel, faces.size(), 4,
+      [&](std::size_t b, std::size_t e)
+      {
+        std::vector<Loop> loops;
+        std::vector<KeyedPoint> keyed;
+        for (std::size_t f = b; f < e; ++f)
+        {
+          const FaceState& fs = faces[f];
+          if (!fs.Ok || protoOf[f] >= 0)
+            continue;
+          FaceLoops(model, f, fs, edges, false, loops, keyed);
+          if (!LoopsIntersect(loops, fs.MatchTolerance))
+            continue;
+          std::vector<Loop> curves(fs.Face->Loops.size());
+          for (std::size_t l = 0; l < fs.Face->Loops.size(); ++l)
+            for (std::size_t u = 0; u < fs.Face->Loops[l].Uses.size(); ++u)
+            {
+              const NurbsCurve& c = fs.Curves[l][u];
+              const bool reversed = fs.Face->Loops[l].Uses[u].Reversed;
+              for (int k = 0; k < 256; ++k)
+              {
+                const double t = (reversed ? 256 - k : k) / 256.0;
+                curves[l].Points.push_back(CurvePoint(c, c.First() + t * (c.Last() - c.First())));
+              }
+            }
+          denser[f] = !LoopsIntersect(curves, fs.MatchTolerance);
+        }
+      });
+    std::vector<char> edge(edges.size(), 0);
+    for (std::size_t f = 0; f < faces.size(); ++f)
+      if (denser[f])
+        for (const auto& loop : faces[f].Face->Loops)
+          for (const EdgeUse& use : loop.Uses)
+            edge[static_cast<std::size_t>(use.Edge - 1)] = 1;
+    if (std::find(edge.begin(), edge.end(), 1) == edge.end())
+      break;
+    for (std::size_t k = 0; k < edges.size(); ++k)
+    {
+      EdgeState& es = edges[k];
+      if (!edge[k] || es.Samples.size() < 2)
+        continue;
+      std::vector<EdgeSample> samples;
+      samples.reserve(2 * es.Samples.size());
+      for (std::size_t q = 0; q + 1 < es.Samples.size(); ++q)
+      {
+        samples.push_back(es.Samples[q]);
+        samples.push_back({ 0.5 * (es.Samples[q].T + es.Samples[q + 1].T), true, {} });
+      }
+      samples.push_back(es.Samples.back());
+      es.Samples = std::move(samples);
+    }
+  }
 }
 
 // Stage "mesh faces", one face: its loops from the shared edge samples, the planar stages,
