@@ -22,7 +22,8 @@ namespace
 {
 
 DeviationSummary Measure(const Surface& s, const Domain& d, int nu, int nv,
-  const std::vector<Loop>& loops = {}, double snap = MeshOptions().NodeSnapFraction)
+  const std::vector<Loop>& loops = {}, double snap = MeshOptions().NodeSnapFraction,
+  bool toSurface = false)
 {
   MeshOptions options;
   options.NodeSnapFraction = snap;
@@ -33,7 +34,7 @@ DeviationSummary Measure(const Surface& s, const Domain& d, int nu, int nv,
   Diagnostics diagnostics;
   TriangulateDomain(options, loops, mesh, diagnostics);
   EXPECT_TRUE(diagnostics.Ok());
-  return MeasureChordalDeviation(s, d, mesh, nullptr, lattice::ThreadParallelFor(0));
+  return MeasureChordalDeviation(s, d, mesh, nullptr, lattice::ThreadParallelFor(0), toSurface);
 }
 
 // The smallest k such that the lattice (round(k * nu / nv), k) meets the tolerance, assuming
@@ -345,6 +346,19 @@ std::vector<Loop> EllipseIn(const Domain& d)
   return loops;
 }
 
+// An analytic surface: kind, radius R, minor radius r, semi-angle a, parameter range.
+lattice::AnalyticSurfaceData Analytic(
+  lattice::AnalyticSurfaceData::Kind kind, double R, double r, double a, Domain range)
+{
+  lattice::AnalyticSurfaceData d;
+  d.Type = kind;
+  d.Radius = R;
+  d.MinorRadius = r;
+  d.SemiAngle = a;
+  d.Range = range;
+  return d;
+}
+
 } // namespace
 
 TEST(LatticeDensityFewestCells, FlatDirectionsGetNoLatticeLine)
@@ -432,23 +446,13 @@ TEST(LatticeDensityDistanceToSurface, AnalyticFacesAreCoarserAndStayWithin)
 {
   using lattice::AnalyticSurfaceData;
   using Kind = AnalyticSurfaceData::Kind;
-  auto analytic = [](Kind kind, double R, double r, double a, Domain range)
-  {
-    AnalyticSurfaceData d;
-    d.Type = kind;
-    d.Radius = R;
-    d.MinorRadius = r;
-    d.SemiAngle = a;
-    d.Range = range;
-    return d;
-  };
   const AnalyticSurfaceData cases[] = {
-    analytic(Kind::Cylinder, 5.0, 0.0, 0.0, { 0, 2 * M_PI, -17, 17 }),
-    analytic(Kind::Cone, 7.5, 0.0, M_PI / 4, { 0, 2 * M_PI, -24.75, -17.68 }), // a screw's
-    analytic(Kind::Cone, 2.0, 0.0, 0.3, { 0, M_PI, 0, 4 }),
-    analytic(Kind::Sphere, 3.0, 0.0, 0.0, { 0, 2 * M_PI, -1.2, 1.2 }),
-    analytic(Kind::Torus, 3.0, 1.0, 0.0, { 0, M_PI, 0, 2 * M_PI }),
-    analytic(Kind::Torus, 8.25, 54.87, 0.0, { 0, 1.45, 4.37, 4.54 }), // spindle, near its axis
+    Analytic(Kind::Cylinder, 5.0, 0.0, 0.0, { 0, 2 * M_PI, -17, 17 }),
+    Analytic(Kind::Cone, 7.5, 0.0, M_PI / 4, { 0, 2 * M_PI, -24.75, -17.68 }), // a screw's
+    Analytic(Kind::Cone, 2.0, 0.0, 0.3, { 0, M_PI, 0, 4 }),
+    Analytic(Kind::Sphere, 3.0, 0.0, 0.0, { 0, 2 * M_PI, -1.2, 1.2 }),
+    Analytic(Kind::Torus, 3.0, 1.0, 0.0, { 0, M_PI, 0, 2 * M_PI }),
+    Analytic(Kind::Torus, 8.25, 54.87, 0.0, { 0, 1.45, 4.37, 4.54 }), // spindle, near its axis
   };
   int coarser = 0;
   for (const AnalyticSurfaceData& data : cases)
@@ -529,17 +533,8 @@ TEST(LatticeDensityDistanceToSurface, NurbsFacesUseTheirNormalCurvature)
       }
       for (bool trimmed : { false, true })
       {
-        MeshOptions options;
-        options.NodeSnapFraction = 0.0;
-        options.Domain = d;
-        options.NU = distance.NU;
-        options.NV = distance.NV;
-        PlanarMesh mesh;
-        Diagnostics diagnostics;
-        TriangulateDomain(options, trimmed ? EllipseIn(d) : std::vector<Loop>(), mesh, diagnostics);
-        ASSERT_TRUE(diagnostics.Ok());
-        const DeviationSummary measured =
-          MeasureChordalDeviation(*c.S, d, mesh, nullptr, lattice::ThreadParallelFor(0), true);
+        const DeviationSummary measured = Measure(*c.S, d, distance.NU, distance.NV,
+          trimmed ? EllipseIn(d) : std::vector<Loop>(), 0.0, true);
         EXPECT_GT(measured.Triangles, 0u);
         EXPECT_LE(measured.Max, tolerance) << c.Name << " at " << tolerance;
       }
@@ -555,20 +550,11 @@ TEST(LatticeDensityDistanceToSurface, SnappingWithinTheSlackCostsNoLatticeLine)
 {
   using lattice::AnalyticSurfaceData;
   using Kind = AnalyticSurfaceData::Kind;
-  auto analytic = [](Kind kind, double R, double r, Domain range)
-  {
-    AnalyticSurfaceData d;
-    d.Type = kind;
-    d.Radius = R;
-    d.MinorRadius = r;
-    d.Range = range;
-    return d;
-  };
   const AnalyticSurfaceData cases[] = {
-    analytic(Kind::Cylinder, 5.0, 0.0, { 0, 2 * M_PI, -17, 17 }),
-    analytic(Kind::Sphere, 3.0, 0.0, { 0, 2 * M_PI, -1.2, 1.2 }),
-    analytic(Kind::Torus, 3.0, 1.0, { 0, M_PI, 0, 2 * M_PI }),
-    analytic(Kind::Torus, 1.8, 0.6, { 0, M_PI / 2, 0, 2 * M_PI }), // a lead's bend
+    Analytic(Kind::Cylinder, 5.0, 0.0, 0.0, { 0, 2 * M_PI, -17, 17 }),
+    Analytic(Kind::Sphere, 3.0, 0.0, 0.0, { 0, 2 * M_PI, -1.2, 1.2 }),
+    Analytic(Kind::Torus, 3.0, 1.0, 0.0, { 0, M_PI, 0, 2 * M_PI }),
+    Analytic(Kind::Torus, 1.8, 0.6, 0.0, { 0, M_PI / 2, 0, 2 * M_PI }), // a lead's bend
   };
   int snapping = 0, runs = 0;
   for (const AnalyticSurfaceData& data : cases)

@@ -605,12 +605,18 @@ NormalFacts SampleNormalFacts(
   };
   auto dot = [](const double x[3], const double y[3])
   { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  f.Blocks.U.resize(static_cast<std::size_t>(nu) + 1);
+  f.Blocks.V.resize(static_cast<std::size_t>(nv) + 1);
+  for (int i = 0; i <= nu; ++i)
+    f.Blocks.U[static_cast<std::size_t>(i)] = i == nu ? d.u1 : d.u0 + (d.u1 - d.u0) * i / nu;
+  for (int j = 0; j <= nv; ++j)
+    f.Blocks.V[static_cast<std::size_t>(j)] = j == nv ? d.v1 : d.v0 + (d.v1 - d.v0) * j / nv;
   std::vector<Surface::SecondDerivativeBound> node(static_cast<std::size_t>((nu + 1) * (nv + 1)));
   for (int j = 0; j <= nv; ++j)
     for (int i = 0; i <= nu; ++i)
     {
-      const double u = i == nu ? d.u1 : d.u0 + (d.u1 - d.u0) * i / nu;
-      const double v = j == nv ? d.v1 : d.v0 + (d.v1 - d.v0) * j / nv;
+      const double u = f.Blocks.U[static_cast<std::size_t>(i)];
+      const double v = f.Blocks.V[static_cast<std::size_t>(j)];
       double p[3], su[3], sv[3], suu[3], suv[3], svv[3];
       SurfaceDerivatives(surface, d, u, v, p, su, sv);
       SurfaceSecondDerivatives(surface, d, u, v, suu, suv, svv);
@@ -642,12 +648,6 @@ NormalFacts SampleNormalFacts(
     }
   // Each block (node cell): the largest normal parts at its corners, with the margin, and the
   // largest same-(u,v) bound of the grid's pieces it meets.
-  f.Blocks.U.resize(static_cast<std::size_t>(nu) + 1);
-  f.Blocks.V.resize(static_cast<std::size_t>(nv) + 1);
-  for (int i = 0; i <= nu; ++i)
-    f.Blocks.U[static_cast<std::size_t>(i)] = i == nu ? d.u1 : d.u0 + (d.u1 - d.u0) * i / nu;
-  for (int j = 0; j <= nv; ++j)
-    f.Blocks.V[static_cast<std::size_t>(j)] = j == nv ? d.v1 : d.v0 + (d.v1 - d.v0) * j / nv;
   const std::size_t blocks = static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv);
   f.Blocks.M.assign(blocks, { 0.0, 0.0, 0.0 });
   f.Full.assign(blocks, { 0.0, 0.0, 0.0 });
@@ -760,10 +760,10 @@ public:
       return this->Surf.DistanceBounds(hu, hv, out);
     if (this->S.Second.M.empty())
       return false;
-    if (!this->Sampled)
+    if (!this->HaveFacts)
     {
       this->Facts = SampleNormalFacts(this->Surf, this->Dom, this->S.Second);
-      this->Sampled = true;
+      this->HaveFacts = true;
     }
     if (!this->Facts.Usable)
       return false;
@@ -774,9 +774,9 @@ public:
 private:
   const Surface& Surf;
   const Domain& Dom;
-  const struct Sampled& S;
+  const Sampled& S;
   bool Own = false;
-  bool Sampled = false;
+  bool HaveFacts = false;
   NormalFacts Facts;
 };
 
@@ -815,8 +815,8 @@ DensityChoice ChooseSampled(const Surface& surface, const Domain& domain,
   int bestU = 0, bestV = 0;
   // The fewest columns for each row count fall as rows are added: for the first row count
   // they are found by doubling from the guess, then bisection; for each further one the count
-  // so far is tested one lower, and where that meets it too, lower by galloping and bisection
-  // (each test costs a bound over every cell).
+  // so far is tested, then lower by galloping and bisection (each test costs a bound over
+  // every cell).
   int columns = 0; // the fewest for the rows so far (0: none found yet)
   for (int nv = first.NV; nv <= maxRes;
        nv = nv < 64 ? nv + 1 : static_cast<int>(std::ceil(nv * 1.03)))
@@ -824,36 +824,36 @@ DensityChoice ChooseSampled(const Surface& surface, const Domain& domain,
     if (static_cast<double>(nv) * first.NU >= best)
       break;
     int lo = first.NU - 1, hi = first.NU; // hi meets the tolerance, lo does not (or is below)
-    if (columns == 0)
+    bool found = false;
+    if (columns > 0 && meets(columns, nv))
     {
-      bool found = false;
+      hi = columns;
+      found = true;
+      for (int step = 1; hi - step > lo; step *= 2)
+      {
+        if (!meets(hi - step, nv))
+        {
+          lo = hi - step;
+          break;
+        }
+        hi -= step;
+      }
+    }
+    else
+    {
+      if (columns > 0) // the bound is not quite monotone in the cell size: upwards from there
+      {
+        lo = columns;
+        hi = std::min(maxRes, 2 * columns);
+      }
       while (static_cast<double>(hi) * nv < best && !(found = meets(hi, nv)) && hi < maxRes)
       {
         lo = hi;
         hi = std::min(maxRes, 2 * hi);
       }
-      if (!found)
-        continue;
     }
-    else
-    {
-      hi = columns;
-      if (hi - 1 > lo && meets(hi - 1, nv))
-      {
-        hi -= 1;
-        for (int step = 1; hi - step > lo; step *= 2)
-        {
-          if (!meets(hi - step, nv))
-          {
-            lo = hi - step;
-            break;
-          }
-          hi -= step;
-        }
-      }
-      else
-        lo = hi - 1;
-    }
+    if (!found)
+      continue;
     while (hi - lo > 1)
     {
       const int mid = lo + (hi - lo) / 2;

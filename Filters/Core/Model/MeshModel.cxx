@@ -793,40 +793,51 @@ void KeepLoopsApart(const Model& model, const std::vector<FaceState>& faces,
   std::vector<EdgeState>& edges, const std::vector<std::ptrdiff_t>& protoOf,
   const ParallelFor& parallel)
 {
-  std::vector<char> restore(faces.size(), 0);
-  RunParallel(parallel, faces.size(), 4,
-    [&](std::size_t b, std::size_t e)
-    {
-      std::vector<Loop> loops;
-      std::vector<KeyedPoint> keyed;
-      for (std::size_t f = b; f < e; ++f)
+  // The meshed faces (placed copies take their prototype's) for which `judge` says yes, judged
+  // in parallel; judge(f, loops) may use `loops` as scratch.
+  auto facesWhere = [&](auto judge)
+  {
+    std::vector<char> marked(faces.size(), 0);
+    RunParallel(parallel, faces.size(), 4,
+      [&](std::size_t b, std::size_t e)
       {
-        const FaceState& fs = faces[f];
-        if (!fs.Ok || protoOf[f] >= 0)
-          continue;
-        bool dropped = false;
-        for (const auto& loop : fs.Face->Loops)
-          for (const EdgeUse& use : loop.Uses)
-            dropped = dropped || !edges[static_cast<std::size_t>(use.Edge - 1)].Undropped.empty();
-        if (!dropped)
-          continue;
-        FaceLoops(model, f, fs, edges, false, loops, keyed);
-        if (!LoopsIntersect(loops, fs.MatchTolerance))
-          continue;
-        FaceLoops(model, f, fs, edges, true, loops, keyed);
-        restore[f] = !LoopsIntersect(loops, fs.MatchTolerance);
-      }
+        std::vector<Loop> loops;
+        for (std::size_t f = b; f < e; ++f)
+          if (faces[f].Ok && protoOf[f] < 0)
+            marked[f] = judge(f, loops) ? 1 : 0;
+      });
+    return marked;
+  };
+  // Whether face f's loops cross or touch, from its edges' samples (or those they had before
+  // DropUnneededSamples).
+  auto cross = [&](std::size_t f, bool undropped, std::vector<Loop>& loops)
+  {
+    std::vector<KeyedPoint> keyed;
+    FaceLoops(model, f, faces[f], edges, undropped, loops, keyed);
+    return LoopsIntersect(loops, faces[f].MatchTolerance);
+  };
+  auto edgesOf = [&](std::size_t f, auto&& visit)
+  {
+    for (const auto& loop : faces[f].Face->Loops)
+      for (const EdgeUse& use : loop.Uses)
+        visit(edges[static_cast<std::size_t>(use.Edge - 1)]);
+  };
+
+  const std::vector<char> restore = facesWhere(
+    [&](std::size_t f, std::vector<Loop>& loops)
+    {
+      bool dropped = false;
+      edgesOf(f, [&](const EdgeState& es) { dropped = dropped || !es.Undropped.empty(); });
+      return dropped && cross(f, false, loops) && !cross(f, true, loops);
     });
   for (std::size_t f = 0; f < faces.size(); ++f)
     if (restore[f])
-      for (const auto& loop : faces[f].Face->Loops)
-        for (const EdgeUse& use : loop.Uses)
+      edgesOf(f,
+        [](EdgeState& es)
         {
-          EdgeState& es = edges[static_cast<std::size_t>(use.Edge - 1)];
           if (!es.Undropped.empty())
             es.Samples = std::move(es.Undropped);
-          es.Undropped.clear();
-        }
+        });
   for (EdgeState& es : edges)
     es.Undropped = std::vector<EdgeSample>();
 
@@ -835,41 +846,31 @@ void KeepLoopsApart(const Model& model, const std::vector<FaceState>& faces,
   // sample halfway between each two, up to 5 times (32 times as many points).
   for (int round = 0; round < 5; ++round)
   {
-    std::vector<char> denser(faces.size(), 0);
-    RunParallel(parallel, faces.size(), 4,
-      [&](std::size_t b, std::size_t e)
+    const std::vector<char> denser = facesWhere(
+      [&](std::size_t f, std::vector<Loop>& loops)
       {
-        std::vector<Loop> loops;
-        std::vector<KeyedPoint> keyed;
-        for (std::size_t f = b; f < e; ++f)
-        {
-          const FaceState& fs = faces[f];
-          if (!fs.Ok || protoOf[f] >= 0)
-            continue;
-          FaceLoops(model, f, fs, edges, false, loops, keyed);
-          if (!LoopsIntersect(loops, fs.MatchTolerance))
-            continue;
-          std::vector<Loop> curves(fs.Face->Loops.size());
-          for (std::size_t l = 0; l < fs.Face->Loops.size(); ++l)
-            for (std::size_t u = 0; u < fs.Face->Loops[l].Uses.size(); ++u)
+        if (!cross(f, false, loops))
+          return false;
+        const FaceState& fs = faces[f];
+        std::vector<Loop> curves(fs.Face->Loops.size());
+        for (std::size_t l = 0; l < fs.Face->Loops.size(); ++l)
+          for (std::size_t u = 0; u < fs.Face->Loops[l].Uses.size(); ++u)
+          {
+            const NurbsCurve& c = fs.Curves[l][u];
+            const bool reversed = fs.Face->Loops[l].Uses[u].Reversed;
+            for (int k = 0; k < 256; ++k)
             {
-              const NurbsCurve& c = fs.Curves[l][u];
-              const bool reversed = fs.Face->Loops[l].Uses[u].Reversed;
-              for (int k = 0; k < 256; ++k)
-              {
-                const double t = (reversed ? 256 - k : k) / 256.0;
-                curves[l].Points.push_back(CurvePoint(c, c.First() + t * (c.Last() - c.First())));
-              }
+              const double t = (reversed ? 256 - k : k) / 256.0;
+              curves[l].Points.push_back(CurvePoint(c, c.First() + t * (c.Last() - c.First())));
             }
-          denser[f] = !LoopsIntersect(curves, fs.MatchTolerance);
-        }
+          }
+        return !LoopsIntersect(curves, fs.MatchTolerance);
       });
     std::vector<char> edge(edges.size(), 0);
     for (std::size_t f = 0; f < faces.size(); ++f)
       if (denser[f])
-        for (const auto& loop : faces[f].Face->Loops)
-          for (const EdgeUse& use : loop.Uses)
-            edge[static_cast<std::size_t>(use.Edge - 1)] = 1;
+        edgesOf(
+          f, [&](const EdgeState& es) { edge[static_cast<std::size_t>(&es - edges.data())] = 1; });
     if (std::find(edge.begin(), edge.end(), 1) == edge.end())
       break;
     for (std::size_t k = 0; k < edges.size(); ++k)
